@@ -1,0 +1,45 @@
+"""``repro gait``: one episode of the serpenoid gait-equation baseline."""
+
+from __future__ import annotations
+
+import math
+
+import typer
+
+
+def gait(
+    lambda_deg: float = typer.Option(110.0, "--lambda", help="Phase lag between joints (deg)."),
+    alpha_deg: float = typer.Option(80.0, "--alpha", help="Amplitude (deg)."),
+    omega: float = typer.Option(0.75 * math.pi, help="Angular frequency (rad/s)."),
+    y: float = typer.Option(0.2, help="Head-to-tail amplitude growth factor."),
+    target_velocity: float = typer.Option(0.1, help="Target velocity v_t (m/s)."),
+    steps: int = typer.Option(1000, help="Control steps (20 Hz)."),
+    seed: int = typer.Option(0, help="Seed of the environment's reset."),
+) -> None:
+    """Run the gait equation for one episode; print distance, velocity, power and return."""
+    from rich.console import Console
+    from rich.table import Table
+
+    from snake_trex.envs.snake import PlanarSnakeEnv
+    from snake_trex.gait import GaitController, GaitParameters, run_gait_episode
+
+    try:
+        params = GaitParameters(lambda_deg=lambda_deg, alpha_deg=alpha_deg, omega=omega, y=y)
+        env = PlanarSnakeEnv(target_velocity=target_velocity, episode_length=steps)
+    except ValueError as err:
+        raise typer.BadParameter(str(err)) from err
+    result = run_gait_episode(env, GaitController(params), seed=seed)
+    table = Table(title=f"Gait equation, {steps} steps, v_t = {target_velocity} m/s, seed {seed}")
+    for column in ("distance (m)", "mean velocity (m/s)", "mean power efficiency r_p", "return"):
+        table.add_column(column, justify="right")
+    table.add_row(
+        f"{result.distance:.3f}",
+        f"{result.mean_velocity:.4f}",
+        f"{result.mean_power_reward:.4f}",
+        f"{result.episode_return:.2f}",
+    )
+    Console().print(table)
+
+
+def register(app: typer.Typer) -> None:
+    app.command("gait")(gait)

@@ -1,0 +1,1 @@
+"""Simulated snake robot environments (thesis section 2.4)."""

@@ -1,0 +1,95 @@
+"""Demonstrator checkpoints: one PPO policy and its observation statistics per file pair.
+
+A checkpoint taken at timestep t is ``ckpt_<t:08d>.zip`` (the SB3 model) beside
+``ckpt_<t:08d>.vecnormalize.pkl`` (the running observation mean/std of
+``VecNormalize``), so every checkpoint is loadable on its own.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import tempfile
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from stable_baselines3 import PPO
+from stable_baselines3.common.vec_env import VecEnv, VecNormalize
+
+_NAME = re.compile(r"^ckpt_(\d{8})\.zip$")
+
+
+@dataclass(frozen=True)
+class Checkpoint:
+    timestep: int
+    model_path: Path
+    vecnormalize_path: Path
+
+
+def checkpoint_paths(directory: Path, timestep: int) -> Checkpoint:
+    stem = directory / f"ckpt_{timestep:08d}"
+    return Checkpoint(timestep, stem.with_suffix(".zip"), Path(f"{stem}.vecnormalize.pkl"))
+
+
+def _atomic(path: Path, write: Callable[[str], object]) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def save_checkpoint(
+    model: PPO, vec_normalize: VecNormalize, directory: Path, timestep: int
+) -> Checkpoint:
+    """Write both files of a checkpoint atomically (temp file + rename)."""
+    ckpt = checkpoint_paths(directory, timestep)
+    _atomic(ckpt.model_path, model.save)
+    _atomic(ckpt.vecnormalize_path, vec_normalize.save)
+    return ckpt
+
+
+def list_checkpoints(directory: Path) -> list[Checkpoint]:
+    """All complete checkpoints in ``directory``, ordered by timestep."""
+    if not directory.is_dir():
+        raise FileNotFoundError(f"{directory}: checkpoint directory does not exist")
+    found = []
+    for entry in directory.iterdir():
+        match = _NAME.match(entry.name)
+        if match:
+            ckpt = checkpoint_paths(directory, int(match.group(1)))
+            if ckpt.vecnormalize_path.is_file():
+                found.append(ckpt)
+    return sorted(found, key=lambda c: c.timestep)
+
+
+def load_checkpoint(ckpt: Checkpoint, venv: VecEnv | None = None) -> tuple[PPO, VecNormalize]:
+    """Load a checkpoint's policy and its frozen observation normalisation around ``venv``.
+
+    ``venv`` defaults to a single ground-truth snake; the statistics are not updated
+    (``training=False``), as for evaluation.
+    """
+    from snake_trex.rl.ppo import make_vec_env
+
+    for path in (ckpt.model_path, ckpt.vecnormalize_path):
+        if not path.is_file():
+            raise FileNotFoundError(f"{path}: checkpoint file is missing")
+    base = venv if venv is not None else make_vec_env(1)
+    vec_normalize = VecNormalize.load(str(ckpt.vecnormalize_path), base)
+    vec_normalize.training = False
+    vec_normalize.norm_reward = False
+    model = PPO.load(ckpt.model_path, device="cpu")
+    return model, vec_normalize
+
+
+__all__ = [
+    "Checkpoint",
+    "checkpoint_paths",
+    "list_checkpoints",
+    "load_checkpoint",
+    "save_checkpoint",
+]

@@ -1,0 +1,163 @@
+"""PPO set-up shared by the demonstrator (table A.1) and the learned-reward agents (A.2).
+
+The thesis ran OpenAI baselines' PPO1 with the hyperparameters of tables A.1/A.2. Their
+stable-baselines3 equivalents (every name of the tables, and what PPO1 did implicitly):
+
+====================== ================================= =================================
+A.1 / A.2 name          value                             SB3 argument
+====================== ================================= =================================
+max_timesteps           1.5 M (A.1) / 1 M (A.2)           ``learn(total_timesteps=...)``
+timesteps_per_actorbatch 2048                             ``n_steps * n_envs`` (2048 total)
+clip_param              0.2                               ``clip_range`` (annealed, below)
+entcoeff                0.0                               ``ent_coef=0.0``
+optim_epochs            10                                ``n_epochs=10``
+optim_stepsize          3e-4                              ``learning_rate`` (annealed)
+optim_batchsize         64                                ``batch_size=64``
+gamma                   0.99                              ``gamma=0.99``
+lam                     0.95                              ``gae_lambda=0.95``
+schedule                linear                            both ``learning_rate`` and
+                                                          ``clip_range`` are callables
+                                                          ``value * progress_remaining``:
+                                                          PPO1's ``cur_lrmult`` scaled both
+(PPO1 MlpPolicy)        2 x 64 tanh, separate pi / vf      ``net_arch=dict(pi=[64,64],
+                                                          vf=[64,64])``, ``activation_fn=Tanh``
+(PPO1 ob_rms)           running mean/std of observations,  ``VecNormalize(norm_obs=True,
+                        clipped to +-5                     norm_reward=False, clip_obs=5)``
+====================== ================================= =================================
+
+Choices the tables are silent on (SB3 defaults unless stated): ``vf_coef`` 0.5,
+``max_grad_norm`` 0.5, advantages normalised per minibatch (PPO1: per batch), and the
+initial log standard deviation of the Gaussian policy ``log_std_init`` = -1 (std 0.37
+instead of 1.0): with std 1.0 the demonstrator learns to snap its head back and forth
+for velocity reward without travelling (facts file; measured in the README).
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Callable
+from typing import Any, Literal
+
+import gymnasium as gym
+import torch
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+from stable_baselines3 import PPO
+from stable_baselines3.common.monitor import Monitor
+from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv
+
+from snake_trex.curriculum import CurriculumWrapper, TargetVelocityCurriculum
+from snake_trex.envs.snake import PlanarSnakeEnv
+
+ALLOWED_N_ENVS = (1, 2, 4, 8)  # divide both the 2048-step batch and the 5000-step checkpoint
+
+
+class PPOConfig(BaseModel):
+    """Hyperparameters of tables A.1 / A.2 plus the set-up the thesis is silent on."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    total_timesteps: int = Field(1_500_000, gt=0)
+    n_steps_total: int = Field(2048, gt=0)
+    clip_range: float = Field(0.2, gt=0)
+    ent_coef: float = Field(0.0, ge=0)
+    n_epochs: int = Field(10, gt=0)
+    learning_rate: float = Field(3e-4, gt=0)
+    batch_size: int = Field(64, gt=0)
+    gamma: float = Field(0.99, gt=0, le=1)
+    gae_lambda: float = Field(0.95, ge=0, le=1)
+    schedule: Literal["linear", "constant"] = "linear"
+    n_envs: int = 8
+    vec_env: Literal["dummy", "subproc"] = "dummy"
+    net_arch: tuple[int, ...] = (64, 64)
+    log_std_init: float = -1.0
+    vf_coef: float = Field(0.5, ge=0)
+    max_grad_norm: float = Field(0.5, gt=0)
+    clip_obs: float = Field(5.0, gt=0)
+
+    @model_validator(mode="after")
+    def _check_batch(self) -> PPOConfig:
+        if self.n_envs not in ALLOWED_N_ENVS:
+            raise ValueError(f"n_envs: must be one of {ALLOWED_N_ENVS}, got {self.n_envs}")
+        if self.n_steps_total % self.n_envs:
+            raise ValueError(
+                f"n_steps_total: {self.n_steps_total} is not divisible by n_envs={self.n_envs}"
+            )
+        if self.n_steps_total % self.batch_size:
+            raise ValueError(
+                f"batch_size: {self.batch_size} does not divide n_steps_total={self.n_steps_total}"
+            )
+        return self
+
+    @property
+    def n_steps(self) -> int:
+        """Steps per environment per update: ``n_steps * n_envs`` = timesteps_per_actorbatch."""
+        return self.n_steps_total // self.n_envs
+
+
+def _schedule(value: float, kind: str) -> float | Callable[[float], float]:
+    if kind == "constant":
+        return value
+    return functools.partial(_linear, value)
+
+
+def _linear(value: float, progress_remaining: float) -> float:
+    """PPO1's linear schedule: value * (1 - t / T); SB3 passes progress_remaining = 1 - t/T."""
+    return value * progress_remaining
+
+
+def _make_snake(
+    rank: int,
+    n_envs: int,
+    env_kwargs: dict[str, Any],
+    curriculum: TargetVelocityCurriculum | None,
+) -> gym.Env:
+    env: gym.Env = PlanarSnakeEnv(**env_kwargs)
+    if curriculum is not None:
+        env = CurriculumWrapper(env, curriculum, rank=rank, n_envs=n_envs)
+    return Monitor(env, info_keywords=("episode_distance",))
+
+
+def make_vec_env(
+    n_envs: int,
+    env_kwargs: dict[str, Any] | None = None,
+    curriculum: TargetVelocityCurriculum | None = None,
+    vec_env: Literal["dummy", "subproc"] = "dummy",
+) -> VecEnv:
+    """``n_envs`` snakes (each in a ``Monitor``) in a Dummy- or SubprocVecEnv.
+
+    Seeding is left to the algorithm (SB3 seeds copy i with ``seed + i``).
+    """
+    fns = [
+        functools.partial(_make_snake, rank, n_envs, dict(env_kwargs or {}), curriculum)
+        for rank in range(n_envs)
+    ]
+    if vec_env == "subproc":
+        return SubprocVecEnv(fns, start_method="forkserver")
+    return DummyVecEnv(fns)
+
+
+def make_ppo(env: VecEnv, config: PPOConfig, seed: int) -> PPO:
+    """A PPO agent with ``config``'s hyperparameters, on the CPU, seeded."""
+    torch.set_num_threads(1)
+    return PPO(
+        "MlpPolicy",
+        env,
+        learning_rate=_schedule(config.learning_rate, config.schedule),
+        n_steps=config.n_steps,
+        batch_size=config.batch_size,
+        n_epochs=config.n_epochs,
+        gamma=config.gamma,
+        gae_lambda=config.gae_lambda,
+        clip_range=_schedule(config.clip_range, config.schedule),
+        ent_coef=config.ent_coef,
+        vf_coef=config.vf_coef,
+        max_grad_norm=config.max_grad_norm,
+        policy_kwargs={
+            "net_arch": {"pi": list(config.net_arch), "vf": list(config.net_arch)},
+            "activation_fn": torch.nn.Tanh,
+            "log_std_init": config.log_std_init,
+        },
+        seed=seed,
+        device="cpu",
+        verbose=0,
+    )

@@ -1,0 +1,97 @@
+"""Demonstrations: each checkpoint acts for one episode of Λ steps (section 4.1, steps 2-4).
+
+Per step the roll-out stores the observation *reached* by the step (the state the
+step's reward belongs to; the learned-reward wrapper scores the same state), the
+distance d, the total reward r (eq. 2.30a) and the power reward r^p (eq. 2.29a).
+
+Whether the checkpoints act deterministically (the Gaussian's mean) or sample, and the
+target velocity of the roll-outs, are parameters (README, "Demonstrations").
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from snake_trex.envs.snake import EPISODE_LENGTH, PlanarSnakeEnv
+from snake_trex.rl.actor import NumpyGaussianActor
+from snake_trex.rl.checkpoints import Checkpoint, load_checkpoint
+from snake_trex.trajectories import Trajectory
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class RolloutSettings:
+    """How a policy is rolled out: Λ steps at a fixed target velocity, sampled or not."""
+
+    steps: int = EPISODE_LENGTH
+    target_velocity: float = 0.1
+    deterministic: bool = False
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        if self.steps <= 0:
+            raise ValueError(f"steps: must be positive, got {self.steps}")
+        if not self.target_velocity >= 0:
+            raise ValueError(f"target_velocity: must be >= 0, got {self.target_velocity}")
+
+
+def rollout(
+    actor: NumpyGaussianActor,
+    env: PlanarSnakeEnv,
+    settings: RolloutSettings,
+    timestep: int,
+    seed: int,
+) -> Trajectory:
+    """One episode of ``actor`` in ``env``; ``seed`` seeds the reset and the sampling."""
+    rng = None if settings.deterministic else np.random.default_rng(seed)
+    env.episode_length = settings.steps
+    obs, _ = env.reset(seed=seed, options={"target_velocity": settings.target_velocity})
+    n = settings.steps
+    states = np.empty((n, obs.shape[0]), dtype=np.float32)
+    distance = np.empty(n)
+    reward = np.empty(n)
+    power = np.empty(n)
+    for k in range(n):
+        obs, r, _, _, info = env.step(actor.act(obs.astype(np.float64), rng))
+        states[k] = obs
+        distance[k] = info["distance"]
+        reward[k] = r
+        power[k] = info["reward_power"]
+    return Trajectory(states, distance, reward, power, timestep)
+
+
+def rollout_checkpoints(
+    checkpoints: Sequence[Checkpoint],
+    settings: RolloutSettings,
+    env_kwargs: dict | None = None,
+    progress: bool = False,
+) -> list[Trajectory]:
+    """One trajectory per checkpoint; checkpoint i is rolled out with seed ``seed + i``."""
+    env = PlanarSnakeEnv(**(env_kwargs or {}))
+    trajectories: list[Trajectory] = []
+    iterator = _progress(checkpoints, "roll-outs", progress)
+    for i, ckpt in enumerate(iterator):
+        model, vec_normalize = load_checkpoint(ckpt)
+        actor = NumpyGaussianActor.from_sb3(model, vec_normalize)
+        traj = rollout(actor, env, settings, ckpt.timestep, settings.seed + i)
+        trajectories.append(traj)
+        log.debug(
+            "checkpoint %d: distance %.2f m, return %.1f",
+            ckpt.timestep,
+            traj.cumulative_distance,
+            traj.cumulative_reward,
+        )
+    return trajectories
+
+
+def _progress(items: Sequence, description: str, enabled: bool):  # type: ignore[no-untyped-def]
+    if not enabled:
+        return items
+    from rich.progress import track
+
+    return track(items, description=description)

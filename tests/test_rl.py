@@ -1,0 +1,163 @@
+"""RL stages with tiny budgets: checkpoints, roll-outs, reward wrapper, determinism."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from snake_trex.curriculum import TargetVelocityCurriculum
+from snake_trex.prefnet import PrefNet
+from snake_trex.rl.actor import NumpyGaussianActor
+from snake_trex.rl.checkpoints import list_checkpoints, load_checkpoint
+from snake_trex.rl.demonstrator import train_demonstrator
+from snake_trex.rl.policy import evaluate_policy, make_learned_reward_env, train_policy
+from snake_trex.rl.ppo import PPOConfig, make_ppo, make_vec_env
+from snake_trex.rl.reward_wrapper import LearnedRewardVecEnv
+from snake_trex.rl.rollout import RolloutSettings, rollout_checkpoints
+
+SHORT = {"episode_length": 100}
+TINY = PPOConfig(total_timesteps=2048, n_steps_total=512, n_envs=4, n_epochs=2, batch_size=128)
+
+
+@pytest.fixture(scope="module")
+def demonstrator(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("demo") / "checkpoints"
+    config = TINY.model_copy(update={"total_timesteps": 4000})
+    train_demonstrator(
+        out,
+        config,
+        seed=0,
+        checkpoint_every=1000,
+        curriculum=TargetVelocityCurriculum(warmup_episodes=2),
+        env_kwargs=SHORT,
+    )
+    return out
+
+
+def test_checkpoints_at_expected_timesteps(demonstrator: Path) -> None:
+    ckpts = list_checkpoints(demonstrator)
+    assert [c.timestep for c in ckpts] == [1000, 2000, 3000, 4000]
+    assert not demonstrator.with_name("checkpoints.partial").exists()
+    for ckpt in ckpts:
+        model, vec_normalize = load_checkpoint(ckpt)
+        assert vec_normalize.obs_rms.count > 1  # statistics travelled with the checkpoint
+        obs = np.zeros((1, 27), dtype=np.float32)
+        action, _ = model.predict(vec_normalize.normalize_obs(obs), deterministic=True)
+        assert action.shape == (1, 8)
+
+
+def test_checkpoints_differ_as_training_proceeds(demonstrator: Path) -> None:
+    first, *_, last = list_checkpoints(demonstrator)
+    a = load_checkpoint(first)[0].policy.state_dict()
+    b = load_checkpoint(last)[0].policy.state_dict()
+    assert any(not torch.equal(a[k], b[k]) for k in a)
+
+
+def test_numpy_actor_matches_sb3_predict(demonstrator: Path) -> None:
+    model, vec_normalize = load_checkpoint(list_checkpoints(demonstrator)[-1])
+    actor = NumpyGaussianActor.from_sb3(model, vec_normalize)
+    obs = np.random.default_rng(0).normal(scale=3.0, size=(20, 27)).astype(np.float32)
+    expected, _ = model.predict(vec_normalize.normalize_obs(obs), deterministic=True)
+    got = np.array([actor.act(o.astype(np.float64), None) for o in obs])
+    np.testing.assert_allclose(got, expected, atol=1e-5)
+
+
+def test_rollouts_shapes_and_values(demonstrator: Path) -> None:
+    ckpts = list_checkpoints(demonstrator)
+    settings = RolloutSettings(steps=120, target_velocity=0.15, seed=3)
+    trajs = rollout_checkpoints(ckpts, settings, SHORT)
+    assert [t.timestep for t in trajs] == [c.timestep for c in ckpts]
+    for t in trajs:
+        assert t.states.shape == (120, 27) and t.distance.shape == (120,)
+        assert np.all(np.isfinite(t.states)) and np.all(np.isfinite(t.reward))
+        assert np.all(t.states[:, 26] == np.float32(0.15))
+        assert np.all((t.power_reward >= 0) & (t.power_reward <= 1))
+    again = rollout_checkpoints(ckpts[:1], settings, SHORT)[0]
+    np.testing.assert_array_equal(again.states, trajs[0].states)  # seeded
+    deterministic = RolloutSettings(steps=120, target_velocity=0.15, deterministic=True)
+    a = rollout_checkpoints(ckpts[:1], deterministic, SHORT)[0]
+    assert not np.array_equal(a.states, trajs[0].states)
+
+
+def test_wrapper_reward_is_prefnet_output() -> None:
+    torch.manual_seed(0)
+    net = PrefNet()
+    venv = make_vec_env(3, {"episode_length": 5})
+    wrapped = LearnedRewardVecEnv(venv, net)
+    wrapped.seed(0)
+    wrapped.reset()
+    rng = np.random.default_rng(0)
+    crossed = False
+    for _ in range(7):  # crosses an episode boundary
+        obs, rewards, dones, infos = wrapped.step(rng.uniform(-1.5, 1.5, size=(3, 8)))
+        states = np.array(
+            [
+                info["terminal_observation"] if d else o
+                for o, d, info in zip(obs, dones, infos, strict=True)
+            ]
+        )
+        with torch.no_grad():
+            expected = net(torch.as_tensor(states, dtype=torch.float32)).numpy()
+        np.testing.assert_allclose(rewards, expected, rtol=1e-6)
+        for info in infos:
+            assert "ground_truth_reward" in info and 0.0 <= info["ground_truth_reward"] <= 1.0
+            assert "distance" in info and "reward_power" in info
+        crossed |= bool(dones.any())
+    assert crossed
+
+
+def test_wrapper_uses_one_forward_pass_per_step() -> None:
+    calls = []
+    net = PrefNet()
+    net.register_forward_hook(lambda module, inp, out: calls.append(inp[0].shape))
+    wrapped = LearnedRewardVecEnv(make_vec_env(4, {"episode_length": 5}), net)
+    wrapped.reset()
+    for _ in range(3):
+        wrapped.step(np.zeros((4, 8)))
+    assert calls == [torch.Size([4, 27])] * 3
+
+
+def _short_ppo_params(seed: int) -> dict[str, torch.Tensor]:
+    env = make_vec_env(TINY.n_envs, SHORT)
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    model = make_ppo(VecNormalize(env, norm_reward=False), TINY, seed)
+    model.learn(total_timesteps=TINY.total_timesteps)
+    return model.policy.state_dict()
+
+
+def test_ppo_is_deterministic_for_a_seed() -> None:
+    a, b = _short_ppo_params(5), _short_ppo_params(5)
+    assert all(torch.equal(a[k], b[k]) for k in a)
+    c = _short_ppo_params(6)
+    assert any(not torch.equal(a[k], c[k]) for k in a)
+
+
+def test_train_and_evaluate_policy_on_learned_reward(tmp_path: Path) -> None:
+    torch.manual_seed(1)
+    net = PrefNet()
+    ckpt = train_policy(
+        net, TINY, seed=0, out_dir=tmp_path / "agent", target_velocity=0.1, env_kwargs=SHORT
+    )
+    assert list_checkpoints(tmp_path / "agent") == [ckpt]
+    result = evaluate_policy(ckpt, RolloutSettings(steps=100, seed=0), SHORT, min_distance=1.0)
+    assert np.isfinite(result.distance) and 0 <= result.power_reward <= 100
+    assert result.kept == (result.distance >= 1.0)
+
+
+def test_learned_reward_env_is_normalised() -> None:
+    env = make_learned_reward_env(PrefNet(), TINY, target_velocity=0.2, env_kwargs=SHORT)
+    obs = env.reset()
+    assert obs.shape == (4, 27)
+    assert env.norm_reward and env.clip_reward == 10.0
+    assert np.allclose(env.get_original_obs()[:, 26], 0.2)
+
+
+def test_config_rejects_bad_batches() -> None:
+    with pytest.raises(ValueError, match="n_envs"):
+        PPOConfig(n_envs=3)
+    with pytest.raises(ValueError, match="batch_size"):
+        PPOConfig(batch_size=100)
