@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import time
 from pathlib import Path
 
@@ -124,7 +125,8 @@ def train_policy(
         progress=progress,
     )
     write_json(
-        agent_dir / "agent.json", {"approach": approach, "agent": agent, "net": str(net_path)}
+        agent_dir / "agent.json",
+        {"approach": approach, "agent": agent, "net_seed": seed, "net": str(net_path)},
     )
     typer.echo(f"agent {approach}/{agent} on {net_path} -> {ckpt.model_path}")
 
@@ -156,7 +158,11 @@ def evaluate_policy(
         seed=r.seed if seed is None else seed,
     )
     result = evaluate_policy(ckpts[0], settings, p.env.kwargs(), p.policy.min_distance)
-    write_json(out, result.to_dict())
+    try:
+        agent_info = json.loads((policy / "agent.json").read_text())
+    except (OSError, json.JSONDecodeError) as err:
+        raise fail(f"{policy / 'agent.json'}: cannot read the agent's description ({err})") from None
+    write_json(out, {**agent_info, **result.to_dict()})
     typer.echo(
         f"{policy}: distance {result.distance:.3f} m, power {result.power_reward:.1f}, "
         f"return {result.ground_truth_return:.1f}"

@@ -1,0 +1,164 @@
+# The method, one stage per step (README "Pipeline"). Parameters: params.yaml.
+# Large artifacts (data/, models/) are DVC-cached; small results under repro/ are
+# `cache: false` and committed to git.
+stages:
+  demonstrate:
+    cmd: repro demonstrate --out data/checkpoints --no-progress
+    deps:
+      - src/snake_trex/envs
+      - src/snake_trex/rewards.py
+      - src/snake_trex/curriculum.py
+      - src/snake_trex/rl/ppo.py
+      - src/snake_trex/rl/demonstrator.py
+      - src/snake_trex/rl/checkpoints.py
+    params:
+      - env
+      - demonstrator
+    outs:
+      - data/checkpoints
+
+  rollout:
+    cmd: >-
+      repro rollout --checkpoints data/checkpoints --out data/demonstrations.npz
+      --summary repro/metrics/demonstrations.json --no-progress
+    deps:
+      - data/checkpoints
+      - src/snake_trex/rl/rollout.py
+      - src/snake_trex/rl/actor.py
+      - src/snake_trex/trajectories.py
+    params:
+      - env
+      - rollout
+    outs:
+      - data/demonstrations.npz
+    metrics:
+      - repro/metrics/demonstrations.json:
+          cache: false
+
+  reward_net:
+    matrix:
+      approach: ${reward_net.approaches}
+      seed: ${reward_net.seeds}
+    cmd: >-
+      repro train-reward --approach ${item.approach} --seed ${item.seed}
+      --demonstrations data/demonstrations.npz
+      --out models/reward/${item.approach}_${item.seed}.pt
+      --metrics repro/metrics/reward/${item.approach}_${item.seed}.json --no-progress
+    deps:
+      - data/demonstrations.npz
+      - src/snake_trex/subtrajectories.py
+      - src/snake_trex/labels.py
+      - src/snake_trex/approaches.py
+      - src/snake_trex/losses.py
+      - src/snake_trex/prefnet.py
+      - src/snake_trex/preference_training.py
+    params:
+      - data
+      - reward_net
+    outs:
+      - models/reward/${item.approach}_${item.seed}.pt
+    metrics:
+      - repro/metrics/reward/${item.approach}_${item.seed}.json:
+          cache: false
+
+  ranking:
+    cmd: repro evaluate-ranking --demonstrations data/demonstrations.npz --reward-dir models/reward
+    deps:
+      - data/demonstrations.npz
+      - models/reward
+      - src/snake_trex/metrics.py
+    params:
+      - data
+      - reward_net
+      - evaluation
+    metrics:
+      - repro/metrics/ranking.json:
+          cache: false
+
+  policy:
+    matrix:
+      approach: ${reward_net.approaches}
+      agent: ${policy.agents}
+    cmd: >-
+      repro train-policy --approach ${item.approach} --agent ${item.agent}
+      --reward-dir models/reward --out models/policy --no-progress
+    deps:
+      - models/reward
+      - src/snake_trex/rl/policy.py
+      - src/snake_trex/rl/reward_wrapper.py
+      - src/snake_trex/rl/ppo.py
+      - src/snake_trex/envs
+    params:
+      - env
+      - rollout.target_velocity
+      - reward_net.seeds
+      - policy
+    outs:
+      - models/policy/${item.approach}_${item.agent}
+
+  evaluate_policy:
+    matrix:
+      approach: ${reward_net.approaches}
+      agent: ${policy.agents}
+    cmd: >-
+      repro evaluate-policy --policy models/policy/${item.approach}_${item.agent}
+      --out repro/metrics/policy/${item.approach}_${item.agent}.json
+    deps:
+      - models/policy/${item.approach}_${item.agent}
+      - src/snake_trex/rl/rollout.py
+    params:
+      - env
+      - rollout
+      - policy.min_distance
+    metrics:
+      - repro/metrics/policy/${item.approach}_${item.agent}.json:
+          cache: false
+
+  tables:
+    cmd: repro make-tables
+    deps:
+      - repro/metrics/ranking.json
+      - repro/metrics/policy
+      - repro/metrics/demonstrations.json
+      - src/snake_trex/report.py
+      - src/snake_trex/tables.py
+      - src/snake_trex/selection.py
+    params:
+      - data
+      - reward_net
+      - policy
+    outs:
+      - repro/tables:
+          cache: false
+
+  figures:
+    cmd: repro make-figures
+    deps:
+      - repro/metrics/ranking.json
+      - repro/metrics/policy
+      - repro/metrics/demonstrations.json
+      - src/snake_trex/figures.py
+    params:
+      - data
+      - reward_net
+      - policy
+    outs:
+      - repro/figures:
+          cache: false
+
+  compare:
+    cmd: >-
+      repro compare-tables --regenerated-dir repro/tables --format markdown
+      --output repro/comparison.md --no-fail
+    deps:
+      - repro/tables
+      - paper_tables
+      - src/snake_trex/compare.py
+    outs:
+      - repro/comparison.md:
+          cache: false
+
+plots:
+  - repro/figures/figure_5_2.png
+  - repro/figures/figure_5_4.png
+  - repro/figures/figure_5_5.png

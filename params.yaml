@@ -1,0 +1,86 @@
+# Paper-scale parameters of the pipeline. Every value names its source in the thesis
+# (shared/thesis/thesis.txt) or says why it was chosen where the thesis is silent.
+# Validated once at the start of every stage (snake_trex.config); unknown keys fail.
+
+env:
+  episode_length: 1000     # Λ = 1000 steps per episode (4.1)
+  timestep: 0.01           # silent; chosen by measurement (README "Physics substep")
+  frame_skip: 5            # 0.01 s x 5 = 0.05 s control step, 20 Hz as the original (facts file)
+  a1: 0.2                  # eq. 2.28a, a1 = 0.2 (2.4.3)
+  a2: 0.2                  # eq. 2.28a, a2 = 0.2 (2.4.3)
+  b1: 0.6                  # eq. 2.29a, b1 = 0.6 (2.4.3)
+  r_max: 1.0               # eq. 2.29a; the thesis' maximum return 999.97 / 1000 steps (table 5.3)
+
+demonstrator:              # table A.1 (PPO1 names -> SB3, see snake_trex.rl.ppo)
+  total_timesteps: 1500000 # max_timesteps 1.5 million (A.1, 4.1)
+  n_steps_total: 2048      # timesteps_per_actorbatch 2048 = n_steps x n_envs (A.1)
+  clip_range: 0.2          # clip_param (A.1), annealed linearly (schedule)
+  ent_coef: 0.0            # entcoeff (A.1)
+  n_epochs: 10             # optim_epochs (A.1)
+  learning_rate: 0.0003    # optim_stepsize 3e-4 (A.1), annealed linearly (schedule)
+  batch_size: 64           # optim_batchsize (A.1)
+  gamma: 0.99              # gamma (A.1)
+  gae_lambda: 0.95         # lam (A.1)
+  schedule: linear         # schedule (A.1): step size and clip range decay to 0
+  n_envs: 8                # silent; vectorised for speed (README "Performance"); batch stays 2048
+  vec_env: dummy           # silent; measured faster than subproc here (README "Performance")
+  net_arch: [64, 64]       # PPO1 MlpPolicy default: 2 x 64 tanh (facts file)
+  log_std_init: -1.0       # silent; std 0.37 instead of 1.0 (README "Demonstrator")
+  vf_coef: 0.5             # silent; SB3 default
+  max_grad_norm: 0.5       # silent; SB3 default (PPO1 did not clip gradients)
+  clip_obs: 5.0            # PPO1's observation normalisation clipped to +-5
+  seed: 0                  # silent; the thesis trained one demonstrator
+  checkpoint_every: 5000   # checkpoint every 5000th timestep, 300 in all (4.1)
+  curriculum:              # target-velocity curriculum (2.4.1)
+    warmup_episodes: 100   # "during the first 100 episodes the velocity is kept at 0.1 m/s"
+    warmup_velocity: 0.1
+    cycle: [0.05, 0.10, 0.15, 0.20, 0.25]  # "from 0.05 to 0.25 m/s" in steps of 0.05
+
+rollout:                   # demonstrations (4.1 steps 2-4) and agent evaluation (5.2)
+  steps: 1000              # one episode of Λ = 1000 steps (4.1)
+  target_velocity: 0.1     # silent; 0.1 m/s, the curriculum's warm-up value (README "Demonstrations")
+  deterministic: false     # silent; sampled actions (README "Demonstrations")
+  seed: 0                  # silent
+
+data:                      # 4.1
+  n_train: 200             # N_train = 200 (4.1)
+  n_test: 100              # N_test = 100 (4.1)
+  n_sub: 100               # n = 100 sub-trajectories per training trajectory (4.1)
+  sub_len: 50              # λ = 50 (4.1)
+
+reward_net:                # 4.2-4.3, table A.3
+  approaches: [pair, triplet, naive_triplet]  # the three approaches of chapter 5
+  seeds: [0, 1, 2]         # "over 3 seeds" (tables 5.1, 5.2, A.4-A.7)
+  split_ratio: 0.9         # split_ratio 0.9 (A.3, 4.3)
+  epochs: 15               # epochs 15 (A.3)
+  lr: 0.00005              # lr 5e-5 (A.3)
+  optimizer: adam          # adam (A.3)
+  batch_size: 64           # silent; README "Preference learning"
+  loss: thesis_bce         # sigmoid + BCE per member (4.3); bradley_terry is T-REX's
+  keep: best_val_loss      # silent; README "Preference learning"
+
+policy:                    # table A.2 and 5.2
+  total_timesteps: 1000000 # max_timesteps 1 million (A.2, 5.2)
+  n_steps_total: 2048      # timesteps_per_actorbatch (A.2)
+  clip_range: 0.2          # clip_param (A.2)
+  ent_coef: 0.0            # entcoeff (A.2)
+  n_epochs: 10             # optim_epochs (A.2)
+  learning_rate: 0.0003    # optim_stepsize (A.2)
+  batch_size: 64           # optim_batchsize (A.2)
+  gamma: 0.99              # gamma (A.2)
+  gae_lambda: 0.95         # lam (A.2)
+  schedule: linear         # schedule (A.2)
+  n_envs: 8                # silent; as the demonstrator
+  vec_env: dummy           # silent; as the demonstrator
+  net_arch: [64, 64]       # as the demonstrator
+  log_std_init: -1.0       # as the demonstrator
+  vf_coef: 0.5             # SB3 default
+  max_grad_norm: 0.5       # SB3 default
+  clip_obs: 5.0            # as the demonstrator
+  agents: [0, 1, 2, 3, 4]  # five agents a = 0..4 (5.2); agent a is also its PPO seed
+  normalize_reward: true   # silent; T-REX's running-std normalisation, clipped to +-10
+  min_distance: 1.0        # section 5 keeps nets whose policy moved >= 1 m in 1000 steps
+
+evaluation:                # 5.1, 5.3
+  random_permutations: 10000  # silent; size of the random-ranking NDCG distribution
+  random_seed: 0              # silent

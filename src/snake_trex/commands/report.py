@@ -1,0 +1,108 @@
+"""Report stage commands: the thesis' tables and figures from the pipeline's metrics."""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+from typing import Any
+
+import typer
+
+from snake_trex.commands._common import PARAMS_OPTION, fail, load_params_or_exit, write_json
+
+RANKING_OPTION = typer.Option(Path("repro/metrics/ranking.json"), help="evaluate-ranking output.")
+POLICY_OPTION = typer.Option(Path("repro/metrics/policy"), help="evaluate-policy outputs.")
+DEMOS_OPTION = typer.Option(Path("repro/metrics/demonstrations.json"), help="rollout summary.")
+
+
+def _read_json(path: Path) -> Any:
+    try:
+        return json.loads(path.read_text())
+    except FileNotFoundError:
+        raise fail(f"{path}: file is missing") from None
+    except (OSError, json.JSONDecodeError) as err:
+        raise fail(f"{path}: not readable JSON ({err})") from None
+
+
+def _inputs(params: Path, ranking: Path, policy: Path, demos: Path):  # type: ignore[no-untyped-def]
+    from snake_trex.report import DemonstrationStats
+    from snake_trex.selection import AgentResult, select
+
+    p = load_params_or_exit(params)
+    ranking_data = _read_json(ranking)
+    agents: dict[str, dict[int, AgentResult]] = {}
+    for approach in p.reward_net.approaches:
+        for agent in p.policy.agents:
+            d = _read_json(policy / f"{approach}_{agent}.json")
+            agents.setdefault(approach, {})[agent] = AgentResult(
+                approach=approach,
+                agent=agent,
+                net_seed=int(d["net_seed"]),
+                distance=float(d["distance"]),
+                power_reward=float(d["power_reward"]),
+                ground_truth_return=float(d["ground_truth_return"]),
+            )
+    demo_stats = DemonstrationStats.from_summary(_read_json(demos), p.data.n_train)
+    seeds = {a: list(p.reward_net.seeds) for a in p.reward_net.approaches}
+    selection = select(agents, seeds, p.policy.min_distance)
+    return ranking_data, agents, demo_stats, selection
+
+
+def make_tables(
+    params: Path = PARAMS_OPTION,
+    ranking: Path = RANKING_OPTION,
+    policy: Path = POLICY_OPTION,
+    demonstrations: Path = DEMOS_OPTION,
+    out: Path = typer.Option(Path("repro/tables"), help="Directory of regenerated tables."),
+) -> None:
+    """Tables 5.1-5.6 and A.4-A.7 (filtered as section 5; unfiltered in ``<out>/unfiltered``)."""
+    start = time.perf_counter()
+    from snake_trex.provenance import collect_provenance, write_provenance
+    from snake_trex.report import build_all_tables
+    from snake_trex.tables import write_table
+
+    ranking_data, agents, demos, selection = _inputs(params, ranking, policy, demonstrations)
+    outputs = {
+        out: build_all_tables(ranking_data, agents, demos, selection),
+        out / "unfiltered": build_all_tables(ranking_data, agents, demos, None),
+    }
+    provenance = collect_provenance(params, "tables", time.perf_counter() - start)
+    for directory, tables in outputs.items():
+        directory.mkdir(parents=True, exist_ok=True)
+        for table in tables:
+            write_table(
+                table, directory / f"{table.name}.csv", directory / f"{table.name}.md", provenance
+            )
+    write_json(out / "selection.json", selection.summary())
+    write_provenance(out / "provenance.json", provenance)
+    s = selection.summary()
+    typer.echo(
+        f"tables -> {out}; selection (>= min_distance) removed {s['n_removed_agents']} agents "
+        f"and {s['n_removed_nets']} reward nets"
+    )
+
+
+def make_figures(
+    params: Path = PARAMS_OPTION,
+    ranking: Path = RANKING_OPTION,
+    policy: Path = POLICY_OPTION,
+    demonstrations: Path = DEMOS_OPTION,
+    out: Path = typer.Option(Path("repro/figures"), help="Directory of regenerated figures."),
+) -> None:
+    """Figures 5.2, 5.4 and 5.5 as PNG (unfiltered: every net and agent is drawn)."""
+    start = time.perf_counter()
+    from snake_trex.figures import write_figures
+    from snake_trex.provenance import collect_provenance, write_provenance
+
+    ranking_data, agents, demos, _ = _inputs(params, ranking, policy, demonstrations)
+    paths = write_figures(ranking_data, agents, demos, out)
+    write_provenance(
+        out / "provenance.json", collect_provenance(params, "figures", time.perf_counter() - start)
+    )
+    typer.echo(f"{len(paths)} figures -> {out}")
+
+
+def register(app: typer.Typer) -> None:
+    app.command("make-tables")(make_tables)
+    app.command("make-figures")(make_figures)

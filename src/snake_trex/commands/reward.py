@@ -1,0 +1,142 @@
+"""Preference-learning stage commands: reward nets per (approach, seed), their evaluation."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import typer
+
+from snake_trex.commands._common import (
+    PARAMS_OPTION,
+    fail,
+    load_params_or_exit,
+    setup_logging,
+    write_json,
+)
+
+DEMOS_OPTION = typer.Option(Path("data/demonstrations.npz"), help="Trajectory file.")
+
+
+def _load_split(path: Path, n_train: int, n_test: int):  # type: ignore[no-untyped-def]
+    from snake_trex.trajectories import TrajectoryFileError, load_trajectories, split_train_test
+
+    try:
+        trajectories = load_trajectories(path)
+        return split_train_test(trajectories, n_train, n_test)
+    except (TrajectoryFileError, ValueError) as err:
+        raise fail(f"{path}: {err}" if str(path) not in str(err) else str(err)) from None
+
+
+def train_reward(
+    params: Path = PARAMS_OPTION,
+    approach: str = typer.Option(..., help="Approach: pair, triplet, naive_triplet, ..."),
+    seed: int = typer.Option(..., help="Seed of the sub-trajectories, tuples and the net."),
+    demonstrations: Path = DEMOS_OPTION,
+    out: Path = typer.Option(..., help="PrefNet weights (state_dict) to write."),
+    metrics: Path = typer.Option(..., help="JSON file for the dataset and training history."),
+    progress: bool = typer.Option(True, help="Show a progress bar."),
+) -> None:
+    """Build the labelled tuples and train one PrefNet (sections 4.1-4.3, table A.3)."""
+    setup_logging()
+    p = load_params_or_exit(params)
+    import numpy as np
+    import torch
+
+    from snake_trex.approaches import build_dataset
+    from snake_trex.preference_training import train_prefnet
+    from snake_trex.prefnet import save_prefnet
+
+    if approach not in p.reward_net.approaches:
+        raise fail(f"--approach: {approach!r} is not in reward_net.approaches")
+    torch.set_num_threads(1)
+    train, _ = _load_split(demonstrations, p.data.n_train, p.data.n_test)
+    start = time.perf_counter()
+    # One generator per seed: the same seed draws the same sub-trajectory pool for every
+    # approach (its first draws), so approaches differ only in tuples and labels.
+    rng = np.random.default_rng(seed)
+    dataset = build_dataset(train, approach, n_sub=p.data.n_sub, sub_len=p.data.sub_len, rng=rng)
+    net, history = train_prefnet(dataset, p.reward_net.train_config(), seed=seed, progress=progress)
+    save_prefnet(out, net)
+    write_json(
+        metrics,
+        {
+            "approach": approach,
+            "seed": seed,
+            "n_tuples": len(dataset),
+            "tuple_size": dataset.tuple_size,
+            "history": history.to_dict(),
+            "wall_time_s": time.perf_counter() - start,
+        },
+    )
+    typer.echo(f"{approach} seed {seed}: {len(dataset)} tuples -> {out}")
+
+
+def evaluate_ranking(
+    params: Path = PARAMS_OPTION,
+    demonstrations: Path = DEMOS_OPTION,
+    reward_dir: Path = typer.Option(Path("models/reward"), help="Directory of reward nets."),
+    out: Path = typer.Option(Path("repro/metrics/ranking.json"), help="Metrics JSON."),
+) -> None:
+    """NDCG (section 5.1) and Pearson / Spearman correlation (5.3) of every reward net."""
+    setup_logging()
+    p = load_params_or_exit(params)
+    import numpy as np
+    import torch
+
+    from snake_trex import metrics
+    from snake_trex.prefnet import PrefNetFileError, load_prefnet, predict_returns
+    from snake_trex.trajectories import cumulative_rewards, timesteps
+
+    torch.set_num_threads(1)
+    train, test = _load_split(demonstrations, p.data.n_train, p.data.n_test)
+    ev = p.evaluation
+    reference = {}
+    for name, n in (("train", len(train)), ("test", len(test))):
+        rng = np.random.default_rng(ev.random_seed)
+        summary = metrics.random_ndcg_summary(n, ev.random_permutations, rng)
+        reference[name] = {
+            "n": n,
+            "best": metrics.best_ndcg(n),
+            "worst": metrics.worst_ndcg(n),
+            "random_mean": summary.mean,
+            "random_std": summary.std,
+            "random_quantiles": dict(
+                zip((str(q) for q in summary.quantile_levels), summary.quantiles, strict=True)
+            ),
+        }
+    true_train, true_test = cumulative_rewards(train), cumulative_rewards(test)
+    nets: dict[str, dict[str, dict]] = {}
+    for approach in p.reward_net.approaches:
+        for seed in p.reward_net.seeds:
+            path = reward_dir / f"{approach}_{seed}.pt"
+            try:
+                net = load_prefnet(path)
+            except PrefNetFileError as err:
+                raise fail(str(err)) from None
+            g_train = predict_returns(net, train)
+            g_test = predict_returns(net, test)
+            nets.setdefault(approach, {})[str(seed)] = {
+                "ndcg_train": metrics.ndcg_of_returns(g_train),
+                "ndcg_test": metrics.ndcg_of_returns(g_test),
+                "pearson_train": metrics.pearson(g_train, true_train),
+                "spearman_train": metrics.spearman(g_train, true_train),
+                "pearson_test": metrics.pearson(g_test, true_test),
+                "spearman_test": metrics.spearman(g_test, true_test),
+                "predicted_returns": [float(x) for x in np.concatenate([g_train, g_test])],
+            }
+    write_json(
+        out,
+        {
+            "reference": reference,
+            "timesteps": [int(t) for t in timesteps([*train, *test])],
+            "ground_truth_returns": [float(x) for x in np.concatenate([true_train, true_test])],
+            "nets": nets,
+        },
+    )
+    typer.echo(f"ranking metrics of {sum(len(v) for v in nets.values())} nets -> {out}")
+
+
+def register(app: typer.Typer) -> None:
+    app.command("train-reward")(train_reward)
+    app.command("evaluate-ranking")(evaluate_ranking)
