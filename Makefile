@@ -4,6 +4,11 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+# Stage commands (`repro ...` in dvc.yaml) must find the project's console script.
+export PATH := $(CURDIR)/$(BIN):$(PATH)
+export OMP_NUM_THREADS := 1
+
+SMOKE_DIR ?= /tmp/snake-trex-smoke
 
 .PHONY: repro smoke test lint lock bench clean-venv
 
@@ -13,9 +18,18 @@ $(STAMP): requirements.lock pyproject.toml
 	$(BIN)/pip install --quiet --disable-pip-version-check --no-deps -e .
 	touch $(STAMP)
 
-## Regenerate every table at paper scale (params.yaml).
+## Regenerate every table at paper scale (params.yaml), two stages at a time, then
+## check with a serial `dvc repro` that nothing is left to do.
 repro: $(STAMP)
+	$(BIN)/repro run-pipeline --jobs 2
 	$(BIN)/dvc repro
+
+## The same DAG with tiny budgets (params/smoke.yaml), in a scratch copy of the repository.
+smoke: $(STAMP)
+	rm -rf $(SMOKE_DIR) && mkdir -p $(SMOKE_DIR)
+	git ls-files -co --exclude-standard | tar -cf - -T - | tar -xf - -C $(SMOKE_DIR)
+	cd $(SMOKE_DIR) && git init -q && repro params --overlay params/smoke.yaml --out params.yaml \
+		&& repro run-pipeline --jobs 2 && dvc repro && repro compare-tables --format markdown || true
 
 ## Run the whole test suite (lint included).
 test: $(STAMP)

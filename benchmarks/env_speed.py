@@ -20,7 +20,9 @@ import argparse
 import math
 import os
 import platform
+import tempfile
 import time
+from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
@@ -81,10 +83,11 @@ def env_rate(env: gym.Env, steps: int, seed: int = 0) -> float:
 
 
 def gait_distance(timestep: float, frame_skip: int, wheel: str) -> float:
-    env = PlanarSnakeEnv(timestep=timestep, frame_skip=frame_skip)
-    if wheel != "sphere":
-        env.model = mujoco.MjModel.from_xml_string(build_snake_xml(timestep, wheel=wheel))
-        env.data = mujoco.MjData(env.model)
+    """Distance of the default gait in 1000 steps on the model variant."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "snake.xml"
+        path.write_text(build_snake_xml(timestep, wheel=wheel))
+        env = PlanarSnakeEnv(timestep=timestep, frame_skip=frame_skip, model_path=path)
     obs, _ = env.reset(seed=0)
     ctrl = GaitController()
     total = 0.0

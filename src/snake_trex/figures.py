@@ -9,12 +9,12 @@ from typing import Any
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from snake_trex.report import DemonstrationStats  # noqa: E402
-from snake_trex.selection import AgentResult  # noqa: E402
-from snake_trex.tables import NET_COLUMN_NAMES, atomic_write_text  # noqa: E402
+from snake_trex.report import DemonstrationStats
+from snake_trex.selection import AgentResult
+from snake_trex.tables import NET_COLUMN_NAMES, atomic_write_text
 
 COLOURS = {"pair": "tab:blue", "triplet": "tab:orange", "naive_triplet": "tab:green"}
 
@@ -81,8 +81,13 @@ def figure_5_5(ranking: Mapping[str, Any], path: Path) -> None:
         ax.scatter(index, truth, s=6, color="black", label="ground truth")
         ax.set_ylabel("ground-truth return")
         twin = ax.twinx()
-        twin.scatter(index, values["predicted_returns"], s=6, color=COLOURS.get(approach),
-                     label=f"{_label(approach)} (seed {seed})")
+        twin.scatter(
+            index,
+            values["predicted_returns"],
+            s=6,
+            color=COLOURS.get(approach),
+            label=f"{_label(approach)} (seed {seed})",
+        )
         twin.set_ylabel("predicted return")
         ax.axvline((index[n_train - 1] + index[n_train]) / 2, color="grey", ls="--")
         ax.set_title(f"{_label(approach)}, seed {seed}")

@@ -32,7 +32,9 @@ class DemonstrationStats:
     power_max: float
 
     @classmethod
-    def from_summary(cls, summary: Mapping[str, Sequence[float]], n_train: int) -> DemonstrationStats:
+    def from_summary(
+        cls, summary: Mapping[str, Sequence[float]], n_train: int
+    ) -> DemonstrationStats:
         order = np.argsort(summary["timestep"], kind="stable")[:n_train]
         distance = np.asarray(summary["distance"], dtype=float)[order]
         power = np.asarray(summary["power_reward"], dtype=float)[order]
@@ -86,9 +88,7 @@ def build_all_tables(
         kept = set(selection.kept_agents.get(approach, ())) if selection else set(results)
         n = max(results, default=-1) + 1
         per_agent[approach] = [
-            (results[a].distance, results[a].power_reward)
-            if a in results and a in kept
-            else None
+            (results[a].distance, results[a].power_reward) if a in results and a in kept else None
             for a in range(n)
         ]
     t53, t54 = build_policy_tables(

@@ -426,9 +426,7 @@ def _seed_table_pair(
             by_column[column] = [float(constants[column])] * len(seeds)
     for key, column in display.items():
         values = per_seed.get(key, {})
-        by_column[column] = [
-            float(values[s]) if values.get(s) is not None else None for s in seeds
-        ]
+        by_column[column] = [float(values[s]) if values.get(s) is not None else None for s in seeds]
     seed_rows = [
         (str(s), [by_column[c][i] for c in seed_spec.columns]) for i, s in enumerate(seeds)
     ]

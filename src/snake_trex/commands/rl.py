@@ -161,7 +161,9 @@ def evaluate_policy(
     try:
         agent_info = json.loads((policy / "agent.json").read_text())
     except (OSError, json.JSONDecodeError) as err:
-        raise fail(f"{policy / 'agent.json'}: cannot read the agent's description ({err})") from None
+        raise fail(
+            f"{policy / 'agent.json'}: cannot read the agent's description ({err})"
+        ) from None
     write_json(out, {**agent_info, **result.to_dict()})
     typer.echo(
         f"{policy}: distance {result.distance:.3f} m, power {result.power_reward:.1f}, "

@@ -1,0 +1,272 @@
+"""Ranking approaches (Pair, Triplet, NaiveTriplet) and the preference dataset builder.
+
+Section 4.2.  An :class:`Approach` says how many sub-trajectories form a tuple, how a
+tuple is labelled from its members' total timesteps, and whether the monotonicity
+check (phase 3) filters the tuples.  Approaches live in a registry so later work can
+add more with :func:`register_approach` without touching these:
+
+========================  ====  ==========  =================================
+name                      k     labels      monotonicity check (phase 3)
+========================  ====  ==========  =================================
+``pair``                  2     eq. 4.1a    yes
+``triplet``               3     eq. 4.2a    yes
+``naive_triplet``         3     eq. 4.2a    no
+========================  ====  ==========  =================================
+
+Tuple sampling (phases 1-3): the k members of a tuple are drawn uniformly, with
+replacement, from the pool of sub-trajectories; a tuple whose members' total
+timesteps ``t_i + l_k`` are not all distinct is redrawn, and so is a tuple the
+approach's acceptance test rejects, so the dataset has exactly the requested number
+of tuples.  The thesis builds ``ceil(S / k)`` tuples from S sub-trajectories: 10,000
+pairs and 6,667 triplets from 20,000 (the thesis' 6,667 is ``ceil(20000 / 3)``; note
+``20000 // 3`` would be 6,666).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from functools import partial
+
+import numpy as np
+
+from snake_trex.labels import LabelFunction, label_pairs, label_triplets, monotonic
+from snake_trex.subtrajectories import N_SUB, SUB_LEN, SubTrajectories, sample_subtrajectories
+from snake_trex.trajectories import OBS_DIM, Trajectory
+
+AcceptFunction = Callable[[np.ndarray, np.ndarray], np.ndarray]
+"""Maps (M, k) total timesteps and (M, k) starts to a (M,) bool mask of kept tuples."""
+
+
+@dataclass(frozen=True)
+class Approach:
+    """One way of building labelled tuples (section 4.2).
+
+    Attributes:
+        name: registry key.
+        tuple_size: k, members per tuple.
+        label_fn: (M, k) total timesteps -> (M, k) float32 labels.
+        accept: optional filter on (total timesteps, starts); None keeps every tuple.
+        description: one line for help texts.
+    """
+
+    name: str
+    tuple_size: int
+    label_fn: LabelFunction
+    accept: AcceptFunction | None = None
+    description: str = ""
+
+    def labels(self, total_timesteps: np.ndarray) -> np.ndarray:
+        """Labels of (M, k) tuples of total timesteps."""
+        return self.label_fn(total_timesteps)
+
+    def accepts(self, total_timesteps: np.ndarray, starts: np.ndarray) -> np.ndarray:
+        """(M,) bool mask of tuples this approach keeps."""
+        if self.accept is None:
+            return np.ones(np.shape(total_timesteps)[0], dtype=bool)
+        return np.asarray(self.accept(total_timesteps, starts), dtype=bool)
+
+
+APPROACHES: dict[str, Approach] = {}
+"""Registry of approaches by name."""
+
+
+def register_approach(approach: Approach, *, overwrite: bool = False) -> Approach:
+    """Add ``approach`` to :data:`APPROACHES`; refuse to replace one unless ``overwrite``."""
+    if approach.tuple_size < 2:
+        raise ValueError(f"tuple_size must be >= 2, got {approach.tuple_size}")
+    if approach.name in APPROACHES and not overwrite:
+        raise ValueError(f"approach {approach.name!r} is already registered")
+    APPROACHES[approach.name] = approach
+    return approach
+
+
+def get_approach(name: str | Approach) -> Approach:
+    """Look up an approach by name (an :class:`Approach` is returned unchanged)."""
+    if isinstance(name, Approach):
+        return name
+    try:
+        return APPROACHES[name]
+    except KeyError:
+        known = ", ".join(sorted(APPROACHES))
+        raise ValueError(f"unknown approach {name!r}; known approaches: {known}") from None
+
+
+PAIR = register_approach(
+    Approach(
+        name="pair",
+        tuple_size=2,
+        label_fn=label_pairs,
+        accept=partial(monotonic, label_pairs),
+        description="pairs labelled by eq. 4.1a, monotonicity-checked",
+    )
+)
+TRIPLET = register_approach(
+    Approach(
+        name="triplet",
+        tuple_size=3,
+        label_fn=label_triplets,
+        accept=partial(monotonic, label_triplets),
+        description="triplets labelled by eq. 4.2a, monotonicity-checked",
+    )
+)
+NAIVE_TRIPLET = register_approach(
+    Approach(
+        name="naive_triplet",
+        tuple_size=3,
+        label_fn=label_triplets,
+        accept=None,
+        description="triplets labelled by eq. 4.2a, without the monotonicity check",
+    )
+)
+
+
+# --------------------------------------------------------------------------- dataset
+
+
+@dataclass(frozen=True)
+class PreferenceDataset:
+    """Labelled tuples of sub-trajectories (the "final training data set" of 4.3).
+
+    Attributes:
+        states: (M, k, λ, 27) float32.
+        labels: (M, k) float32.
+        total_timesteps: (M, k) int64, ``t_i + l_k`` of every member.
+        starts: (M, k) int64, ``l_k`` of every member.
+        members: (M, k) int64 indices of the members in the sub-trajectory pool.
+        approach: name of the approach that built it.
+    """
+
+    states: np.ndarray
+    labels: np.ndarray
+    total_timesteps: np.ndarray
+    starts: np.ndarray
+    members: np.ndarray = field(repr=False)
+    approach: str = ""
+
+    def __post_init__(self) -> None:
+        if self.states.ndim != 4 or self.states.shape[-1] != OBS_DIM:
+            raise ValueError(
+                f"states must have shape (M, k, λ, {OBS_DIM}), got {self.states.shape}"
+            )
+        if self.states.dtype != np.float32:
+            raise ValueError(f"states must be float32, got {self.states.dtype}")
+        m, k = self.states.shape[:2]
+        for name in ("labels", "total_timesteps", "starts", "members"):
+            shape = getattr(self, name).shape
+            if shape != (m, k):
+                raise ValueError(f"{name} must have shape {(m, k)}, got {shape}")
+
+    def __len__(self) -> int:
+        return int(self.states.shape[0])
+
+    @property
+    def tuple_size(self) -> int:
+        """k, members per tuple."""
+        return int(self.states.shape[1])
+
+    @property
+    def sub_len(self) -> int:
+        """λ, states per member."""
+        return int(self.states.shape[2])
+
+
+def default_n_tuples(n_subtrajectories: int, tuple_size: int) -> int:
+    """Section 4.2: number of tuples = sub-trajectories / tuple size, rounded up."""
+    return math.ceil(n_subtrajectories / tuple_size)
+
+
+def _distinct_rows(values: np.ndarray) -> np.ndarray:
+    ordered = np.sort(values, axis=1)
+    return np.all(np.diff(ordered, axis=1) != 0, axis=1)
+
+
+def sample_tuples(
+    pool: SubTrajectories,
+    approach: str | Approach,
+    n_tuples: int,
+    rng: np.random.Generator,
+    max_rounds: int = 10_000,
+) -> np.ndarray:
+    """Draw ``n_tuples`` tuples of pool indices for ``approach`` (section 4.2, phases 1-3).
+
+    Every member is uniform over the pool; tuples with repeated total timesteps or
+    rejected by the approach's acceptance test are redrawn (all rejected tuples of a
+    round are redrawn together, in index order, which keeps the result a pure function
+    of ``rng``).  Returns (n_tuples, k) int64.
+
+    Raises:
+        RuntimeError: if some tuples are still rejected after ``max_rounds`` rounds
+            (e.g. the pool has fewer than k distinct total timesteps).
+    """
+    approach = get_approach(approach)
+    k = approach.tuple_size
+    size = len(pool)
+    if n_tuples < 1:
+        raise ValueError(f"n_tuples must be >= 1, got {n_tuples}")
+    if size < 1:
+        raise ValueError("the sub-trajectory pool is empty")
+    totals = pool.total_timestep
+    members = rng.integers(0, size, size=(n_tuples, k), dtype=np.int64)
+    pending = np.arange(n_tuples)
+    for _ in range(max_rounds):
+        drawn = members[pending]
+        ok = _distinct_rows(totals[drawn])
+        if ok.any():
+            ok[ok] = approach.accepts(totals[drawn[ok]], pool.start[drawn[ok]])
+        pending = pending[~ok]
+        if pending.size == 0:
+            return members
+        members[pending] = rng.integers(0, size, size=(pending.size, k), dtype=np.int64)
+    raise RuntimeError(
+        f"{approach.name}: {pending.size} of {n_tuples} tuples still rejected after "
+        f"{max_rounds} rounds; the pool cannot supply acceptable tuples"
+    )
+
+
+def dataset_from_pool(
+    pool: SubTrajectories,
+    approach: str | Approach,
+    rng: np.random.Generator,
+    n_tuples: int | None = None,
+) -> PreferenceDataset:
+    """Label tuples drawn from an existing pool of sub-trajectories (section 4.2).
+
+    ``n_tuples`` defaults to ``ceil(len(pool) / k)`` (10,000 pairs / 6,667 triplets for
+    the thesis' 20,000 sub-trajectories).
+    """
+    approach = get_approach(approach)
+    if n_tuples is None:
+        n_tuples = default_n_tuples(len(pool), approach.tuple_size)
+    members = sample_tuples(pool, approach, n_tuples, rng)
+    totals = pool.total_timestep[members]
+    return PreferenceDataset(
+        states=pool.states[members],
+        labels=approach.labels(totals).astype(np.float32),
+        total_timesteps=totals,
+        starts=pool.start[members],
+        members=members,
+        approach=approach.name,
+    )
+
+
+def build_dataset(
+    train_trajectories: Sequence[Trajectory],
+    approach: str | Approach,
+    n_sub: int = N_SUB,
+    sub_len: int = SUB_LEN,
+    rng: np.random.Generator | None = None,
+    n_tuples: int | None = None,
+) -> PreferenceDataset:
+    """Sections 4.1-4.2 end to end: sample sub-trajectories, draw and label tuples.
+
+    Pure: the result depends only on the trajectories, the parameters and ``rng``.
+    The sub-trajectory pool is drawn first from ``rng``, so generators with the same
+    seed give every approach the same 20,000 sub-trajectories; the approaches then
+    differ only in their tuples and labels.
+    """
+    if rng is None:
+        raise ValueError("pass an explicit numpy.random.Generator for reproducibility")
+    pool = sample_subtrajectories(train_trajectories, n_sub=n_sub, sub_len=sub_len, rng=rng)
+    return dataset_from_pool(pool, approach, rng, n_tuples=n_tuples)

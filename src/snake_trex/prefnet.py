@@ -1,0 +1,251 @@
+"""PrefNet, the learnt reward function R̂ of section 4.3, and its persistence.
+
+Architecture (section 4.3): 27 inputs -> 256 -> ReLU -> 256 -> ReLU -> 1, no output
+activation.  ``forward`` maps every state to its predicted reward r̂; the predicted
+return of a (sub-)trajectory is the sum of its per-state outputs, ĝ = Σ_t r̂(s_t)
+(section 4.3 step 2, eq. 5.3a).
+
+Weights are stored as a plain ``state_dict`` with ``torch.save`` and read back with
+``torch.load(..., weights_only=True)`` (no arbitrary unpickling).
+"""
+
+from __future__ import annotations
+
+import os
+import pickle
+import tempfile
+import zipfile
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch import nn
+
+from snake_trex.trajectories import OBS_DIM, Trajectory
+
+HIDDEN_DIM = 256
+"""Width of PrefNet's two hidden layers (section 4.3)."""
+
+
+class PrefNetFileError(ValueError):
+    """A PrefNet weights file is missing, unreadable or does not fit the architecture."""
+
+
+class PrefNet(nn.Module):
+    """Per-state reward network R̂: (..., 27) -> (...) (section 4.3)."""
+
+    def __init__(self, obs_dim: int = OBS_DIM, hidden_dim: int = HIDDEN_DIM) -> None:
+        super().__init__()
+        self.obs_dim = obs_dim
+        self.hidden_dim = hidden_dim
+        self.layers = nn.Sequential(
+            nn.Linear(obs_dim, hidden_dim),
+            nn.ReLU(),
+            nn.Linear(hidden_dim, hidden_dim),
+            nn.ReLU(),
+            nn.Linear(hidden_dim, 1),
+        )
+
+    def forward(self, states: torch.Tensor) -> torch.Tensor:
+        """Predicted reward r̂ of every state: (..., 27) -> (...)."""
+        if states.shape[-1] != self.obs_dim:
+            raise ValueError(f"expected states (..., {self.obs_dim}), got {tuple(states.shape)}")
+        flat = states.reshape(-1, self.obs_dim)
+        return self.layers(flat).reshape(states.shape[:-1])
+
+    def returns(self, states: torch.Tensor) -> torch.Tensor:
+        """Predicted returns ĝ of (sub-)trajectories: (..., λ, 27) -> (...).
+
+        ĝ = Σ_t r̂(s_t) (section 4.3 step 2), the same function as
+        ``self(states).sum(-1)`` (equal up to float rounding), computed faster:
+
+        * the output layer is affine, so it is applied after summing the last hidden
+          layer over time, ``Σ_t (w·h_t + b) = w·Σ_t h_t + λ b``;
+        * when gradients are needed, a hand-written backward pass
+          (:class:`_SubtrajectoryReturns`) reuses the saved activations in place
+          instead of autograd's generic one -- about 20 % faster per training step on
+          one CPU core, and checked against autograd in the tests.  Because of the
+          in-place reuse the graph supports one backward pass; a second one (with
+          ``retain_graph=True``) raises autograd's in-place modification error.
+        """
+        if states.ndim < 2 or states.shape[-1] != self.obs_dim:
+            raise ValueError(f"expected states (..., λ, {self.obs_dim}), got {tuple(states.shape)}")
+        *batch, length, _ = states.shape
+        flat = states.reshape(-1, self.obs_dim)
+        first, second, out = self.layers[0], self.layers[2], self.layers[4]
+        params = (first.weight, first.bias, second.weight, second.bias, out.weight, out.bias)
+        if torch.is_grad_enabled() and (flat.requires_grad or any(p.requires_grad for p in params)):
+            g = _SubtrajectoryReturns.apply(flat, *params, length)
+        else:
+            hidden = self.layers[:4](flat)
+            summed = hidden.reshape(-1, length, self.hidden_dim).sum(dim=1)
+            g = summed @ out.weight[0] + length * out.bias[0]
+        return g.reshape(batch)
+
+
+class _SubtrajectoryReturns(torch.autograd.Function):
+    """ĝ of M sub-trajectories of λ states through PrefNet, with a fused backward.
+
+    Forward: ``h1 = relu(x W1ᵀ + b1)``, ``h2 = relu(h1 W2ᵀ + b2)``,
+    ``ĝ_m = w3 · Σ_t h2[m, t] + λ b3``, with x of shape (M·λ, d).
+    Backward: the gradient reaching ``h2`` is ``dĝ_m w3`` for every t of
+    sub-trajectory m; the ReLU masks are applied in place to the saved activations
+    (their own values are no longer needed once the weight gradients that read them
+    are taken), which saves two (M·λ, 256) allocations and passes per step.
+    """
+
+    @staticmethod
+    def forward(  # type: ignore[override]
+        ctx: torch.autograd.function.FunctionCtx,
+        x: torch.Tensor,
+        w1: torch.Tensor,
+        b1: torch.Tensor,
+        w2: torch.Tensor,
+        b2: torch.Tensor,
+        w3: torch.Tensor,
+        b3: torch.Tensor,
+        length: int,
+    ) -> torch.Tensor:
+        h1 = torch.addmm(b1, x, w1.t()).clamp_min_(0.0)
+        h2 = torch.addmm(b2, h1, w2.t()).clamp_min_(0.0)
+        summed = h2.view(-1, length, h2.shape[1]).sum(dim=1)
+        g = torch.mv(summed, w3[0]) + length * b3[0]
+        ctx.save_for_backward(x, w1, w2, w3, h1, h2, summed)
+        ctx.length = length  # type: ignore[attr-defined]
+        return g
+
+    @staticmethod
+    @torch.autograd.function.once_differentiable
+    def backward(  # type: ignore[override]
+        ctx: torch.autograd.function.FunctionCtx, grad_g: torch.Tensor
+    ) -> tuple[torch.Tensor | None, ...]:
+        x, w1, w2, w3, h1, h2, summed = ctx.saved_tensors  # type: ignore[attr-defined]
+        length: int = ctx.length  # type: ignore[attr-defined]
+        grad_w3 = (grad_g @ summed).unsqueeze(0)
+        grad_b3 = (grad_g.sum() * length).reshape(1)
+        grad_summed = torch.outer(grad_g, w3[0])  # (M, H): dĝ/dh2 for every t of m
+        grad_z2 = h2.sign_()  # ReLU mask, in place (h2 >= 0)
+        grad_z2.view(-1, length, h2.shape[1]).mul_(grad_summed.unsqueeze(1))
+        grad_w2 = grad_z2.t() @ h1
+        grad_b2 = grad_z2.sum(dim=0)
+        grad_z1 = grad_z2 @ w2
+        grad_z1.mul_(h1.sign_())  # ReLU mask, in place (h1 >= 0, used above)
+        grad_w1 = grad_z1.t() @ x
+        grad_b1 = grad_z1.sum(dim=0)
+        grad_x = grad_z1 @ w1 if ctx.needs_input_grad[0] else None  # type: ignore[attr-defined]
+        return grad_x, grad_w1, grad_b1, grad_w2, grad_b2, grad_w3, grad_b3, None
+
+
+@torch.no_grad()
+def predict_state_rewards(net: PrefNet, states: np.ndarray, batch_size: int = 65_536) -> np.ndarray:
+    """Per-state predicted rewards r̂ for a (..., 27) array; float32 array of shape (...)."""
+    array = np.asarray(states, dtype=np.float32)
+    flat_array = np.ascontiguousarray(array.reshape(-1, array.shape[-1]))
+    if not flat_array.flags.writeable:  # e.g. a Trajectory's read-only states
+        flat_array = flat_array.copy()
+    flat = torch.from_numpy(flat_array)
+    was_training = net.training
+    net.eval()
+    try:
+        chunks = [net(flat[i : i + batch_size]) for i in range(0, flat.shape[0], batch_size)]
+    finally:
+        net.train(was_training)
+    out = torch.cat(chunks) if chunks else torch.empty(0)
+    return out.numpy().reshape(array.shape[:-1])
+
+
+@torch.no_grad()
+def predict_returns(
+    net: PrefNet,
+    trajectories: Sequence[Trajectory] | np.ndarray,
+    batch_size: int = 32,
+) -> np.ndarray:
+    """Predicted return ĝ_{t_i} = Σ_t r̂ of every trajectory (eqs. 5.2a-5.3a), float64 (N,).
+
+    ``trajectories`` is a sequence of :class:`Trajectory` (lengths may differ) or a
+    (N, Λ, 27) array.  Evaluated ``batch_size`` trajectories at a time without
+    gradients; per-state outputs are summed in float64.
+    """
+    if isinstance(trajectories, np.ndarray):
+        if trajectories.ndim != 3:
+            raise ValueError(f"expected states (N, Λ, 27), got {trajectories.shape}")
+        state_list: list[np.ndarray] = list(trajectories)
+    else:
+        state_list = [t.states for t in trajectories]
+    result = np.empty(len(state_list), dtype=np.float64)
+    for start in range(0, len(state_list), batch_size):
+        chunk = state_list[start : start + batch_size]
+        if len({s.shape for s in chunk}) == 1:
+            rewards = predict_state_rewards(net, np.stack(chunk))
+            result[start : start + len(chunk)] = rewards.astype(np.float64).sum(axis=1)
+        else:
+            for j, states in enumerate(chunk):
+                result[start + j] = predict_state_rewards(net, states).astype(np.float64).sum()
+    return result
+
+
+def save_prefnet(path: str | os.PathLike[str], net: PrefNet) -> None:
+    """Save ``net.state_dict()`` to ``path`` atomically (temp file + ``os.replace``)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    state = {name: tensor.detach().cpu().clone() for name, tensor in net.state_dict().items()}
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            torch.save(state, handle)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(tmp_name, path)
+    except BaseException:
+        Path(tmp_name).unlink(missing_ok=True)
+        raise
+
+
+def load_prefnet(
+    path: str | os.PathLike[str], obs_dim: int = OBS_DIM, hidden_dim: int = HIDDEN_DIM
+) -> PrefNet:
+    """Load a PrefNet saved by :func:`save_prefnet` (``torch.load(weights_only=True)``).
+
+    Returns the network in eval mode.
+
+    Raises:
+        PrefNetFileError: naming the file, if it is missing, corrupt or truncated, not a
+            state dict, or its keys or tensor shapes do not match a
+            ``PrefNet(obs_dim, hidden_dim)``.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise PrefNetFileError(f"{path}: PrefNet weights file does not exist")
+    try:
+        state = torch.load(path, map_location="cpu", weights_only=True)
+    except (RuntimeError, EOFError, OSError, pickle.UnpicklingError, zipfile.BadZipFile) as exc:
+        raise PrefNetFileError(
+            f"{path}: cannot read PrefNet weights (corrupt or truncated?): {exc}"
+        ) from exc
+    except Exception as exc:
+        raise PrefNetFileError(f"{path}: cannot read PrefNet weights: {exc!r}") from exc
+    if not isinstance(state, dict) or not all(isinstance(v, torch.Tensor) for v in state.values()):
+        raise PrefNetFileError(
+            f"{path}: expected a state_dict of tensors, got {type(state).__name__}"
+        )
+    net = PrefNet(obs_dim=obs_dim, hidden_dim=hidden_dim)
+    expected = net.state_dict()
+    missing = sorted(set(expected) - set(state))
+    unexpected = sorted(set(state) - set(expected))
+    if missing or unexpected:
+        raise PrefNetFileError(
+            f"{path}: state_dict keys do not match PrefNet: missing {missing}, "
+            f"unexpected {unexpected}"
+        )
+    for name, tensor in expected.items():
+        if state[name].shape != tensor.shape:
+            raise PrefNetFileError(
+                f"{path}: {name} has shape {tuple(state[name].shape)}, PrefNet({obs_dim}, "
+                f"{hidden_dim}) needs {tuple(tensor.shape)}"
+            )
+        if not torch.is_floating_point(state[name]) or not bool(torch.isfinite(state[name]).all()):
+            raise PrefNetFileError(f"{path}: {name} is not a finite floating-point tensor")
+    net.load_state_dict({k: v.to(torch.float32) for k, v in state.items()})
+    net.eval()
+    return net

@@ -1,0 +1,143 @@
+"""Losses on predicted returns (section 4.3, eq. 2.23a; T-REX's Bradley-Terry) and accuracy."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import torch
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from snake_trex.losses import LOSSES, Loss, accuracy, get_loss, register_loss, tuple_correct
+from snake_trex.testing.strategies import g_hat_and_labels
+
+torch.set_num_threads(1)
+
+# (loss name, tuple size) combinations the losses are defined for.
+CASES = [("thesis_bce", 2), ("thesis_bce", 3), ("bradley_terry", 2)]
+
+
+def _tensors(data: tuple[np.ndarray, np.ndarray]) -> tuple[torch.Tensor, torch.Tensor]:
+    g, y = data
+    return torch.tensor(g, dtype=torch.float64, requires_grad=True), torch.tensor(y)
+
+
+@pytest.mark.parametrize(("name", "k"), CASES)
+@settings(deadline=None)
+@given(data=st.data())
+def test_losses_have_finite_values_and_gradients(name: str, k: int, data: st.DataObject) -> None:
+    hard = name == "bradley_terry"
+    g, y = _tensors(data.draw(g_hat_and_labels(k, bound=1e4, hard=hard)))
+    value = get_loss(name)(g, y)
+    value.backward()
+    assert torch.isfinite(value)
+    assert value >= 0
+    assert torch.all(torch.isfinite(g.grad))
+
+
+@pytest.mark.parametrize(("name", "k"), CASES)
+@settings(deadline=None)
+@given(data=st.data())
+def test_descent_raises_preferred_returns_relative_to_the_others(
+    name: str, k: int, data: st.DataObject
+) -> None:
+    hard = name == "bradley_terry"
+    g, y = _tensors(data.draw(g_hat_and_labels(k, bound=10.0, hard=hard)))
+    get_loss(name)(g, y).backward()
+    with torch.no_grad():
+        stepped = g - 0.1 * g.grad
+    before = g.detach()
+    for row in range(y.shape[0]):
+        for a in range(k):
+            for b in range(k):
+                if y[row, a] == 1 and y[row, b] == 0:
+                    gap_before = before[row, a] - before[row, b]
+                    gap_after = stepped[row, a] - stepped[row, b]
+                    assert gap_after > gap_before
+
+
+@pytest.mark.parametrize(("name", "k"), CASES)
+@settings(deadline=None)
+@given(data=st.data(), margin=st.floats(0.0, 30.0))
+def test_loss_falls_toward_zero_as_the_margin_grows(
+    name: str, k: int, data: st.DataObject, margin: float
+) -> None:
+    _, y_np = data.draw(g_hat_and_labels(k, hard=True))
+    y = torch.tensor(y_np)
+    loss = get_loss(name)
+
+    def at(m: float) -> float:
+        # Preferred members at +m/2, the others at -m/2: the margin between them is m.
+        return float(loss((y - 0.5) * m, y))
+
+    assert at(margin + 1.0) < at(margin)
+    assert at(margin) <= at(0.0)
+    assert at(40.0) < 1e-8
+
+
+def test_bce_with_a_tie_label_falls_to_its_entropy_floor() -> None:
+    y = torch.tensor([[0.0, 0.5, 1.0]], dtype=torch.float64)
+    floor = math.log(2) / 3  # the 0.5 member's BCE is at least log 2
+    g = (y - 0.5) * 2 * 40.0
+    assert float(get_loss("thesis_bce")(g, y)) == pytest.approx(floor, abs=1e-8)
+
+
+def test_thesis_bce_is_sigmoid_then_eq_2_23a() -> None:
+    g = torch.tensor([[0.3, -1.2], [2.0, 0.1]], dtype=torch.float64)
+    y = torch.tensor([[0.0, 1.0], [1.0, 0.0]], dtype=torch.float64)
+    p = torch.sigmoid(g)
+    expected = -(y * torch.log(p) + (1 - y) * torch.log(1 - p)).mean()
+    assert float(get_loss("thesis_bce")(g, y)) == pytest.approx(float(expected))
+
+
+def test_bradley_terry_is_softmax_cross_entropy() -> None:
+    g = torch.tensor([[0.3, -1.2], [2.0, 0.1]], dtype=torch.float64)
+    y = torch.tensor([[0.0, 1.0], [1.0, 0.0]], dtype=torch.float64)
+    expected = -(torch.log_softmax(g, dim=1) * y).sum(dim=1).mean()
+    assert float(get_loss("bradley_terry")(g, y)) == pytest.approx(float(expected))
+    # Invariant to shifting both returns, unlike the thesis' BCE.
+    assert float(get_loss("bradley_terry")(g + 5, y)) == pytest.approx(float(expected))
+    assert float(get_loss("thesis_bce")(g + 5, y)) != pytest.approx(
+        float(get_loss("thesis_bce")(g, y))
+    )
+
+
+def test_bradley_terry_is_restricted_to_one_hot_pairs() -> None:
+    bt = get_loss("bradley_terry")
+    with pytest.raises(ValueError, match=r"tuple sizes \[2\] only, got k = 3"):
+        bt(torch.zeros(1, 3), torch.tensor([[0.0, 1.0, 1.0]]))
+    with pytest.raises(ValueError, match="one-hot"):
+        bt(torch.zeros(1, 2), torch.tensor([[1.0, 1.0]]))
+    with pytest.raises(ValueError, match=r"\(B, k\)"):
+        bt(torch.zeros(2), torch.zeros(2))
+
+
+def test_loss_registry() -> None:
+    assert {"thesis_bce", "bradley_terry"} <= set(LOSSES)
+    with pytest.raises(ValueError, match=r"unknown loss 'hinge'.*bradley_terry.*thesis_bce"):
+        get_loss("hinge")
+    extra = Loss(name="test_only_zero", fn=lambda g, y: (g * 0).sum())
+    try:
+        register_loss(extra)
+        assert get_loss("test_only_zero") is extra
+        with pytest.raises(ValueError, match="already registered"):
+            register_loss(extra)
+    finally:
+        LOSSES.pop("test_only_zero", None)
+
+
+def test_tuple_accuracy_definition() -> None:
+    g = torch.tensor([[1.0, 2.0], [2.0, 1.0], [1.0, 1.0]])
+    y = torch.tensor([[0.0, 1.0], [0.0, 1.0], [0.0, 1.0]])
+    assert tuple_correct(g, y).tolist() == [True, False, False]  # ties are not correct
+    assert accuracy(g, y) == pytest.approx(1 / 3)
+    # Triplet [0, 1, 1]: only the 0 member must be lowest; the 1s are not compared.
+    y3 = torch.tensor([[0.0, 1.0, 1.0]] * 3)
+    g3 = torch.tensor([[0.0, 5.0, 3.0], [0.0, 3.0, 5.0], [4.0, 3.0, 5.0]])
+    assert tuple_correct(g3, y3).tolist() == [True, True, False]
+    # Triplet [0, 0.5, 1]: the full order must match.
+    y4 = torch.tensor([[0.0, 0.5, 1.0]] * 2)
+    g4 = torch.tensor([[0.0, 1.0, 2.0], [0.0, 2.0, 1.0]])
+    assert tuple_correct(g4, y4).tolist() == [True, False]

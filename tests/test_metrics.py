@@ -1,0 +1,173 @@
+"""NDCG (eqs. 2.25a-2.27a, section 5.1), the random baseline and correlations (5.3)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import scipy.stats
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra import numpy as hnp
+from sklearn.metrics import ndcg_score
+
+from snake_trex.metrics import (
+    best_ndcg,
+    ndcg,
+    ndcg_of_returns,
+    pearson,
+    random_ndcg,
+    random_ndcg_samples,
+    random_ndcg_summary,
+    ranking_from_returns,
+    spearman,
+    worst_ndcg,
+)
+from snake_trex.testing.strategies import finite_floats, scores_and_relevance
+
+THESIS_WORST = {200: 0.7210, 100: 0.6862}
+THESIS_RANDOM = {200: 0.8715, 100: 0.8475}
+
+
+@pytest.mark.parametrize("n", [200, 100])
+def test_thesis_best_and_worst_columns(n: int) -> None:
+    assert best_ndcg(n) == pytest.approx(1.0)
+    assert round(worst_ndcg(n), 4) == THESIS_WORST[n]
+
+
+def test_worst_value_by_hand_for_three() -> None:
+    # Reversed ranking of 3: positions hold relevances 0, 1, 2.
+    d = 1 / np.log2([2, 3, 4])
+    expected = (0 * d[0] + 1 * d[1] + 2 * d[2]) / (2 * d[0] + 1 * d[1] + 0 * d[2])
+    assert worst_ndcg(3) == pytest.approx(expected)
+    assert ndcg_of_returns([3.0, 2.0, 1.0]) == pytest.approx(expected)
+
+
+@pytest.mark.parametrize("n", [200, 100])
+def test_random_baseline_distribution_contains_thesis_random_column(n: int) -> None:
+    summary = random_ndcg_summary(n, 20_000, np.random.default_rng(0))
+    assert summary.quantile_levels == (0.005, 0.995)
+    assert worst_ndcg(n) < summary.quantiles[0] < summary.mean < summary.quantiles[1] < 1.0
+    assert summary.contains(THESIS_RANDOM[n])
+
+
+def test_random_baseline_is_seeded() -> None:
+    a = random_ndcg_samples(50, 100, np.random.default_rng(7))
+    b = random_ndcg_samples(50, 100, np.random.default_rng(7))
+    assert np.array_equal(a, b)
+    draw = random_ndcg(50, np.random.default_rng(7))
+    assert draw == a[0]
+    # Each sample is the NDCG of an actual random ranking: positions 1..n holding a
+    # random permutation of the relevances 0..n-1.
+    perm = np.random.default_rng(1).permuted(np.arange(50.0)[None, :], axis=1)[0]
+    by_position = ndcg(-np.arange(50.0), perm)
+    assert random_ndcg_samples(50, 1, np.random.default_rng(1))[0] == pytest.approx(by_position)
+    assert np.all((a >= worst_ndcg(50)) & (a <= 1.0))
+
+
+@settings(deadline=None)
+@given(scores_and_relevance())
+def test_ndcg_lies_in_unit_interval(data: tuple[np.ndarray, np.ndarray]) -> None:
+    scores, relevance = data
+    value = ndcg(scores, relevance)
+    assert 0.0 <= value <= 1.0 + 1e-12
+
+
+@settings(deadline=None)
+@given(st.integers(2, 300))
+def test_perfect_and_reversed_orders(n: int) -> None:
+    idx = np.arange(n, dtype=float)
+    assert ndcg_of_returns(idx) == pytest.approx(1.0)
+    assert ndcg_of_returns(-idx) == pytest.approx(worst_ndcg(n))
+    # The reversed order is the worst of all orders.
+    perm = np.random.default_rng(n).permutation(n)
+    assert ndcg_of_returns(perm) >= worst_ndcg(n) - 1e-12
+
+
+@settings(deadline=None)
+@given(
+    hnp.arrays(np.float64, st.integers(2, 80), elements=finite_floats(-50, 50), unique=True),
+    st.sampled_from(["exp", "cube", "affine", "tanh", "rank"]),
+)
+def test_ndcg_invariant_to_strictly_increasing_transforms(returns: np.ndarray, kind: str) -> None:
+    transforms = {
+        "exp": lambda x: np.exp(x / 10.0),
+        "cube": lambda x: x**3,
+        "affine": lambda x: 3.0 * x - 7.0,
+        "tanh": lambda x: np.tanh(x / 100.0),
+        "rank": ranking_from_returns,
+    }
+    transformed = transforms[kind](returns)
+    if np.unique(transformed).size < returns.size:
+        return  # float rounding merged two values; not strictly increasing any more
+    assert ndcg_of_returns(transformed) == pytest.approx(ndcg_of_returns(returns), abs=1e-12)
+
+
+@settings(deadline=None)
+@given(scores_and_relevance(min_size=2))
+def test_ndcg_matches_sklearn(data: tuple[np.ndarray, np.ndarray]) -> None:
+    scores, relevance = data
+    expected = ndcg_score(relevance[None, :], scores[None, :])
+    assert ndcg(scores, relevance) == pytest.approx(expected, abs=1e-10)
+
+
+def test_ndcg_matches_sklearn_on_random_returns() -> None:
+    rng = np.random.default_rng(0)
+    for n in (2, 10, 100, 200):
+        returns = rng.normal(size=n)
+        expected = ndcg_score(np.arange(n)[None, :], returns[None, :])
+        assert ndcg_of_returns(returns) == pytest.approx(expected, abs=1e-12)
+
+
+def test_ranking_from_returns_is_phi_of_eq_5_4a() -> None:
+    assert ranking_from_returns([0.3, -2.0, 5.0, 1.0]).tolist() == [1.0, 0.0, 3.0, 2.0]
+    # Ties share their mean rank, so constant predictions carry no order.
+    assert ranking_from_returns([1.0, 1.0, 0.0]).tolist() == [1.5, 1.5, 0.0]
+
+
+def test_constant_predictions_score_the_random_mean_not_perfect() -> None:
+    n = 100
+    constant = ndcg_of_returns(np.zeros(n))
+    mean = random_ndcg_summary(n, 20_000, np.random.default_rng(0)).mean
+    assert constant == pytest.approx(mean, abs=2e-3)
+    assert constant < 0.9
+
+
+def test_ndcg_input_validation() -> None:
+    with pytest.raises(ValueError, match="shape"):
+        ndcg([1.0, 2.0], [1.0])
+    with pytest.raises(ValueError, match="non-negative"):
+        ndcg([1.0, 2.0], [-1.0, 2.0])
+    with pytest.raises(ValueError, match="every relevance is 0"):
+        ndcg([1.0, 2.0], [0.0, 0.0])
+    with pytest.raises(ValueError, match="non-finite"):
+        ndcg([np.nan, 2.0], [0.0, 1.0])
+
+
+@settings(deadline=None)
+@given(
+    st.integers(3, 60).flatmap(
+        lambda n: st.tuples(
+            hnp.arrays(np.float64, n, elements=finite_floats(-100, 100)),
+            hnp.arrays(np.float64, n, elements=finite_floats(-100, 100)),
+        )
+    )
+)
+def test_correlations_match_scipy(xy: tuple[np.ndarray, np.ndarray]) -> None:
+    x, y = xy
+    if np.ptp(x) < 1e-6 or np.ptp(y) < 1e-6:
+        return  # (near-)constant: undefined, scipy warns
+    assert pearson(x, y) == pytest.approx(scipy.stats.pearsonr(x, y).statistic, abs=1e-9)
+    assert spearman(x, y) == pytest.approx(scipy.stats.spearmanr(x, y).statistic, abs=1e-9)
+
+
+def test_correlations_on_random_and_tied_inputs() -> None:
+    rng = np.random.default_rng(1)
+    x = rng.normal(size=200)
+    y = 0.5 * x + rng.normal(size=200)
+    assert pearson(x, y) == pytest.approx(scipy.stats.pearsonr(x, y).statistic, abs=1e-12)
+    assert spearman(x, y) == pytest.approx(scipy.stats.spearmanr(x, y).statistic, abs=1e-12)
+    xt, yt = np.round(x), np.round(y)
+    assert spearman(xt, yt) == pytest.approx(scipy.stats.spearmanr(xt, yt).statistic, abs=1e-12)
+    assert np.isnan(pearson(np.ones(5), np.arange(5.0)))
+    assert pearson(x, 2 * x + 1) == pytest.approx(1.0)
+    assert spearman(x, np.exp(x)) == pytest.approx(1.0)

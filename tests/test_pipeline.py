@@ -1,0 +1,85 @@
+"""End to end: real `dvc repro` of the whole DAG on the smoke profile (params/smoke.yaml)."""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from snake_trex.tables import TABLE_SPECS
+
+ROOT = Path(__file__).resolve().parents[1]
+REGENERATED = [n for n in TABLE_SPECS if n not in ("table_A_1", "table_A_2", "table_A_3")]
+
+
+def _tracked_files() -> list[str]:
+    out = subprocess.run(
+        ["git", "ls-files", "-co", "--exclude-standard"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    return [line for line in out.stdout.splitlines() if (ROOT / line).is_file()]
+
+
+@pytest.fixture(scope="module")
+def smoke_repo(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    repo = tmp_path_factory.mktemp("smoke")
+    for name in _tracked_files():
+        if name.startswith(("repro/", "data/", "models/")):
+            continue  # results of the paper-scale run are regenerated, not copied
+        target = repo / name
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(ROOT / name, target)
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+    run = lambda *cmd: subprocess.run(cmd, cwd=repo, env=env, capture_output=True, text=True)  # noqa: E731
+    assert run("git", "init", "-q").returncode == 0
+    merged = run("repro", "params", "--overlay", "params/smoke.yaml", "--out", "params.yaml")
+    assert merged.returncode == 0, merged.stderr
+    result = run("dvc", "repro")
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    status = run("dvc", "status")
+    assert "up to date" in status.stdout, status.stdout
+    return repo
+
+
+def _numbers(path: Path) -> list[float]:
+    with path.open() as handle:
+        rows = list(csv.reader(handle))
+    return [float(cell) for row in rows[1:] for cell in row[1:] if cell.strip()]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", REGENERATED)
+def test_every_table_regenerated_with_finite_numbers(smoke_repo: Path, name: str) -> None:
+    path = smoke_repo / "repro" / "tables" / f"{name}.csv"
+    assert path.is_file()
+    unfiltered = _numbers(smoke_repo / "repro" / "tables" / "unfiltered" / f"{name}.csv")
+    assert unfiltered and all(math.isfinite(v) for v in unfiltered)
+    assert all(math.isfinite(v) for v in _numbers(path))
+    assert (smoke_repo / "repro" / "tables" / f"{name}.md").is_file()
+
+
+@pytest.mark.slow
+def test_figures_report_and_provenance(smoke_repo: Path) -> None:
+    for n in (2, 4, 5):
+        png = smoke_repo / "repro" / "figures" / f"figure_5_{n}.png"
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    report = (smoke_repo / "repro" / "comparison.md").read_text()
+    assert "Provenance" in report and "params_sha256" in report
+    assert (smoke_repo / "repro" / "tables" / "provenance.json").is_file()
+
+
+@pytest.mark.slow
+def test_second_repro_does_nothing(smoke_repo: Path) -> None:
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+    out = subprocess.run(["dvc", "repro"], cwd=smoke_repo, env=env, capture_output=True, text=True)
+    assert out.returncode == 0
+    assert "Running stage" not in out.stdout
