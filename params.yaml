@@ -58,6 +58,7 @@ reward_net:                # 4.2-4.3, table A.3
   batch_size: 64           # silent; README "Preference learning"
   loss: thesis_bce         # sigmoid + BCE per member (4.3); bradley_terry is T-REX's
   keep: best_val_loss      # silent; README "Preference learning"
+  matmul_precision: medium # silent; bfloat16 products where the CPU has them (README "Preference learning")
 
 policy:                    # table A.2 and 5.2
   total_timesteps: 1000000 # max_timesteps 1 million (A.2, 5.2)

@@ -83,3 +83,29 @@ def test_second_repro_does_nothing(smoke_repo: Path) -> None:
     out = subprocess.run(["dvc", "repro"], cwd=smoke_repo, env=env, capture_output=True, text=True)
     assert out.returncode == 0
     assert "Running stage" not in out.stdout
+
+
+@pytest.mark.slow
+def test_committed_results_match_dvc_lock(smoke_repo: Path) -> None:
+    from snake_trex.integrity import check_results, locked_outputs
+
+    outputs = locked_outputs(smoke_repo)
+    assert "repro/tables" in outputs and "repro/comparison.md" in outputs
+    assert check_results(smoke_repo) == []
+    table = smoke_repo / "repro" / "tables" / "table_5_4.csv"
+    original = table.read_text()
+    try:
+        table.write_text(original.replace("g_0", "g_9", 1))
+        problems = check_results(smoke_repo)
+        assert len(problems) == 1 and problems[0].startswith("repro/tables: md5")
+    finally:
+        table.write_text(original)
+
+
+def test_this_repository_results_match_dvc_lock() -> None:
+    """The committed paper-scale results are the outputs dvc.lock records (issue 6)."""
+    from snake_trex.integrity import check_results
+
+    if not (ROOT / "dvc.lock").is_file():
+        pytest.skip("no dvc.lock committed yet: the paper-scale run has not been committed")
+    assert check_results(ROOT) == []

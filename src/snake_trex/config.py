@@ -87,6 +87,7 @@ class RewardNetParams(_Section):
     batch_size: int = Field(64, gt=0)
     loss: str = "thesis_bce"
     keep: Literal["best_val_loss", "last"] = "best_val_loss"
+    matmul_precision: Literal["medium", "highest"] = "medium"
 
     @field_validator("approaches")
     @classmethod
@@ -117,6 +118,7 @@ class RewardNetParams(_Section):
             batch_size=self.batch_size,
             loss=self.loss,
             keep=self.keep,
+            matmul_precision=self.matmul_precision,
         )
 
 

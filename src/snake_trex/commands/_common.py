@@ -34,6 +34,13 @@ def load_params_or_exit(path: Path):  # type: ignore[no-untyped-def]
         raise typer.Exit(2) from None
 
 
+def check_approach(params, approach: str) -> None:  # type: ignore[no-untyped-def]
+    """Exit 2 unless ``approach`` is one of ``reward_net.approaches``."""
+    if approach not in params.reward_net.approaches:
+        known = ", ".join(params.reward_net.approaches)
+        raise fail(f"--approach: {approach!r} is not in reward_net.approaches ({known})")
+
+
 def fail(message: str) -> typer.Exit:
     """Print ``message`` as an error and return the exit to raise (code 2: bad input)."""
     typer.echo(f"error: {message}", err=True)

@@ -1,4 +1,4 @@
-"""``repro params``: validate a parameter file, or write params.yaml with a profile applied."""
+"""``repro params`` (validate or merge parameter files) and ``repro verify-results``."""
 
 from __future__ import annotations
 
@@ -37,5 +37,23 @@ def params(
         typer.echo(f"{source}: valid")
 
 
+def verify_results(
+    root: Path = typer.Option(Path("."), help="Repository root (holds dvc.lock)."),
+) -> None:
+    """Check that the committed results under repro/ are the ones dvc.lock recorded."""
+    from snake_trex.integrity import check_results
+
+    try:
+        problems = check_results(root)
+    except ValueError as err:
+        raise fail(str(err)) from None
+    for problem in problems:
+        typer.echo(f"MISMATCH {problem}", err=True)
+    if problems:
+        raise typer.Exit(1)
+    typer.echo("every result under repro/ matches dvc.lock")
+
+
 def register(app: typer.Typer) -> None:
     app.command("params")(params)
+    app.command("verify-results")(verify_results)

@@ -9,6 +9,7 @@ import typer
 
 from snake_trex.commands._common import (
     PARAMS_OPTION,
+    check_approach,
     fail,
     load_params_or_exit,
     setup_logging,
@@ -47,8 +48,7 @@ def train_reward(
     from snake_trex.preference_training import train_prefnet
     from snake_trex.prefnet import save_prefnet
 
-    if approach not in p.reward_net.approaches:
-        raise fail(f"--approach: {approach!r} is not in reward_net.approaches")
+    check_approach(p, approach)
     torch.set_num_threads(1)
     train, _ = _load_split(demonstrations, p.data.n_train, p.data.n_test)
     start = time.perf_counter()

@@ -10,11 +10,38 @@ import typer
 
 from snake_trex.commands._common import (
     PARAMS_OPTION,
+    check_approach,
     fail,
     load_params_or_exit,
     setup_logging,
     write_json,
 )
+
+
+def _checkpoints(directory: Path):  # type: ignore[no-untyped-def]
+    """The checkpoints in ``directory``, or exit 2 naming the directory."""
+    from snake_trex.rl.checkpoints import list_checkpoints
+
+    try:
+        ckpts = list_checkpoints(directory)
+    except FileNotFoundError as err:
+        raise fail(str(err)) from None
+    if not ckpts:
+        raise fail(f"{directory}: no checkpoints found")
+    return ckpts
+
+
+def _rollout_settings(p, seed: int | None):  # type: ignore[no-untyped-def]
+    """``rollout`` parameters as :class:`RolloutSettings`, with an optional seed override."""
+    from snake_trex.rl.rollout import RolloutSettings
+
+    r = p.rollout
+    return RolloutSettings(
+        steps=r.steps,
+        target_velocity=r.target_velocity,
+        deterministic=r.deterministic,
+        seed=r.seed if seed is None else seed,
+    )
 
 
 def demonstrate(
@@ -55,23 +82,11 @@ def rollout(
     """Roll every checkpoint out for one Λ-step episode (section 4.1, steps 2-4)."""
     setup_logging()
     p = load_params_or_exit(params)
-    from snake_trex.rl.checkpoints import list_checkpoints
-    from snake_trex.rl.rollout import RolloutSettings, rollout_checkpoints
+    from snake_trex.rl.rollout import rollout_checkpoints
     from snake_trex.trajectories import save_trajectories
 
-    try:
-        ckpts = list_checkpoints(checkpoints)
-    except FileNotFoundError as err:
-        raise fail(str(err)) from None
-    if not ckpts:
-        raise fail(f"{checkpoints}: no checkpoints found")
-    r = p.rollout
-    settings = RolloutSettings(
-        steps=r.steps,
-        target_velocity=r.target_velocity,
-        deterministic=r.deterministic,
-        seed=r.seed if seed is None else seed,
-    )
+    ckpts = _checkpoints(checkpoints)
+    settings = _rollout_settings(p, seed)
     start = time.perf_counter()
     trajectories = rollout_checkpoints(ckpts, settings, p.env.kwargs(), progress=progress)
     save_trajectories(out, trajectories)
@@ -104,8 +119,7 @@ def train_policy(
     from snake_trex.rl.policy import net_for_agent, train_policy
     from snake_trex.rl.ppo import PPOConfig
 
-    if approach not in p.reward_net.approaches:
-        raise fail(f"--approach: {approach!r} is not in reward_net.approaches")
+    check_approach(p, approach)
     seed = net_for_agent(agent, p.reward_net.seeds) if net_seed is None else net_seed
     net_path = reward_dir / f"{approach}_{seed}.pt"
     try:
@@ -140,23 +154,12 @@ def evaluate_policy(
     """Roll a trained agent out for one Λ-step episode (section 5.2)."""
     setup_logging()
     p = load_params_or_exit(params)
-    from snake_trex.rl.checkpoints import list_checkpoints
     from snake_trex.rl.policy import evaluate_policy
-    from snake_trex.rl.rollout import RolloutSettings
 
-    try:
-        ckpts = list_checkpoints(policy)
-    except FileNotFoundError as err:
-        raise fail(str(err)) from None
+    ckpts = _checkpoints(policy)
     if len(ckpts) != 1:
         raise fail(f"{policy}: expected one trained agent, found {len(ckpts)} checkpoints")
-    r = p.rollout
-    settings = RolloutSettings(
-        steps=r.steps,
-        target_velocity=r.target_velocity,
-        deterministic=r.deterministic,
-        seed=r.seed if seed is None else seed,
-    )
+    settings = _rollout_settings(p, seed)
     result = evaluate_policy(ckpts[0], settings, p.env.kwargs(), p.policy.min_distance)
     try:
         agent_info = json.loads((policy / "agent.json").read_text())

@@ -1,0 +1,131 @@
+"""The `repro` stage commands: parameter validation and bad input give exit 2, no traceback."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+from typer.testing import CliRunner
+
+from snake_trex.cli import app
+from snake_trex.config import ConfigError, load_params, merge_overrides, read_yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+runner = CliRunner()
+
+
+def _params_with(tmp_path: Path, overrides: dict) -> Path:
+    data = merge_overrides(read_yaml(ROOT / "params.yaml"), overrides)
+    path = tmp_path / "params.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def test_paper_params_and_smoke_profile_are_valid(tmp_path: Path) -> None:
+    assert load_params(ROOT / "params.yaml").demonstrator.total_timesteps == 1_500_000
+    out = tmp_path / "smoke.yaml"
+    result = runner.invoke(
+        app,
+        [
+            "params",
+            "--base",
+            str(ROOT / "params.yaml"),
+            "--overlay",
+            str(ROOT / "params" / "smoke.yaml"),
+            "--out",
+            str(out),
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    smoke = load_params(out)
+    assert smoke.demonstrator.total_timesteps < 100_000
+    assert smoke.reward_net.approaches == ("pair", "triplet", "naive_triplet")
+
+
+def test_bad_parameters_name_the_key(tmp_path: Path) -> None:
+    cases = {
+        "demonstrator.total_timesteps": {"demonstrator": {"total_timesteps": -1}},
+        "reward_net.split_ratio": {"reward_net": {"split_ratio": 1.5}},
+        "reward_net.approaches": {"reward_net": {"approaches": ["pair", "quadruplet"]}},
+        "policy.nonsense": {"policy": {"nonsense": 3}},
+        "rollout.deterministic": {"rollout": {"deterministic": "sometimes"}},
+    }
+    for key, overrides in cases.items():
+        path = _params_with(tmp_path, overrides)
+        result = runner.invoke(app, ["params", "--base", str(path)])
+        assert result.exit_code == 2, key
+        assert key in result.output and "Traceback" not in result.output
+        # every stage validates before doing any work
+        result = runner.invoke(app, ["rollout", "--params", str(path), "--checkpoints", "x"])
+        assert result.exit_code == 2 and key in result.output
+
+
+def test_missing_and_malformed_inputs(tmp_path: Path) -> None:
+    params = str(ROOT / "params.yaml")
+    missing = tmp_path / "none.npz"
+    result = runner.invoke(
+        app,
+        [
+            "train-reward",
+            "--params",
+            params,
+            "--approach",
+            "pair",
+            "--seed",
+            "0",
+            "--demonstrations",
+            str(missing),
+            "--out",
+            str(tmp_path / "n.pt"),
+            "--metrics",
+            str(tmp_path / "m.json"),
+        ],
+    )
+    assert result.exit_code == 2 and "none.npz" in result.output
+    truncated = tmp_path / "demos.npz"
+    truncated.write_bytes(b"PK\x03\x04 not really a zip")
+    result = runner.invoke(
+        app, ["evaluate-ranking", "--params", params, "--demonstrations", str(truncated)]
+    )
+    assert result.exit_code == 2 and "demos.npz" in result.output
+    result = runner.invoke(
+        app,
+        [
+            "train-reward",
+            "--params",
+            params,
+            "--approach",
+            "quad",
+            "--seed",
+            "0",
+            "--out",
+            "x",
+            "--metrics",
+            "y",
+        ],
+    )
+    assert result.exit_code == 2 and "--approach" in result.output
+    result = runner.invoke(
+        app, ["make-tables", "--params", params, "--ranking", str(tmp_path / "no.json")]
+    )
+    assert result.exit_code == 2 and "no.json" in result.output
+
+
+def test_gait_command_prints_the_episode() -> None:
+    result = runner.invoke(app, ["gait", "--steps", "200", "--seed", "1"])
+    assert result.exit_code == 0, result.output
+    assert "distance" in result.output and "return" in result.output
+    bad = runner.invoke(app, ["gait", "--target-velocity", "-1"])
+    assert bad.exit_code == 2 and "target_velocity" in bad.output
+
+
+def test_load_params_errors(tmp_path: Path) -> None:
+    import pytest
+
+    for text, expected in (("a: [1, 2", "not valid YAML"), ("- a list", "mapping of sections")):
+        path = tmp_path / "p.yaml"
+        path.write_text(text)
+        with pytest.raises(ConfigError, match=expected):
+            load_params(path)
+    with pytest.raises(ConfigError, match="does not exist"):
+        load_params(tmp_path / "missing.yaml")
