@@ -24,8 +24,24 @@ from snake_trex.metrics import (
 )
 from snake_trex.testing.strategies import finite_floats, scores_and_relevance
 
-THESIS_WORST = {200: 0.7210, 100: 0.6862}
-THESIS_RANDOM = {200: 0.8715, 100: 0.8475}
+
+def _printed(column: str) -> dict[int, float]:
+    """The thesis' value of ``column`` for N = 200 (table 5.1) and N = 100 (table 5.2)."""
+    from pathlib import Path
+
+    from snake_trex.tables import read_table_csv
+
+    paper = Path(__file__).resolve().parents[1] / "paper_tables"
+    out = {}
+    for name in ("table_5_1", "table_5_2"):
+        table = read_table_csv(paper / f"{name}.csv")
+        row = dict(zip(table.columns, dict(table.rows)["Mean"], strict=True))
+        out[int(row["Number of trajectories"])] = float(row[column])
+    return out
+
+
+THESIS_WORST = _printed("Worst")  # read from paper_tables/, the only home of thesis numbers
+THESIS_RANDOM = _printed("Random")
 
 
 @pytest.mark.parametrize("n", [200, 100])

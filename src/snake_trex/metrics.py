@@ -13,8 +13,8 @@ Section 5.1 scores a network's ranking of N trajectories: the predicted returns 
 are turned into ranks Φ̂ = φ(ĝ) (0 for the lowest, N-1 for the highest, eq. 5.4a)
 and the relevance of trajectory i is its checkpoint index, Φ* = [0, ..., N-1]
 (eq. 5.1a).  Putting the items in Φ̂ order and gaining their true index reproduces
-the thesis' "Worst" column: the reversed ranking gives 0.7210 for N = 200 and 0.6862
-for N = 100 (relevances 1..N instead would give 0.7234 / 0.6914).
+the thesis' "Worst" column (tables 5.1 / 5.2, in ``paper_tables/``) to the printed
+digits (tested); relevances 1..N instead would give 0.7234 / 0.6914, which do not.
 
 Ties in the scores are averaged, as in ``sklearn.metrics.ndcg_score``: a group of
 tied items shares the mean relevance of the group over the positions it occupies, i.e.
@@ -121,7 +121,7 @@ def best_ndcg(n: int) -> float:
 
 
 def worst_ndcg(n: int) -> float:
-    """NDCG of the reversed ranking (the thesis' "Worst"): 0.7210 at N=200, 0.6862 at N=100."""
+    """NDCG of the reversed ranking (the thesis' "Worst" column of tables 5.1 / 5.2)."""
     if n < 2:
         raise ValueError("need n >= 2 for a non-trivial ranking")
     return ndcg_of_returns(np.arange(n, 0, -1, dtype=np.float64))
