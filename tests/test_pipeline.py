@@ -75,6 +75,14 @@ def test_figures_report_and_provenance(smoke_repo: Path) -> None:
     report = (smoke_repo / "repro" / "comparison.md").read_text()
     assert "Provenance" in report and "params_sha256" in report
     assert (smoke_repo / "repro" / "tables" / "provenance.json").is_file()
+    import json
+
+    metrics = sorted((smoke_repo / "repro" / "metrics").rglob("*.json"))
+    assert len(metrics) >= 1 + 6 + 1 + 6  # demonstrations, reward nets, ranking, agents
+    for path in metrics:
+        record = json.loads(path.read_text())["provenance"]
+        assert record["params_sha256"] and record["versions"]["torch"], path
+        assert record["wall_time_s"] >= 0
 
 
 @pytest.mark.slow

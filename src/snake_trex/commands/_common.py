@@ -52,3 +52,18 @@ def write_json(path: Path, payload: Any) -> None:
     from snake_trex.tables import atomic_write_text
 
     atomic_write_text(path, json.dumps(payload, indent=2, sort_keys=True) + "\n")
+
+
+def write_metrics(
+    path: Path, payload: dict[str, Any], params: Path, stage: str, start: float
+) -> None:
+    """``write_json`` with the stage's provenance record under ``"provenance"``.
+
+    ``start`` is the stage's ``time.perf_counter()`` at its beginning (for the wall time).
+    """
+    import time
+
+    from snake_trex.provenance import collect_provenance
+
+    record = collect_provenance(params, stage, time.perf_counter() - start)
+    write_json(path, {**payload, "provenance": record})

@@ -13,7 +13,7 @@ from snake_trex.commands._common import (
     fail,
     load_params_or_exit,
     setup_logging,
-    write_json,
+    write_metrics,
 )
 
 DEMOS_OPTION = typer.Option(Path("data/demonstrations.npz"), help="Trajectory file.")
@@ -58,7 +58,7 @@ def train_reward(
     dataset = build_dataset(train, approach, n_sub=p.data.n_sub, sub_len=p.data.sub_len, rng=rng)
     net, history = train_prefnet(dataset, p.reward_net.train_config(), seed=seed, progress=progress)
     save_prefnet(out, net)
-    write_json(
+    write_metrics(
         metrics,
         {
             "approach": approach,
@@ -66,8 +66,10 @@ def train_reward(
             "n_tuples": len(dataset),
             "tuple_size": dataset.tuple_size,
             "history": history.to_dict(),
-            "wall_time_s": time.perf_counter() - start,
         },
+        params,
+        "reward_net",
+        start,
     )
     typer.echo(f"{approach} seed {seed}: {len(dataset)} tuples -> {out}")
 
@@ -79,6 +81,7 @@ def evaluate_ranking(
     out: Path = typer.Option(Path("repro/metrics/ranking.json"), help="Metrics JSON."),
 ) -> None:
     """NDCG (section 5.1) and Pearson / Spearman correlation (5.3) of every reward net."""
+    start = time.perf_counter()
     setup_logging()
     p = load_params_or_exit(params)
     import numpy as np
@@ -125,7 +128,7 @@ def evaluate_ranking(
                 "spearman_test": metrics.spearman(g_test, true_test),
                 "predicted_returns": [float(x) for x in np.concatenate([g_train, g_test])],
             }
-    write_json(
+    write_metrics(
         out,
         {
             "reference": reference,
@@ -133,6 +136,9 @@ def evaluate_ranking(
             "ground_truth_returns": [float(x) for x in np.concatenate([true_train, true_test])],
             "nets": nets,
         },
+        params,
+        "ranking",
+        start,
     )
     typer.echo(f"ranking metrics of {sum(len(v) for v in nets.values())} nets -> {out}")
 

@@ -15,6 +15,7 @@ from snake_trex.commands._common import (
     load_params_or_exit,
     setup_logging,
     write_json,
+    write_metrics,
 )
 
 
@@ -91,7 +92,7 @@ def rollout(
     trajectories = rollout_checkpoints(ckpts, settings, p.env.kwargs(), progress=progress)
     save_trajectories(out, trajectories)
     if summary is not None:
-        write_json(
+        write_metrics(
             summary,
             {
                 "timestep": [t.timestep for t in trajectories],
@@ -99,6 +100,9 @@ def rollout(
                 "return": [t.cumulative_reward for t in trajectories],
                 "power_reward": [t.cumulative_power_reward for t in trajectories],
             },
+            params,
+            "rollout",
+            start,
         )
     typer.echo(f"{len(trajectories)} trajectories -> {out} ({time.perf_counter() - start:.0f} s)")
 
@@ -152,6 +156,7 @@ def evaluate_policy(
     seed: int | None = typer.Option(None, help="Override rollout.seed."),
 ) -> None:
     """Roll a trained agent out for one Λ-step episode (section 5.2)."""
+    start = time.perf_counter()
     setup_logging()
     p = load_params_or_exit(params)
     from snake_trex.rl.policy import evaluate_policy
@@ -167,7 +172,7 @@ def evaluate_policy(
         raise fail(
             f"{policy / 'agent.json'}: cannot read the agent's description ({err})"
         ) from None
-    write_json(out, {**agent_info, **result.to_dict()})
+    write_metrics(out, {**agent_info, **result.to_dict()}, params, "evaluate_policy", start)
     typer.echo(
         f"{policy}: distance {result.distance:.3f} m, power {result.power_reward:.1f}, "
         f"return {result.ground_truth_return:.1f}"
