@@ -923,6 +923,13 @@ def _half(text: str) -> Decimal:
     return Decimal(5) * Decimal(10) ** (-decimals_of(text) - 1)
 
 
+def _exact_mean(xs: Sequence[Decimal]) -> Decimal:
+    """Mean of printed decimals at 40 digits (no binary rounding in the audit)."""
+    with localcontext() as ctx:
+        ctx.prec = 40
+        return sum(xs) / len(xs)
+
+
 def _population_std(xs: Sequence[Decimal]) -> Decimal:
     with localcontext() as ctx:
         ctx.prec = 40
@@ -1092,9 +1099,7 @@ def audit_thesis(paper: Mapping[str, Table]) -> list[AuditResult]:
                 if ptext is None:
                     continue
                 if stat == "Mean":
-                    with localcontext() as ctx:
-                        ctx.prec = 40
-                        rec = sum(values) / len(values)
+                    rec = _exact_mean(values)
                     col_results.append(
                         _grade(summary_name, stat, column, ptext, rec, u_in, 1, "mean")
                     )
@@ -1154,9 +1159,7 @@ def audit_thesis(paper: Mapping[str, Table]) -> list[AuditResult]:
                 if ptext is None:
                     continue
                 if stat == "Mean":
-                    with localcontext() as ctx:
-                        ctx.prec = 40
-                        rec = sum(values) / len(values)
+                    rec = _exact_mean(values)
                     col_results.append(_grade(name, stat, column, ptext, rec, u_in, 1, "mean"))
                     printed[stat] = ptext
                 elif stat == "Max":
