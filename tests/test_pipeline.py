@@ -33,8 +33,8 @@ def _tracked_files() -> list[str]:
 def smoke_repo(tmp_path_factory: pytest.TempPathFactory) -> Path:
     repo = tmp_path_factory.mktemp("smoke")
     for name in _tracked_files():
-        if name.startswith(("repro/", "data/", "models/")):
-            continue  # results of the paper-scale run are regenerated, not copied
+        if name == "dvc.lock" or name.startswith(("repro/", "data/", "models/")):
+            continue  # the paper-scale run's lock and results: the smoke run makes its own
         target = repo / name
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(ROOT / name, target)
