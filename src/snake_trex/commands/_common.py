@@ -47,6 +47,16 @@ def fail(message: str) -> typer.Exit:
     return typer.Exit(2)
 
 
+def read_json(path: Path) -> Any:
+    """Parsed JSON of ``path``, or exit 2 naming the file and the problem."""
+    try:
+        return json.loads(path.read_text())
+    except FileNotFoundError:
+        raise fail(f"{path}: file is missing") from None
+    except (OSError, json.JSONDecodeError) as err:
+        raise fail(f"{path}: not readable JSON ({err})") from None
+
+
 def write_json(path: Path, payload: Any) -> None:
     """Write ``payload`` as indented JSON, atomically (temp file + rename)."""
     from snake_trex.tables import atomic_write_text

@@ -2,27 +2,16 @@
 
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
-from typing import Any
 
 import typer
 
-from snake_trex.commands._common import PARAMS_OPTION, fail, load_params_or_exit, write_json
+from snake_trex.commands._common import PARAMS_OPTION, load_params_or_exit, read_json, write_json
 
 RANKING_OPTION = typer.Option(Path("repro/metrics/ranking.json"), help="evaluate-ranking output.")
 POLICY_OPTION = typer.Option(Path("repro/metrics/policy"), help="evaluate-policy outputs.")
 DEMOS_OPTION = typer.Option(Path("repro/metrics/demonstrations.json"), help="rollout summary.")
-
-
-def _read_json(path: Path) -> Any:
-    try:
-        return json.loads(path.read_text())
-    except FileNotFoundError:
-        raise fail(f"{path}: file is missing") from None
-    except (OSError, json.JSONDecodeError) as err:
-        raise fail(f"{path}: not readable JSON ({err})") from None
 
 
 def _inputs(params: Path, ranking: Path, policy: Path, demos: Path):  # type: ignore[no-untyped-def]
@@ -30,11 +19,11 @@ def _inputs(params: Path, ranking: Path, policy: Path, demos: Path):  # type: ig
     from snake_trex.selection import AgentResult, select
 
     p = load_params_or_exit(params)
-    ranking_data = _read_json(ranking)
+    ranking_data = read_json(ranking)
     agents: dict[str, dict[int, AgentResult]] = {}
     for approach in p.reward_net.approaches:
         for agent in p.policy.agents:
-            d = _read_json(policy / f"{approach}_{agent}.json")
+            d = read_json(policy / f"{approach}_{agent}.json")
             agents.setdefault(approach, {})[agent] = AgentResult(
                 approach=approach,
                 agent=agent,
@@ -43,7 +32,7 @@ def _inputs(params: Path, ranking: Path, policy: Path, demos: Path):  # type: ig
                 power_reward=float(d["power_reward"]),
                 ground_truth_return=float(d["ground_truth_return"]),
             )
-    demo_stats = DemonstrationStats.from_summary(_read_json(demos), p.data.n_train)
+    demo_stats = DemonstrationStats.from_summary(read_json(demos), p.data.n_train)
     seeds = {a: list(p.reward_net.seeds) for a in p.reward_net.approaches}
     selection = select(agents, seeds, p.policy.min_distance)
     return ranking_data, agents, demo_stats, selection

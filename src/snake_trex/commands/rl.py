@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 
@@ -13,6 +12,7 @@ from snake_trex.commands._common import (
     check_approach,
     fail,
     load_params_or_exit,
+    read_json,
     setup_logging,
     write_json,
     write_metrics,
@@ -166,12 +166,7 @@ def evaluate_policy(
         raise fail(f"{policy}: expected one trained agent, found {len(ckpts)} checkpoints")
     settings = _rollout_settings(p, seed)
     result = evaluate_policy(ckpts[0], settings, p.env.kwargs(), p.policy.min_distance)
-    try:
-        agent_info = json.loads((policy / "agent.json").read_text())
-    except (OSError, json.JSONDecodeError) as err:
-        raise fail(
-            f"{policy / 'agent.json'}: cannot read the agent's description ({err})"
-        ) from None
+    agent_info = read_json(policy / "agent.json")
     write_metrics(out, {**agent_info, **result.to_dict()}, params, "evaluate_policy", start)
     typer.echo(
         f"{policy}: distance {result.distance:.3f} m, power {result.power_reward:.1f}, "
