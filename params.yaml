@@ -59,6 +59,8 @@ reward_net:                # 4.2-4.3, table A.3
   loss: thesis_bce         # sigmoid + BCE per member (4.3); bradley_terry is T-REX's
   keep: best_val_loss      # silent; README "Preference learning"
   matmul_precision: medium # silent; bfloat16 products where the CPU has them (README "Preference learning")
+  input_normalization: none  # silent; none | zscore (mitigation study, docs/rl.md)
+  weight_decay: 0.0          # silent; Adam L2 (T-REX's MuJoCo nets used 0.01; mitigation study)
 
 policy:                    # table A.2 and 5.2
   total_timesteps: 1000000 # max_timesteps 1 million (A.2, 5.2)
@@ -81,6 +83,20 @@ policy:                    # table A.2 and 5.2
   agents: [0, 1, 2, 3, 4]  # five agents a = 0..4 (5.2); agent a is also its PPO seed
   normalize_reward: true   # silent; T-REX's running-std normalisation, clipped to +-10
   min_distance: 1.0        # section 5 keeps nets whose policy moved >= 1 m in 1000 steps
+  # The agent's reward beyond one net's r̂: silent in the thesis; compared in the
+  # mitigation study (docs/rl.md, repro/study/)
+  reward_ensemble: single  # single (the thesis: one net per agent) | mean | lower_bound
+  ensemble_std_weight: 1.0 # lower_bound = mean - w * std over the approach's nets
+  reward_bound: none       # none | demonstrations (clip r̂ to the training demos' range)
+  ctrl_cost: 0.0           # T-REX's MuJoCo control cost c * |a|^2; the thesis has none
+  # Evaluation (5.2): the thesis rolls each agent out once; we separate learning from noise
+  evaluation_seeds: [0, 1, 2, 3, 4]  # one episode per seed and protocol
+  table_protocol: mean_action  # fills tables 5.3/5.4: the policy's mean action shows what it
+                               # learned; sampled actions (reported beside) add noise drift
+
+controls:                  # what "learned nothing" and "learned from r" look like (docs/rl.md)
+  kinds: [untrained, untrained_log_std_0, ground_truth]
+  seed: 0
 
 evaluation:                # 5.1, 5.3
   random_permutations: 10000  # silent; size of the random-ranking NDCG distribution

@@ -51,7 +51,7 @@ class DemonstratorParams(PPOConfig):
 
     seed: int = Field(0, ge=0)
     checkpoint_every: int = Field(5000, gt=0)
-    curriculum: CurriculumParams = CurriculumParams()
+    curriculum: CurriculumParams
 
 
 class RolloutParams(_Section):
@@ -88,6 +88,8 @@ class RewardNetParams(_Section):
     loss: str = "thesis_bce"
     keep: Literal["best_val_loss", "last"] = "best_val_loss"
     matmul_precision: Literal["medium", "highest"] = "medium"
+    input_normalization: Literal["none", "zscore"]
+    weight_decay: float = Field(ge=0)
 
     @field_validator("approaches")
     @classmethod
@@ -98,6 +100,11 @@ class RewardNetParams(_Section):
         if unknown:
             raise ValueError(f"unknown approach(es) {unknown}; known: {sorted(APPROACHES)}")
         return value
+
+    @field_validator("seeds")
+    @classmethod
+    def _distinct_seeds(cls, value: tuple[int, ...]) -> tuple[int, ...]:
+        return _check_seeds(value)
 
     @field_validator("loss")
     @classmethod
@@ -119,16 +126,57 @@ class RewardNetParams(_Section):
             loss=self.loss,
             keep=self.keep,
             matmul_precision=self.matmul_precision,
+            input_normalization=self.input_normalization,
+            weight_decay=self.weight_decay,
         )
 
 
 class PolicyParams(PPOConfig):
-    """Table A.2 and section 5.2."""
+    """Table A.2 and section 5.2, and the choices the thesis leaves open (docs/rl.md)."""
 
     total_timesteps: int = Field(1_000_000, gt=0)
     agents: tuple[int, ...] = (0, 1, 2, 3, 4)
     normalize_reward: bool = True
     min_distance: float = Field(1.0, ge=0)
+    reward_ensemble: Literal["single", "mean", "lower_bound"]
+    ensemble_std_weight: float = Field(ge=0, allow_inf_nan=False)
+    reward_bound: Literal["none", "demonstrations"]
+    ctrl_cost: float = Field(ge=0, allow_inf_nan=False)
+    evaluation_seeds: tuple[int, ...] = Field(min_length=5)
+    table_protocol: Literal["mean_action", "sampled"]
+
+    @field_validator("agents", "evaluation_seeds")
+    @classmethod
+    def _distinct_non_negative(cls, value: tuple[int, ...]) -> tuple[int, ...]:
+        return _check_seeds(value)
+
+
+CONTROL_KINDS = ("untrained", "untrained_log_std_0", "ground_truth")
+"""Controls: an untrained agent at our initial std and at PPO1's std 1.0, and one
+trained on the ground-truth reward for ``policy.total_timesteps``."""
+
+
+class ControlParams(_Section):
+    """The control agents of docs/rl.md, trained and evaluated by the policy stages' code."""
+
+    kinds: tuple[Literal["untrained", "untrained_log_std_0", "ground_truth"], ...]
+    seed: int = Field(ge=0)
+
+    @field_validator("kinds")
+    @classmethod
+    def _distinct(cls, value: tuple[str, ...]) -> tuple[str, ...]:
+        if len(set(value)) != len(value):
+            raise ValueError(f"duplicate entries {list(value)}")
+        return value
+
+
+def _check_seeds(value: tuple[int, ...]) -> tuple[int, ...]:
+    """Seeds and indices must be distinct and >= 0 (DVC collapses duplicate matrix entries)."""
+    if any(v < 0 for v in value):
+        raise ValueError(f"entries must be >= 0, got {list(value)}")
+    if len(set(value)) != len(value):
+        raise ValueError(f"entries must be distinct, got {list(value)}")
+    return value
 
 
 class EvaluationParams(_Section):
@@ -139,13 +187,14 @@ class EvaluationParams(_Section):
 
 
 class Params(_Section):
-    env: EnvParams = EnvParams()
-    demonstrator: DemonstratorParams = DemonstratorParams()
-    rollout: RolloutParams = RolloutParams()
-    data: DataParams = DataParams()
-    reward_net: RewardNetParams = RewardNetParams()
-    policy: PolicyParams = PolicyParams()
-    evaluation: EvaluationParams = EvaluationParams()
+    env: EnvParams
+    demonstrator: DemonstratorParams
+    rollout: RolloutParams
+    data: DataParams
+    reward_net: RewardNetParams
+    policy: PolicyParams
+    controls: ControlParams
+    evaluation: EvaluationParams
 
 
 def _format(err: ValidationError, source: str) -> str:

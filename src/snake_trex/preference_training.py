@@ -72,6 +72,14 @@ class TrainConfig(BaseModel):
     loss: str = Field(DEFAULT_LOSS, description="name in snake_trex.losses.LOSSES")
     keep: Literal["best_val_loss", "last"] = "best_val_loss"
     eval_batch_size: int = Field(1024, ge=1, description="tuples per validation forward")
+    input_normalization: Literal["none", "zscore"] = Field(
+        "none",
+        description="z-score PrefNet's inputs with the mean/std of the dataset's states "
+        "(saved with the net); the thesis is silent",
+    )
+    weight_decay: float = Field(
+        0.0, ge=0.0, description="Adam's L2 weight decay (T-REX's MuJoCo nets: 0.01)"
+    )
     matmul_precision: Literal["highest", "medium"] = Field(
         "medium",
         description="torch.set_float32_matmul_precision during training; 'medium' lets "
@@ -207,7 +215,9 @@ def train_prefnet(
     with torch.random.fork_rng(devices=[]):
         torch.manual_seed(seed)
         net = PrefNet()
-    optimizer = torch.optim.Adam(net.parameters(), lr=config.lr)
+    if config.input_normalization == "zscore":
+        net.set_input_normalization(dataset.states)
+    optimizer = torch.optim.Adam(net.parameters(), lr=config.lr, weight_decay=config.weight_decay)
 
     history = TrainHistory(n_train=int(train_idx.numel()), n_val=int(val_idx.numel()))
     previous_precision = torch.get_float32_matmul_precision()

@@ -5,6 +5,13 @@ activation.  ``forward`` maps every state to its predicted reward r̂; the predi
 return of a (sub-)trajectory is the sum of its per-state outputs, ĝ = Σ_t r̂(s_t)
 (section 4.3 step 2, eq. 5.3a).
 
+Input normalisation (a choice the thesis leaves open, ``reward_net.input_normalization``):
+the observation mixes degrees (heading), N m (servo forces) and m/s (head velocity), so
+a net may z-score its inputs with the mean and std of its training states. The
+statistics are buffers of the net (``input_mean``, ``input_std``), saved with its
+weights and applied inside ``forward`` / ``returns``, so every user of the net (ranking,
+reward wrapper, probe) sees the same function. Without them the net takes raw states.
+
 Weights are stored as a plain ``state_dict`` with ``torch.save`` and read back with
 ``torch.load(..., weights_only=True)`` (no arbitrary unpickling).
 """
@@ -28,6 +35,9 @@ HIDDEN_DIM = 256
 """Width of PrefNet's two hidden layers (section 4.3)."""
 
 
+_NORMALIZATION_BUFFERS = ("input_mean", "input_std")
+
+
 class PrefNetFileError(ValueError):
     """A PrefNet weights file is missing, unreadable or does not fit the architecture."""
 
@@ -46,12 +56,30 @@ class PrefNet(nn.Module):
             nn.ReLU(),
             nn.Linear(hidden_dim, 1),
         )
+        self.register_buffer("input_mean", torch.zeros(obs_dim))
+        self.register_buffer("input_std", torch.ones(obs_dim))
+
+    @property
+    def normalizes_inputs(self) -> bool:
+        """True when the net z-scores its inputs (statistics other than 0 / 1)."""
+        return bool((self.input_mean != 0).any() or (self.input_std != 1).any())
+
+    def set_input_normalization(self, states: np.ndarray | torch.Tensor) -> None:
+        """Z-score inputs with the mean and std of ``states`` (..., 27); std floored at 1e-6."""
+        flat = torch.as_tensor(np.asarray(states, dtype=np.float64)).reshape(-1, self.obs_dim)
+        self.input_mean.copy_(flat.mean(dim=0).float())
+        self.input_std.copy_(flat.std(dim=0, correction=0).clamp_min(1e-6).float())
+
+    def _inputs(self, flat: torch.Tensor) -> torch.Tensor:
+        if not self.normalizes_inputs:
+            return flat
+        return (flat - self.input_mean) / self.input_std
 
     def forward(self, states: torch.Tensor) -> torch.Tensor:
         """Predicted reward r̂ of every state: (..., 27) -> (...)."""
         if states.shape[-1] != self.obs_dim:
             raise ValueError(f"expected states (..., {self.obs_dim}), got {tuple(states.shape)}")
-        flat = states.reshape(-1, self.obs_dim)
+        flat = self._inputs(states.reshape(-1, self.obs_dim))
         return self.layers(flat).reshape(states.shape[:-1])
 
     def returns(self, states: torch.Tensor) -> torch.Tensor:
@@ -72,7 +100,7 @@ class PrefNet(nn.Module):
         if states.ndim < 2 or states.shape[-1] != self.obs_dim:
             raise ValueError(f"expected states (..., λ, {self.obs_dim}), got {tuple(states.shape)}")
         *batch, length, _ = states.shape
-        flat = states.reshape(-1, self.obs_dim)
+        flat = self._inputs(states.reshape(-1, self.obs_dim))
         first, second, out = self.layers[0], self.layers[2], self.layers[4]
         params = (first.weight, first.bias, second.weight, second.bias, out.weight, out.bias)
         if torch.is_grad_enabled() and (flat.requires_grad or any(p.requires_grad for p in params)):
@@ -231,6 +259,8 @@ def load_prefnet(
         )
     net = PrefNet(obs_dim=obs_dim, hidden_dim=hidden_dim)
     expected = net.state_dict()
+    for name in _NORMALIZATION_BUFFERS:  # nets saved before input normalisation existed
+        state.setdefault(name, expected[name].clone())
     missing = sorted(set(expected) - set(state))
     unexpected = sorted(set(state) - set(expected))
     if missing or unexpected:

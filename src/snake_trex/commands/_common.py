@@ -10,6 +10,7 @@ from typing import Any
 import typer
 
 PARAMS_OPTION = typer.Option(Path("params.yaml"), "--params", help="Validated parameter file.")
+DEMOS_OPTION = typer.Option(Path("data/demonstrations.npz"), help="Trajectory file.")
 
 
 def setup_logging(verbose: bool = False) -> None:
@@ -45,6 +46,17 @@ def fail(message: str) -> typer.Exit:
     """Print ``message`` as an error and return the exit to raise (code 2: bad input)."""
     typer.echo(f"error: {message}", err=True)
     return typer.Exit(2)
+
+
+def load_split_or_exit(path: Path, n_train: int, n_test: int):  # type: ignore[no-untyped-def]
+    """The train / test demonstrations of ``path`` (section 4.1), or exit 2 naming the file."""
+    from snake_trex.trajectories import TrajectoryFileError, load_trajectories, split_train_test
+
+    try:
+        trajectories = load_trajectories(path)
+        return split_train_test(trajectories, n_train, n_test)
+    except (TrajectoryFileError, ValueError) as err:
+        raise fail(f"{path}: {err}" if str(path) not in str(err) else str(err)) from None
 
 
 def read_json(path: Path) -> Any:

@@ -8,25 +8,15 @@ from pathlib import Path
 import typer
 
 from snake_trex.commands._common import (
+    DEMOS_OPTION,
     PARAMS_OPTION,
     check_approach,
     fail,
     load_params_or_exit,
+    load_split_or_exit,
     setup_logging,
     write_metrics,
 )
-
-DEMOS_OPTION = typer.Option(Path("data/demonstrations.npz"), help="Trajectory file.")
-
-
-def _load_split(path: Path, n_train: int, n_test: int):  # type: ignore[no-untyped-def]
-    from snake_trex.trajectories import TrajectoryFileError, load_trajectories, split_train_test
-
-    try:
-        trajectories = load_trajectories(path)
-        return split_train_test(trajectories, n_train, n_test)
-    except (TrajectoryFileError, ValueError) as err:
-        raise fail(f"{path}: {err}" if str(path) not in str(err) else str(err)) from None
 
 
 def train_reward(
@@ -50,7 +40,7 @@ def train_reward(
 
     check_approach(p, approach)
     torch.set_num_threads(1)
-    train, _ = _load_split(demonstrations, p.data.n_train, p.data.n_test)
+    train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test)
     start = time.perf_counter()
     # One generator per seed: the same seed draws the same sub-trajectory pool for every
     # approach (its first draws), so approaches differ only in tuples and labels.
@@ -92,7 +82,7 @@ def evaluate_ranking(
     from snake_trex.trajectories import cumulative_rewards, timesteps
 
     torch.set_num_threads(1)
-    train, test = _load_split(demonstrations, p.data.n_train, p.data.n_test)
+    train, test = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test)
     ev = p.evaluation
     reference = {}
     for name, n in (("train", len(train)), ("test", len(test))):

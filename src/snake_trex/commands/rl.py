@@ -8,10 +8,12 @@ from pathlib import Path
 import typer
 
 from snake_trex.commands._common import (
+    DEMOS_OPTION,
     PARAMS_OPTION,
     check_approach,
     fail,
     load_params_or_exit,
+    load_split_or_exit,
     read_json,
     setup_logging,
     write_json,
@@ -107,33 +109,62 @@ def rollout(
     typer.echo(f"{len(trajectories)} trajectories -> {out} ({time.perf_counter() - start:.0f} s)")
 
 
+def _load_net(path: Path):  # type: ignore[no-untyped-def]
+    from snake_trex.prefnet import PrefNetFileError, load_prefnet
+
+    try:
+        return load_prefnet(path)
+    except PrefNetFileError as err:
+        raise fail(str(err)) from None
+
+
+def _learned_reward(p, approach: str, agent: int, reward_dir: Path, demonstrations: Path):  # type: ignore[no-untyped-def]
+    """The agent's reward from ``policy.*`` (docs/rl.md) and the nets it uses."""
+    from snake_trex.rl.learned_reward import LearnedReward, support_bound
+    from snake_trex.rl.policy import net_for_agent
+
+    pol = p.policy
+    if pol.reward_ensemble == "single":
+        seeds = [net_for_agent(agent, p.reward_net.seeds)]
+    else:
+        seeds = list(p.reward_net.seeds)
+    paths = [reward_dir / f"{approach}_{s}.pt" for s in seeds]
+    reward = LearnedReward(
+        tuple(_load_net(path) for path in paths),
+        ensemble=pol.reward_ensemble,
+        std_weight=pol.ensemble_std_weight,
+        ctrl_cost=pol.ctrl_cost,
+    )
+    if pol.reward_bound == "demonstrations":
+        train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test)
+        reward = support_bound(reward, [t.states for t in train])
+    return reward, seeds, paths
+
+
 def train_policy(
     params: Path = PARAMS_OPTION,
     approach: str = typer.Option(..., help="Preference approach of the reward net."),
-    agent: int = typer.Option(..., help="Agent index a; also the PPO seed."),
+    agent: int = typer.Option(..., min=0, help="Agent index a; also the PPO seed."),
     reward_dir: Path = typer.Option(Path("models/reward"), help="Directory of reward nets."),
+    demonstrations: Path = DEMOS_OPTION,
     out: Path = typer.Option(Path("models/policy"), help="Directory for the agent."),
-    net_seed: int | None = typer.Option(None, help="Reward net seed (default: agent mod 3)."),
+    curve: Path | None = typer.Option(None, help="Learning-curve TSV to write."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
     """Train agent a with PPO on a learned reward (section 5.2, table A.2)."""
     setup_logging()
     p = load_params_or_exit(params)
-    from snake_trex.prefnet import PrefNetFileError, load_prefnet
-    from snake_trex.rl.policy import net_for_agent, train_policy
+    check_approach(p, approach)
+    if agent not in p.policy.agents:
+        raise fail(f"--agent: {agent} is not in policy.agents {list(p.policy.agents)}")
+    reward, seeds, paths = _learned_reward(p, approach, agent, reward_dir, demonstrations)
+    from snake_trex.rl.policy import train_policy
     from snake_trex.rl.ppo import PPOConfig
 
-    check_approach(p, approach)
-    seed = net_for_agent(agent, p.reward_net.seeds) if net_seed is None else net_seed
-    net_path = reward_dir / f"{approach}_{seed}.pt"
-    try:
-        net = load_prefnet(net_path)
-    except PrefNetFileError as err:
-        raise fail(str(err)) from None
     ppo = PPOConfig(**p.policy.model_dump(include=set(PPOConfig.model_fields)))
     agent_dir = out / f"{approach}_{agent}"
     ckpt = train_policy(
-        net,
+        reward,
         ppo,
         seed=agent,
         out_dir=agent_dir,
@@ -141,36 +172,112 @@ def train_policy(
         normalize_reward=p.policy.normalize_reward,
         env_kwargs=p.env.kwargs(),
         progress=progress,
+        curve_path=curve,
     )
     write_json(
         agent_dir / "agent.json",
-        {"approach": approach, "agent": agent, "net_seed": seed, "net": str(net_path)},
+        {
+            "approach": approach,
+            "agent": agent,
+            "net_seed": seeds[0],
+            "net_seeds": seeds,
+            "nets": [str(path) for path in paths],
+            "reward": reward.describe(),
+        },
     )
-    typer.echo(f"agent {approach}/{agent} on {net_path} -> {ckpt.model_path}")
+    typer.echo(f"agent {approach}/{agent} on {', '.join(map(str, paths))} -> {ckpt.model_path}")
+
+
+def train_control(
+    params: Path = PARAMS_OPTION,
+    kind: str = typer.Option(..., help="untrained, untrained_log_std_0 or ground_truth."),
+    out: Path = typer.Option(Path("models/control"), help="Directory for the control agent."),
+    curve: Path | None = typer.Option(None, help="Learning-curve TSV to write."),
+    progress: bool = typer.Option(True, help="Show a progress bar."),
+) -> None:
+    """A control agent through the policy stage's code: untrained, or on the true reward."""
+    setup_logging()
+    p = load_params_or_exit(params)
+    from snake_trex.config import CONTROL_KINDS
+
+    if kind not in p.controls.kinds:
+        known = ", ".join(p.controls.kinds) or "none"
+        raise fail(f"--kind: {kind!r} is not in controls.kinds ({known}; all: {CONTROL_KINDS})")
+    from snake_trex.rl.policy import train_policy
+    from snake_trex.rl.ppo import PPOConfig
+
+    fields = p.policy.model_dump(include=set(PPOConfig.model_fields))
+    if kind == "untrained_log_std_0":
+        fields["log_std_init"] = 0.0  # PPO1's default initial std 1.0
+    ppo = PPOConfig(**fields)
+    agent_dir = out / kind
+    ckpt = train_policy(
+        None,
+        ppo,
+        seed=p.controls.seed,
+        out_dir=agent_dir,
+        target_velocity=p.rollout.target_velocity,
+        normalize_reward=p.policy.normalize_reward,
+        env_kwargs=p.env.kwargs(),
+        progress=progress,
+        curve_path=curve,
+        total_timesteps=p.policy.total_timesteps if kind == "ground_truth" else 0,
+    )
+    write_json(
+        agent_dir / "agent.json",
+        {"control": kind, "agent": p.controls.seed, "log_std_init": ppo.log_std_init},
+    )
+    typer.echo(f"control {kind} -> {ckpt.model_path}")
 
 
 def evaluate_policy(
     params: Path = PARAMS_OPTION,
     policy: Path = typer.Option(..., help="Agent directory written by train-policy."),
     out: Path = typer.Option(..., help="JSON file for ĝ^d, ĝ^{r_p} and the true return."),
-    seed: int | None = typer.Option(None, help="Override rollout.seed."),
 ) -> None:
-    """Roll a trained agent out for one Λ-step episode (section 5.2)."""
+    """Evaluate a trained agent: mean action and sampled actions over seeds (section 5.2)."""
     start = time.perf_counter()
     setup_logging()
     p = load_params_or_exit(params)
-    from snake_trex.rl.policy import evaluate_policy
+    from snake_trex.rl.checkpoints import CheckpointFileError
+    from snake_trex.rl.policy import evaluate_agent, protocol_summary
 
     ckpts = _checkpoints(policy)
     if len(ckpts) != 1:
         raise fail(f"{policy}: expected one trained agent, found {len(ckpts)} checkpoints")
-    settings = _rollout_settings(p, seed)
-    result = evaluate_policy(ckpts[0], settings, p.env.kwargs(), p.policy.min_distance)
     agent_info = read_json(policy / "agent.json")
-    write_metrics(out, {**agent_info, **result.to_dict()}, params, "evaluate_policy", start)
+    pol = p.policy
+    try:
+        episodes = evaluate_agent(
+            ckpts[0], _rollout_settings(p, None), pol.evaluation_seeds, p.env.kwargs()
+        )
+    except CheckpointFileError as err:
+        raise fail(str(err)) from None
+    protocols = {
+        name: {
+            "episodes": [e.to_dict() for e in eps],
+            "summary": protocol_summary(eps, pol.min_distance),
+        }
+        for name, eps in episodes.items()
+    }
+    cell = protocols[pol.table_protocol]["summary"]
+    result = {
+        "table_protocol": pol.table_protocol,
+        "distance": cell["distance_mean"],
+        "power_reward": cell["power_reward_mean"],
+        "ground_truth_return": cell["ground_truth_return_mean"],
+        "kept": cell["distance_mean"] >= pol.min_distance,
+        "protocols": protocols,
+    }
+    write_metrics(out, {**agent_info, **result}, params, "evaluate_policy", start)
+    summary = {k: v["summary"] for k, v in protocols.items()}
     typer.echo(
-        f"{policy}: distance {result.distance:.3f} m, power {result.power_reward:.1f}, "
-        f"return {result.ground_truth_return:.1f}"
+        f"{policy}: "
+        + "; ".join(
+            f"{k}: distance {v['distance_mean']:.3f} m, power {v['power_reward_mean']:.1f}, "
+            f"return {v['ground_truth_return_mean']:.1f}"
+            for k, v in summary.items()
+        )
     )
 
 
@@ -178,4 +285,5 @@ def register(app: typer.Typer) -> None:
     app.command("demonstrate")(demonstrate)
     app.command("rollout")(rollout)
     app.command("train-policy")(train_policy)
+    app.command("train-control")(train_control)
     app.command("evaluate-policy")(evaluate_policy)

@@ -130,6 +130,7 @@ class PlanarSnakeEnv(gym.Env[np.ndarray, np.ndarray]):
         self.action_space = spaces.Box(-CTRL_RANGE, CTRL_RANGE, shape=(ACT_DIM,), dtype=np.float32)
         self._steps = 0
         self._episode_distance = 0.0
+        self._episode_power_reward = 0.0
         # Views into MjData, fetched once: each attribute access builds a new array.
         self._qpos = self.data.qpos
         self._qvel = self.data.qvel
@@ -160,6 +161,11 @@ class PlanarSnakeEnv(gym.Env[np.ndarray, np.ndarray]):
         yaw = float(self._qpos[self._root_yaw])
         v = self._qvel
         return float(v[self._root_vx]) * math.cos(yaw) + float(v[self._root_vy]) * math.sin(yaw)
+
+    def pose(self) -> tuple[float, float, float]:
+        """Root position x, y (m) and yaw (rad) of the snake: where it went, and its heading."""
+        q = self._qpos
+        return float(q[self._root_x]), float(q[self._root_y]), float(q[self._root_yaw])
 
     def _observation(self) -> np.ndarray:
         hx, hy, yaw = self._head_xy()
@@ -202,11 +208,14 @@ class PlanarSnakeEnv(gym.Env[np.ndarray, np.ndarray]):
         mujoco.mj_forward(self.model, self.data)
         self._steps = 0
         self._episode_distance = 0.0
+        self._episode_power_reward = 0.0
         return self._observation(), {"target_velocity": self.target_velocity}
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         if np.shape(action) != (ACT_DIM,):
             raise ValueError(f"action: expected shape ({ACT_DIM},), got {np.shape(action)}")
+        if not np.isfinite(action).all():
+            raise ValueError(f"action: must be finite, got {np.asarray(action).tolist()}")
         ctrl = self._ctrl
         np.minimum(np.maximum(action, -CTRL_RANGE, out=ctrl), CTRL_RANGE, out=ctrl)
         tx, ty = self._place_target()
@@ -225,6 +234,7 @@ class PlanarSnakeEnv(gym.Env[np.ndarray, np.ndarray]):
         r_p = rewards.power_reward(p_hat, p["b1"], p["r_max"])
         self._steps += 1
         self._episode_distance += distance
+        self._episode_power_reward += r_p
         truncated = self._steps >= self.episode_length
         info = {
             "distance": distance,
@@ -237,6 +247,7 @@ class PlanarSnakeEnv(gym.Env[np.ndarray, np.ndarray]):
         }
         if truncated:
             info["episode_distance"] = self._episode_distance
+            info["episode_power_reward"] = self._episode_power_reward
         return self._observation(), float(r_v * r_p), False, truncated, info
 
 

@@ -20,6 +20,10 @@ from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 _NAME = re.compile(r"^ckpt_(\d{8})\.zip$")
 
 
+class CheckpointFileError(ValueError):
+    """A checkpoint's model ``.zip`` or ``.vecnormalize.pkl`` is missing or unreadable."""
+
+
 @dataclass(frozen=True)
 class Checkpoint:
     timestep: int
@@ -77,17 +81,28 @@ def load_checkpoint(ckpt: Checkpoint, venv: VecEnv | None = None) -> tuple[PPO, 
 
     for path in (ckpt.model_path, ckpt.vecnormalize_path):
         if not path.is_file():
-            raise FileNotFoundError(f"{path}: checkpoint file is missing")
+            raise CheckpointFileError(f"{path}: checkpoint file is missing")
     base = venv if venv is not None else make_vec_env(1)
-    vec_normalize = VecNormalize.load(str(ckpt.vecnormalize_path), base)
+    try:
+        vec_normalize = VecNormalize.load(str(ckpt.vecnormalize_path), base)
+    except Exception as err:  # pickle, EOF, attribute and shape errors alike
+        raise CheckpointFileError(
+            f"{ckpt.vecnormalize_path}: not a readable VecNormalize file ({type(err).__name__})"
+        ) from None
     vec_normalize.training = False
     vec_normalize.norm_reward = False
-    model = PPO.load(ckpt.model_path, device="cpu")
+    try:
+        model = PPO.load(ckpt.model_path, device="cpu")
+    except Exception as err:
+        raise CheckpointFileError(
+            f"{ckpt.model_path}: not a readable SB3 PPO model ({type(err).__name__})"
+        ) from None
     return model, vec_normalize
 
 
 __all__ = [
     "Checkpoint",
+    "CheckpointFileError",
     "checkpoint_paths",
     "list_checkpoints",
     "load_checkpoint",

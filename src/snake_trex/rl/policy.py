@@ -1,11 +1,18 @@
 """PPO on the learned reward (sections 4.4, 5.2, table A.2) and its evaluation.
 
-Each agent a is trained for table A.2's 1 M timesteps on one learned reward net. The
-environment runs at one fixed target velocity, the one the demonstrations were rolled
-out at: the target velocity is part of the state (index 26), and R̂ has only ever seen
-that value. After training the agent produces one Λ-step trajectory; its cumulative
-distance ĝ^d and cumulative power reward ĝ^{r_p} are the cells of tables 5.3 / 5.4, and
-its ground-truth return is kept too.
+Each agent a is trained for table A.2's 1 M timesteps on a learned reward
+(:class:`~snake_trex.rl.learned_reward.LearnedReward`: one net as in the thesis, or the
+study's ensembles and bounds). The environment runs at one fixed target velocity, the
+one the demonstrations were rolled out at: the target velocity is part of the state
+(index 26), and R̂ has only ever seen that value. The same code trains the controls:
+``reward=None`` trains on the ground-truth reward, ``total_timesteps=0`` gives an
+untrained agent.
+
+After training, the agent is evaluated over Λ-step episodes under two protocols
+(:func:`evaluate_agent`): its mean action, and sampled actions, each over several seeds.
+ĝ^d and ĝ^{r_p} of one protocol (``policy.table_protocol``) fill tables 5.3 / 5.4; the
+other is reported beside it. Each episode also records the x / y displacement and the
+final yaw, so "moved backwards", "turned away" and "stood still" can be told apart.
 
 Outputs are written atomically; an interrupted training restarts cleanly.
 """
@@ -13,20 +20,25 @@ Outputs are written atomically; an interrupted training restarts cleanly.
 from __future__ import annotations
 
 import logging
+import math
 import time
 from collections.abc import Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
+import numpy as np
 import torch
 from stable_baselines3.common.vec_env import VecNormalize
 
 from snake_trex.envs.snake import PlanarSnakeEnv
 from snake_trex.rl.actor import NumpyGaussianActor
 from snake_trex.rl.checkpoints import Checkpoint, load_checkpoint, save_checkpoint
+from snake_trex.rl.curves import LearningCurveCallback
+from snake_trex.rl.learned_reward import LearnedReward
 from snake_trex.rl.ppo import PPOConfig, make_ppo, make_vec_env
 from snake_trex.rl.reward_wrapper import LearnedRewardVecEnv
 from snake_trex.rl.rollout import RolloutSettings, rollout
+from snake_trex.trajectories import Trajectory
 
 log = logging.getLogger(__name__)
 
@@ -34,7 +46,7 @@ MIN_DISTANCE = 1.0  # section 5: nets whose policy moved the snake < 1 m are dro
 
 
 def make_learned_reward_env(
-    reward_net: torch.nn.Module,
+    reward: torch.nn.Module | LearnedReward | None,
     config: PPOConfig,
     target_velocity: float,
     normalize_reward: bool = True,
@@ -42,13 +54,14 @@ def make_learned_reward_env(
 ) -> VecNormalize:
     """Snakes at a fixed target velocity, reward replaced by R̂, observations normalised.
 
-    ``normalize_reward`` divides R̂ by a running std of the discounted return and
-    clips to +-10, as T-REX did (SB3 ``VecNormalize``'s reward normalisation).
+    ``reward=None`` keeps the ground-truth reward (the control agent). ``normalize_reward``
+    divides the reward by a running std of the discounted return and clips to +-10, as
+    T-REX did (SB3 ``VecNormalize``'s reward normalisation).
     """
     kwargs = {**(env_kwargs or {}), "target_velocity": target_velocity}
-    venv = LearnedRewardVecEnv(
-        make_vec_env(config.n_envs, kwargs, None, config.vec_env), reward_net
-    )
+    venv = make_vec_env(config.n_envs, kwargs, None, config.vec_env)
+    if reward is not None:
+        venv = LearnedRewardVecEnv(venv, reward)
     return VecNormalize(
         venv,
         norm_obs=True,
@@ -60,7 +73,7 @@ def make_learned_reward_env(
 
 
 def train_policy(
-    reward_net: torch.nn.Module,
+    reward: torch.nn.Module | LearnedReward | None,
     config: PPOConfig,
     seed: int,
     out_dir: Path,
@@ -68,50 +81,112 @@ def train_policy(
     normalize_reward: bool = True,
     env_kwargs: dict | None = None,
     progress: bool = False,
+    curve_path: Path | None = None,
+    total_timesteps: int | None = None,
 ) -> Checkpoint:
-    """Train one agent on R̂ and save it as a checkpoint (model + VecNormalize) in ``out_dir``."""
-    env = make_learned_reward_env(reward_net, config, target_velocity, normalize_reward, env_kwargs)
+    """Train one agent and save it as a checkpoint (model + VecNormalize) in ``out_dir``.
+
+    ``reward`` is R̂ (a net or a :class:`LearnedReward`), or None for the ground-truth
+    reward. ``total_timesteps`` overrides ``config.total_timesteps`` (0: untrained). The
+    learning curve goes to ``curve_path``.
+    """
+    steps = config.total_timesteps if total_timesteps is None else total_timesteps
+    env = make_learned_reward_env(reward, config, target_velocity, normalize_reward, env_kwargs)
     model = make_ppo(env, config, seed)
-    log.info("agent seed %d: %d timesteps on the learned reward", seed, config.total_timesteps)
+    what = "the ground-truth reward" if reward is None else "the learned reward"
+    label = f"agent seed {seed}"
+    log.info("%s: %d timesteps on %s", label, steps, what)
+    curve = LearningCurveCallback(curve_path, max(steps, 1), label)
     start = time.perf_counter()
-    model.learn(total_timesteps=config.total_timesteps, progress_bar=progress)
-    log.info("agent seed %d: trained in %.0f s", seed, time.perf_counter() - start)
+    if steps > 0:
+        model.learn(total_timesteps=steps, callback=curve, progress_bar=progress)
+    log.info("%s: trained in %.0f s", label, time.perf_counter() - start)
     out_dir.mkdir(parents=True, exist_ok=True)
     ckpt = save_checkpoint(model, env, out_dir, model.num_timesteps)
+    curve.save()
     env.close()
     return ckpt
 
 
-@dataclass(frozen=True)
-class PolicyEvaluation:
-    """One agent's evaluation trajectory, summed (section 5.2)."""
+PROTOCOLS = ("mean_action", "sampled")
+"""Evaluation protocols: the Gaussian's mean action, or actions sampled from it."""
 
+
+@dataclass(frozen=True)
+class EpisodeResult:
+    """One evaluation episode of Λ steps (section 5.2) and where the snake ended up."""
+
+    seed: int
     distance: float
     power_reward: float
     ground_truth_return: float
-    kept: bool
+    dx: float
+    dy: float
+    final_yaw: float
 
-    def to_dict(self) -> dict[str, float | bool]:
+    def to_dict(self) -> dict[str, float]:
         return asdict(self)
 
 
-def evaluate_policy(
-    ckpt: Checkpoint,
-    settings: RolloutSettings,
-    env_kwargs: dict | None = None,
-    min_distance: float = MIN_DISTANCE,
-) -> PolicyEvaluation:
-    """Roll the agent out for one Λ-step episode; ĝ^d, ĝ^{r_p} and the true return."""
-    model, vec_normalize = load_checkpoint(ckpt)
-    actor = NumpyGaussianActor.from_sb3(model, vec_normalize)
-    env = PlanarSnakeEnv(**(env_kwargs or {}))
-    traj = rollout(actor, env, settings, ckpt.timestep, settings.seed)
-    return PolicyEvaluation(
+def summarize_episode(traj: Trajectory, start: tuple, end: tuple, seed: int) -> EpisodeResult:
+    """ĝ^d, ĝ^{r_p}, the true return and the displacement of one episode."""
+    return EpisodeResult(
+        seed=seed,
         distance=traj.cumulative_distance,
         power_reward=traj.cumulative_power_reward,
         ground_truth_return=traj.cumulative_reward,
-        kept=traj.cumulative_distance >= min_distance,
+        dx=end[0] - start[0],
+        dy=end[1] - start[1],
+        final_yaw=math.remainder(end[2], 2 * math.pi),
     )
+
+
+def evaluation_episode(
+    actor: NumpyGaussianActor,
+    env: PlanarSnakeEnv,
+    settings: RolloutSettings,
+    timestep: int,
+    seed: int,
+) -> tuple[Trajectory, EpisodeResult]:
+    """One Λ-step episode of ``actor`` and its summary (``settings.deterministic``: mean)."""
+    env.reset(seed=seed)
+    start = env.pose()  # rollout resets with the same seed: the same start pose
+    traj = rollout(actor, env, settings, timestep, seed)
+    return traj, summarize_episode(traj, start, env.pose(), seed)
+
+
+def evaluate_agent(
+    ckpt: Checkpoint,
+    settings: RolloutSettings,
+    seeds: Sequence[int],
+    env_kwargs: dict | None = None,
+) -> dict[str, list[EpisodeResult]]:
+    """Each protocol of :data:`PROTOCOLS` over ``seeds``: one episode per seed."""
+    if not seeds:
+        raise ValueError("seeds: need at least one evaluation seed")
+    model, vec_normalize = load_checkpoint(ckpt)
+    actor = NumpyGaussianActor.from_sb3(model, vec_normalize)
+    env = PlanarSnakeEnv(**(env_kwargs or {}))
+    results: dict[str, list[EpisodeResult]] = {}
+    for protocol in PROTOCOLS:
+        proto = replace(settings, deterministic=protocol == "mean_action")
+        results[protocol] = [
+            evaluation_episode(actor, env, proto, ckpt.timestep, s)[1] for s in seeds
+        ]
+    return results
+
+
+def protocol_summary(
+    episodes: Sequence[EpisodeResult], min_distance: float = MIN_DISTANCE
+) -> dict[str, float]:
+    """Mean and population std over episodes of every measured quantity."""
+    out: dict[str, float] = {}
+    for key in ("distance", "power_reward", "ground_truth_return", "dx", "dy", "final_yaw"):
+        values = np.array([getattr(e, key) for e in episodes], dtype=float)
+        out[f"{key}_mean"] = float(values.mean())
+        out[f"{key}_std"] = float(values.std())
+    out["n_moved_min_distance"] = int(sum(e.distance >= min_distance for e in episodes))
+    return out
 
 
 def net_for_agent(agent: int, net_seeds: Sequence[int]) -> int:

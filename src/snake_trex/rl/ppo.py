@@ -48,6 +48,8 @@ from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv
 from snake_trex.curriculum import CurriculumWrapper, TargetVelocityCurriculum
 from snake_trex.envs.snake import PlanarSnakeEnv
 
+MONITOR_KEYWORDS = ("episode_distance", "episode_power_reward", "target_velocity")
+"""Info keys of an episode's last step that ``Monitor`` copies into its episode record."""
 ALLOWED_N_ENVS = (1, 2, 4, 8)  # divide both the 2048-step batch and the 5000-step checkpoint
 
 
@@ -114,7 +116,7 @@ def _make_snake(
     env: gym.Env = PlanarSnakeEnv(**env_kwargs)
     if curriculum is not None:
         env = CurriculumWrapper(env, curriculum, rank=rank, n_envs=n_envs)
-    return Monitor(env, info_keywords=("episode_distance",))
+    return Monitor(env, info_keywords=MONITOR_KEYWORDS)
 
 
 def make_vec_env(

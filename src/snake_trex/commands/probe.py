@@ -1,0 +1,97 @@
+"""The reward-probe stage command: what every reward net prefers (docs/rl.md)."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import typer
+
+from snake_trex.commands._common import (
+    DEMOS_OPTION,
+    PARAMS_OPTION,
+    fail,
+    load_params_or_exit,
+    load_split_or_exit,
+    setup_logging,
+)
+
+
+def probe(
+    params: Path = PARAMS_OPTION,
+    demonstrations: Path = DEMOS_OPTION,
+    reward_dir: Path = typer.Option(Path("models/reward"), help="Directory of reward nets."),
+    policy_dir: Path | None = typer.Option(
+        Path("models/policy"), help="Agents to probe with their own episode (skip: none)."
+    ),
+    out: Path = typer.Option(Path("repro/probe/probe.csv"), help="Probe table (CSV)."),
+) -> None:
+    """Score fixed behaviours and every agent's own episode with every reward net."""
+    start = time.perf_counter()
+    setup_logging()
+    p = load_params_or_exit(params)
+    import math
+
+    import torch
+
+    from snake_trex.envs.snake import PlanarSnakeEnv
+    from snake_trex.evaluation.probe import (
+        demonstration_groups,
+        fixed_behaviours,
+        format_probe,
+        probe_rows,
+    )
+    from snake_trex.prefnet import PrefNetFileError, load_prefnet, predict_returns
+    from snake_trex.rl.actor import NumpyGaussianActor
+    from snake_trex.rl.checkpoints import CheckpointFileError, list_checkpoints, load_checkpoint
+    from snake_trex.rl.policy import evaluation_episode
+    from snake_trex.rl.rollout import RolloutSettings
+    from snake_trex.tables import atomic_write_text
+
+    torch.set_num_threads(1)
+    train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test)
+    nets = {}
+    for approach in p.reward_net.approaches:
+        for seed in p.reward_net.seeds:
+            try:
+                nets[f"{approach}_{seed}"] = load_prefnet(reward_dir / f"{approach}_{seed}.pt")
+            except PrefNetFileError as err:
+                raise fail(str(err)) from None
+    env = PlanarSnakeEnv(**p.env.kwargs())
+    r = p.rollout
+    behaviours = {
+        name: [t]
+        for name, t in fixed_behaviours(
+            env, r.steps, r.target_velocity, math.exp(p.policy.log_std_init), r.seed
+        ).items()
+    }
+    behaviours.update(demonstration_groups(train))
+    if policy_dir is not None:
+        settings = RolloutSettings(r.steps, r.target_velocity, True, r.seed)
+        for approach in p.reward_net.approaches:
+            for agent in p.policy.agents:
+                directory = policy_dir / f"{approach}_{agent}"
+                try:
+                    ckpts = list_checkpoints(directory)
+                    if len(ckpts) != 1:
+                        raise fail(f"{directory}: expected one trained agent, found {len(ckpts)}")
+                    model, vec_normalize = load_checkpoint(ckpts[0])
+                except (FileNotFoundError, CheckpointFileError) as err:
+                    raise fail(str(err)) from None
+                actor = NumpyGaussianActor.from_sb3(model, vec_normalize)
+                seed = p.policy.evaluation_seeds[0]
+                traj, _ = evaluation_episode(actor, env, settings, ckpts[0].timestep, seed)
+                behaviours[f"agent:{approach}_{agent}"] = [traj]
+    scorers = {
+        name: (lambda states, net=net: predict_returns(net, states)) for name, net in nets.items()
+    }
+    rows = probe_rows(scorers, behaviours)
+    atomic_write_text(out, format_probe(rows))
+    typer.echo(
+        f"probe: {len(nets)} nets x {len(behaviours)} behaviours -> {out} "
+        f"({time.perf_counter() - start:.0f} s)"
+    )
+
+
+def register(app: typer.Typer) -> None:
+    app.command("probe")(probe)

@@ -1,0 +1,1 @@
+"""Evaluation of the method: what the learned reward prefers (the reward probe)."""
