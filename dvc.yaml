@@ -81,20 +81,22 @@ stages:
       agent: ${policy.agents}
     cmd: >-
       repro train-policy --approach ${item.approach} --agent ${item.agent}
-      --reward-dir models/reward --out models/policy --no-progress
+      --reward-dir models/reward --demonstrations data/demonstrations.npz --out models/policy
+      --curve repro/curves/policy/${item.approach}_${item.agent}.tsv --no-progress
     deps:
       - models/reward
-      - src/snake_trex/rl/policy.py
-      - src/snake_trex/rl/reward_wrapper.py
-      - src/snake_trex/rl/ppo.py
-      - src/snake_trex/envs
+      - data/demonstrations.npz
+      - src/snake_trex
     params:
       - env
+      - data
       - rollout.target_velocity
       - reward_net.seeds
       - policy
     outs:
       - models/policy/${item.approach}_${item.agent}
+      - repro/curves/policy/${item.approach}_${item.agent}.tsv:
+          cache: false
 
   evaluate_policy:
     matrix:
@@ -105,13 +107,71 @@ stages:
       --out repro/metrics/policy/${item.approach}_${item.agent}.json
     deps:
       - models/policy/${item.approach}_${item.agent}
-      - src/snake_trex/rl/rollout.py
+      - src/snake_trex
     params:
       - env
       - rollout
       - policy.min_distance
+      - policy.evaluation_seeds
+      - policy.table_protocol
     metrics:
       - repro/metrics/policy/${item.approach}_${item.agent}.json:
+          cache: false
+
+  control:
+    matrix:
+      kind: ${controls.kinds}
+    cmd: >-
+      repro train-control --kind ${item.kind} --out models/control
+      --curve repro/curves/control/${item.kind}.tsv --no-progress
+    deps:
+      - src/snake_trex
+    params:
+      - env
+      - rollout.target_velocity
+      - policy
+      - controls
+    outs:
+      - models/control/${item.kind}
+      - repro/curves/control/${item.kind}.tsv:
+          cache: false
+
+  evaluate_control:
+    matrix:
+      kind: ${controls.kinds}
+    cmd: >-
+      repro evaluate-policy --policy models/control/${item.kind}
+      --out repro/metrics/control/${item.kind}.json
+    deps:
+      - models/control/${item.kind}
+      - src/snake_trex
+    params:
+      - env
+      - rollout
+      - policy.min_distance
+      - policy.evaluation_seeds
+      - policy.table_protocol
+    metrics:
+      - repro/metrics/control/${item.kind}.json:
+          cache: false
+
+  probe:
+    cmd: >-
+      repro probe --demonstrations data/demonstrations.npz --reward-dir models/reward
+      --policy-dir models/policy --out repro/probe/probe.csv
+    deps:
+      - data/demonstrations.npz
+      - models/reward
+      - models/policy
+      - src/snake_trex
+    params:
+      - env
+      - rollout
+      - data
+      - reward_net
+      - policy
+    outs:
+      - repro/probe/probe.csv:
           cache: false
 
   tables:
@@ -159,6 +219,12 @@ stages:
           cache: false
 
 plots:
+  - repro/curves/policy:
+      x: timestep
+      y: [learned_return, ground_truth_return, distance]
+  - repro/curves/control:
+      x: timestep
+      y: [ground_truth_return, distance]
   - repro/figures/figure_5_2.png
   - repro/figures/figure_5_4.png
   - repro/figures/figure_5_5.png

@@ -31,7 +31,7 @@ demonstrator:              # table A.1 (PPO1 names -> SB3, see snake_trex.rl.ppo
   clip_obs: 5.0            # PPO1's observation normalisation clipped to +-5
   seed: 0                  # silent; the thesis trained one demonstrator
   checkpoint_every: 5000   # checkpoint every 5000th timestep, 300 in all (4.1)
-  curriculum:              # target-velocity curriculum (2.4.1)
+  curriculum:              # warm-up from 2.4.1; per-episode cycling from the original env code
     warmup_episodes: 100   # "during the first 100 episodes the velocity is kept at 0.1 m/s"
     warmup_velocity: 0.1
     cycle: [0.05, 0.10, 0.15, 0.20, 0.25]  # "from 0.05 to 0.25 m/s" in steps of 0.05

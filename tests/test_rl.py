@@ -12,8 +12,15 @@ from snake_trex.curriculum import TargetVelocityCurriculum
 from snake_trex.prefnet import PrefNet
 from snake_trex.rl.actor import NumpyGaussianActor
 from snake_trex.rl.checkpoints import list_checkpoints, load_checkpoint
+from snake_trex.rl.curves import CURVE_COLUMNS, read_curve
 from snake_trex.rl.demonstrator import train_demonstrator
-from snake_trex.rl.policy import evaluate_policy, make_learned_reward_env, train_policy
+from snake_trex.rl.policy import (
+    PROTOCOLS,
+    evaluate_agent,
+    make_learned_reward_env,
+    protocol_summary,
+    train_policy,
+)
 from snake_trex.rl.ppo import PPOConfig, make_ppo, make_vec_env
 from snake_trex.rl.reward_wrapper import LearnedRewardVecEnv
 from snake_trex.rl.rollout import RolloutSettings, rollout_checkpoints
@@ -139,13 +146,57 @@ def test_ppo_is_deterministic_for_a_seed() -> None:
 def test_train_and_evaluate_policy_on_learned_reward(tmp_path: Path) -> None:
     torch.manual_seed(1)
     net = PrefNet()
+    curve_path = tmp_path / "curve.tsv"
     ckpt = train_policy(
-        net, TINY, seed=0, out_dir=tmp_path / "agent", target_velocity=0.1, env_kwargs=SHORT
+        net,
+        TINY,
+        seed=0,
+        out_dir=tmp_path / "agent",
+        target_velocity=0.1,
+        env_kwargs=SHORT,
+        curve_path=curve_path,
     )
     assert list_checkpoints(tmp_path / "agent") == [ckpt]
-    result = evaluate_policy(ckpt, RolloutSettings(steps=100, seed=0), SHORT, min_distance=1.0)
-    assert np.isfinite(result.distance) and 0 <= result.power_reward <= 100
-    assert result.kept == (result.distance >= 1.0)
+    # The learning curve: one row per finished training episode (2048 steps / 100 = 20).
+    curve = read_curve(curve_path)
+    assert set(curve) == set(CURVE_COLUMNS) and curve["timestep"].size == 20
+    assert np.isfinite(curve["learned_return"]).all()
+    assert np.allclose(curve["action_std"], np.exp(TINY.log_std_init), rtol=0.2)
+    assert (curve["power_reward"] <= 100).all() and (curve["power_reward"] > 0).all()
+
+    settings = RolloutSettings(steps=100, seed=0)
+    episodes = evaluate_agent(ckpt, settings, [0, 1], SHORT)
+    assert set(episodes) == set(PROTOCOLS)
+    again = evaluate_agent(ckpt, settings, [0, 1], SHORT)
+    assert episodes == again  # both protocols are seeded
+    mean, sampled = episodes["mean_action"], episodes["sampled"]
+    assert [e.seed for e in mean] == [0, 1]
+    assert mean != sampled
+    for e in mean + sampled:
+        # Power reward per step is in (0, 1]; the true return cannot exceed it (r = r_v r_p).
+        assert 0 < e.power_reward <= 100 and 0 <= e.ground_truth_return <= e.power_reward
+        # The distance approaches a target straight ahead along +x: close to dx.
+        assert abs(e.dx - e.distance) < 0.15
+    summary = protocol_summary(mean, min_distance=1.0)
+    assert summary["distance_mean"] == pytest.approx(np.mean([e.distance for e in mean]))
+    assert summary["n_moved_min_distance"] == sum(e.distance >= 1.0 for e in mean)
+
+
+def test_ground_truth_and_untrained_controls(tmp_path: Path) -> None:
+    untrained = train_policy(
+        None, TINY, 0, tmp_path / "u", 0.1, env_kwargs=SHORT, total_timesteps=0
+    )
+    assert untrained.timestep == 0
+    model, _ = load_checkpoint(untrained)
+    assert torch.allclose(model.policy.log_std, torch.full((8,), TINY.log_std_init))
+    curve_path = tmp_path / "gt.tsv"
+    trained = train_policy(
+        None, TINY, 0, tmp_path / "g", 0.1, env_kwargs=SHORT, curve_path=curve_path
+    )
+    assert trained.timestep == TINY.total_timesteps
+    curve = read_curve(curve_path)
+    assert np.isnan(curve["learned_return"]).all()  # no learned reward on the true reward
+    assert (curve["ground_truth_return"] >= 0).all()
 
 
 def test_learned_reward_env_is_normalised() -> None:

@@ -1,7 +1,10 @@
-"""Target-velocity curriculum of the demonstrator training (section 2.4.1).
+"""Target-velocity curriculum of the demonstrator training.
 
-0.1 m/s for the first 100 episodes ("to allow easier learning by keeping the target
-constant"), then one value per episode cycling through 0.05, 0.10, ..., 0.25 m/s.
+Section 2.4.1 gives the warm-up, 0.1 m/s for the first 100 episodes ("to allow easier
+learning by keeping the target constant"), and says the target "increases from 0.05 to
+0.25 m/s ... incremented by 0.05 m/s". The *per-episode cycling* through 0.05, 0.10,
+..., 0.25 m/s after the warm-up is not in the thesis: it is what the original
+environment (the public RL_Snake package of Lemke and Bing) does, and we follow it.
 """
 
 from __future__ import annotations
