@@ -15,7 +15,7 @@
 # Scale: `policy.total_timesteps` below (shorter than the thesis' 1 M; PPO's linear
 # schedules anneal to 0 at the end of every run, and the curves are kept to show
 # whether the returns have settled). Stage A screens every variant on the Pair approach;
-# stage B runs the two best of stage A by the criterion, and the baseline, on the
+# stage B runs the best of stage A by the criterion, and the baseline, on the
 # Triplet and NaiveTriplet approaches.
 scale:
   policy:
@@ -23,7 +23,7 @@ scale:
     agents: [0, 1, 2]
 approaches_a: [pair]
 approaches_b: [triplet, naive_triplet]
-n_best: 2
+n_best: 1
 
 # Controls through the same stage code at the study's scale.
 controls: [untrained, untrained_log_std_0, ground_truth]
