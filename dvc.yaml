@@ -197,25 +197,49 @@ stages:
       - repro/metrics/ranking.json
       - repro/metrics/policy
       - repro/metrics/demonstrations.json
-      - src/snake_trex/figures.py
+      - repro/curves
+      - repro/probe/probe.csv
+      - src/snake_trex
     params:
       - data
       - reward_net
       - policy
+      - controls
     outs:
       - repro/figures:
           cache: false
 
   compare:
-    cmd: >-
-      repro compare-tables --regenerated-dir repro/tables --format markdown
-      --output repro/comparison.md --no-fail
+    cmd:
+      - >-
+        repro compare-tables --regenerated-dir repro/tables --format markdown
+        --output repro/comparison.md --no-fail
+      - >-
+        repro compare-tables --regenerated-dir repro/tables/unfiltered --format markdown
+        --output repro/comparison_unfiltered.md --no-fail
     deps:
       - repro/tables
       - paper_tables
-      - src/snake_trex/compare.py
+      - src/snake_trex
     outs:
       - repro/comparison.md:
+          cache: false
+      - repro/comparison_unfiltered.md:
+          cache: false
+
+  controls:
+    cmd: repro audit-controls
+    deps:
+      - repro/metrics/policy
+      - repro/metrics/control
+      - paper_tables
+      - src/snake_trex
+    params:
+      - reward_net.approaches
+      - policy.agents
+      - controls
+    outs:
+      - repro/controls.md:
           cache: false
 
 plots:

@@ -49,6 +49,18 @@ def test_bad_parameters_name_the_key(tmp_path: Path) -> None:
         "reward_net.approaches": {"reward_net": {"approaches": ["pair", "quadruplet"]}},
         "policy.nonsense": {"policy": {"nonsense": 3}},
         "rollout.deterministic": {"rollout": {"deterministic": "sometimes"}},
+        # the learned-reward choices and the evaluation (docs/rl.md)
+        "policy.reward_ensemble": {"policy": {"reward_ensemble": "median"}},
+        "policy.ensemble_std_weight": {"policy": {"ensemble_std_weight": -1.0}},
+        "policy.reward_bound": {"policy": {"reward_bound": "sometimes"}},
+        "policy.ctrl_cost": {"policy": {"ctrl_cost": float("inf")}},
+        "policy.evaluation_seeds": {"policy": {"evaluation_seeds": [0, 1, 2]}},
+        "policy.table_protocol": {"policy": {"table_protocol": "best_of_five"}},
+        "policy.agents": {"policy": {"agents": [0, -1]}},
+        "reward_net.seeds": {"reward_net": {"seeds": [0, 0, 2]}},
+        "reward_net.input_normalization": {"reward_net": {"input_normalization": "minmax"}},
+        "reward_net.weight_decay": {"reward_net": {"weight_decay": -0.1}},
+        "controls.kinds": {"controls": {"kinds": ["untrained", "untrained"]}},
     }
     for key, overrides in cases.items():
         path = _params_with(tmp_path, overrides)
@@ -109,6 +121,62 @@ def test_missing_and_malformed_inputs(tmp_path: Path) -> None:
         app, ["make-tables", "--params", params, "--ranking", str(tmp_path / "no.json")]
     )
     assert result.exit_code == 2 and "no.json" in result.output
+
+
+def test_a_params_file_cut_off_halfway_names_the_missing_sections(tmp_path: Path) -> None:
+    text = (ROOT / "params.yaml").read_text()
+    path = tmp_path / "cut.yaml"
+    path.write_text(text[: text.index("\npolicy:")])
+    result = runner.invoke(app, ["params", "--base", str(path)])
+    assert result.exit_code == 2 and "Traceback" not in result.output
+    assert "policy: Field required" in result.output
+    assert "controls: Field required" in result.output
+
+
+def test_rl_commands_reject_missing_and_corrupt_nets_and_agents(tmp_path: Path) -> None:
+    params = str(ROOT / "params.yaml")
+    nets = tmp_path / "nets"
+    nets.mkdir()
+    (nets / "pair_0.pt").write_bytes(b"")
+    base = ["train-policy", "--params", params, "--approach", "pair", "--reward-dir", str(nets)]
+    result = runner.invoke(app, [*base, "--agent", "0"])
+    assert result.exit_code == 2 and "pair_0.pt" in result.output
+    assert not result.output.rstrip().endswith(":")  # the reason is never blank
+    result = runner.invoke(app, [*base, "--agent", "1"])
+    assert (
+        result.exit_code == 2 and "pair_1.pt" in result.output and "does not exist" in result.output
+    )
+    result = runner.invoke(app, [*base, "--agent", "7"])
+    assert result.exit_code == 2 and "--agent" in result.output and "policy.agents" in result.output
+    result = runner.invoke(app, [*base, "--agent", "-1"])
+    assert result.exit_code == 2 and "--agent" in result.output
+    result = runner.invoke(app, ["train-control", "--params", params, "--kind", "oracle"])
+    assert result.exit_code == 2 and "--kind" in result.output
+    # a corrupt agent: the model .zip and the statistics are named
+    agent = tmp_path / "agent"
+    agent.mkdir()
+    (agent / "ckpt_00000000.zip").write_bytes(b"junk")
+    (agent / "ckpt_00000000.vecnormalize.pkl").write_bytes(b"junk")
+    (agent / "agent.json").write_text("{}")
+    out = tmp_path / "eval.json"
+    result = runner.invoke(
+        app, ["evaluate-policy", "--params", params, "--policy", str(agent), "--out", str(out)]
+    )
+    assert result.exit_code == 2 and "vecnormalize.pkl" in result.output
+    assert "Traceback" not in result.output and not out.exists()
+    result = runner.invoke(
+        app,
+        [
+            "probe",
+            "--params",
+            params,
+            "--demonstrations",
+            str(tmp_path / "none.npz"),
+            "--out",
+            str(tmp_path / "p.csv"),
+        ],
+    )
+    assert result.exit_code == 2 and "none.npz" in result.output
 
 
 def test_gait_command_prints_the_episode() -> None:

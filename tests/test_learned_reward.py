@@ -194,3 +194,30 @@ def test_probe_scores_every_behaviour_with_every_net() -> None:
     expected = predict_returns(nets[1], np.stack([t.states for t in groups["demos_late"]]))
     assert row.g_hat == pytest.approx(float(expected.mean()))
     assert format_probe(rows).count("\n") == len(rows) + 1
+
+
+def test_controls_audit_verdicts() -> None:
+    from snake_trex.evaluation.controls import (
+        Stat,
+        control_rows,
+        indistinguishable,
+        render_controls,
+    )
+
+    control = Stat(mean=1.4, std=0.5)
+    assert indistinguishable(2.9, control) and not indistinguishable(2.91, control)
+    assert indistinguishable(-0.1, control) and not indistinguishable(-0.11, control)
+    stats = {"distance": Stat(1.4, 0.5), "power_reward": Stat(586.0, 5.5)}
+    controls = {"untrained_log_std_0": {"sampled": stats}, "ground_truth": {"sampled": stats}}
+    printed = {"table_5_4": {"pair": 6.76}, "table_5_3": {"pair": 590.0}}
+    ours = {"mean_action": {"distance": {"pair": 1.0}, "power_reward": {"pair": 900.0}}}
+    rows = control_rows(printed, ours, controls)
+    by = {(r.table, r.source): r for r in rows}
+    # only untrained controls judge; the ground-truth control is shown, not used as a null
+    assert set(by["table_5_4", "thesis"].verdicts) == {"untrained_log_std_0/sampled"}
+    assert by["table_5_4", "thesis"].verdicts["untrained_log_std_0/sampled"] is False
+    assert by["table_5_3", "thesis"].verdicts["untrained_log_std_0/sampled"] is True
+    assert by["table_5_4", "ours (mean_action)"].verdicts["untrained_log_std_0/sampled"] is True
+    text = render_controls(rows, controls)
+    assert "Of the thesis' 2 printed agent means, 1 are indistinguishable" in text
+    assert "table_5_3 pair" in text

@@ -105,11 +105,70 @@ def write_figures(
     figure_5_2(ranking, paths[0])
     figure_5_4(agents, demos, paths[1])
     figure_5_5(ranking, paths[2])
-    atomic_write_text(directory / "README.md", _figure_index(paths))
     return paths
+
+
+def write_figure_index(directory: Path, paths: list[Path]) -> None:
+    """``README.md`` of the figures directory, showing every figure."""
+    atomic_write_text(directory / "README.md", _figure_index(paths))
 
 
 def _figure_index(paths: list[Path]) -> str:
     lines = ["# Regenerated figures", ""]
     lines += [f"![{p.stem}]({p.name})" for p in paths]
     return "\n".join(lines) + "\n"
+
+
+def figure_learning_curves(
+    curves: Mapping[str, Mapping[str, np.ndarray]],
+    controls: Mapping[str, Mapping[str, np.ndarray]],
+    approach: str,
+    path: Path,
+) -> None:
+    """Learned vs ground-truth return (and distance) per episode over training, all agents.
+
+    ``curves`` maps agent names to learning curves (:mod:`snake_trex.rl.curves`);
+    ``controls`` adds the ground-truth control's curve as a reference.
+    """
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.4))
+    for name, c in sorted(curves.items()):
+        t = c["timestep"] / 1e6
+        axes[0].plot(t, c["learned_return"], lw=0.7, label=name)
+        axes[1].plot(t, c["ground_truth_return"], lw=0.7, label=name)
+        axes[2].plot(t, c["distance"], lw=0.7, label=name)
+    for name, c in sorted(controls.items()):
+        t = c["timestep"] / 1e6
+        axes[1].plot(t, c["ground_truth_return"], "k--", lw=0.8, label=f"control: {name}")
+        axes[2].plot(t, c["distance"], "k--", lw=0.8, label=f"control: {name}")
+    axes[0].set_title(f"{_label(approach)}: learned return Σ r̂ (before normalisation)")
+    axes[1].set_title("ground-truth return Σ r (eq. 2.30a)")
+    axes[2].set_title("distance per episode (m)")
+    axes[2].axhline(0.0, color="grey", lw=0.5)
+    for ax in axes:
+        ax.set_xlabel("timestep (millions)")
+    axes[2].legend(fontsize=6)
+    _save(fig, path)
+
+
+def figure_reward_probe(rows: list[Mapping[str, Any]], path: Path) -> None:
+    """ĝ of every behaviour per approach (mean over seeds) against its distance."""
+    approaches = sorted({r["net"].rsplit("_", 1)[0] for r in rows})
+    fig, axes = plt.subplots(
+        1, len(approaches), figsize=(4.6 * len(approaches), 3.8), squeeze=False
+    )
+    for ax, approach in zip(axes[0], approaches, strict=True):
+        mine = [r for r in rows if r["net"].rsplit("_", 1)[0] == approach]
+        behaviours = sorted({r["behaviour"] for r in mine})
+        for b in behaviours:
+            sel = [r for r in mine if r["behaviour"] == b]
+            g = float(np.mean([r["g_hat"] for r in sel]))
+            d = float(sel[0]["distance"])
+            agent = b.startswith("agent:")
+            ax.scatter(d, g, s=12 if agent else 30, c="grey" if agent else "tab:red")
+            if not agent:
+                ax.annotate(b, (d, g), fontsize=6, xytext=(2, 2), textcoords="offset points")
+        ax.set_title(f"R̂ of {_label(approach)} (mean over seeds)")
+        ax.set_xlabel("distance of the behaviour (m)")
+        ax.set_ylabel("ĝ = Σ r̂ over the episode")
+        ax.axvline(0.0, color="grey", lw=0.5)
+    _save(fig, path)

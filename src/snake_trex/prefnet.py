@@ -213,6 +213,12 @@ def predict_returns(
     return result
 
 
+def _first_line(exc: BaseException) -> str:
+    """The first line of an exception's message, or its type when the message is empty."""
+    text = str(exc).strip()
+    return text.splitlines()[0] if text else type(exc).__name__
+
+
 def save_prefnet(path: str | os.PathLike[str], net: PrefNet) -> None:
     """Save ``net.state_dict()`` to ``path`` atomically (temp file + ``os.replace``)."""
     path = Path(path)
@@ -249,10 +255,10 @@ def load_prefnet(
         state = torch.load(path, map_location="cpu", weights_only=True)
     except (RuntimeError, EOFError, OSError, pickle.UnpicklingError, zipfile.BadZipFile) as exc:
         raise PrefNetFileError(
-            f"{path}: cannot read PrefNet weights (corrupt or truncated?): {exc}"
+            f"{path}: cannot read PrefNet weights (corrupt or truncated?): {_first_line(exc)}"
         ) from exc
     except Exception as exc:
-        raise PrefNetFileError(f"{path}: cannot read PrefNet weights: {exc!r}") from exc
+        raise PrefNetFileError(f"{path}: cannot read PrefNet weights: {_first_line(exc)}") from exc
     if not isinstance(state, dict) or not all(isinstance(v, torch.Tensor) for v in state.values()):
         raise PrefNetFileError(
             f"{path}: expected a state_dict of tensors, got {type(state).__name__}"

@@ -7,7 +7,13 @@ from pathlib import Path
 
 import typer
 
-from snake_trex.commands._common import PARAMS_OPTION, load_params_or_exit, read_json, write_json
+from snake_trex.commands._common import (
+    PARAMS_OPTION,
+    fail,
+    load_params_or_exit,
+    read_json,
+    write_json,
+)
 
 RANKING_OPTION = typer.Option(Path("repro/metrics/ranking.json"), help="evaluate-ranking output.")
 POLICY_OPTION = typer.Option(Path("repro/metrics/policy"), help="evaluate-policy outputs.")
@@ -77,15 +83,55 @@ def make_figures(
     ranking: Path = RANKING_OPTION,
     policy: Path = POLICY_OPTION,
     demonstrations: Path = DEMOS_OPTION,
+    curves: Path = typer.Option(Path("repro/curves"), help="Learning curves (policy/, control/)."),
+    probe: Path = typer.Option(Path("repro/probe/probe.csv"), help="Reward-probe table."),
     out: Path = typer.Option(Path("repro/figures"), help="Directory of regenerated figures."),
 ) -> None:
-    """Figures 5.2, 5.4 and 5.5 as PNG (unfiltered: every net and agent is drawn)."""
+    """Figures 5.2, 5.4, 5.5, the learning curves and the reward probe as PNG."""
     start = time.perf_counter()
-    from snake_trex.figures import write_figures
-    from snake_trex.provenance import collect_provenance, write_provenance
+    import csv
 
+    from snake_trex.figures import (
+        figure_learning_curves,
+        figure_reward_probe,
+        write_figure_index,
+        write_figures,
+    )
+    from snake_trex.provenance import collect_provenance, write_provenance
+    from snake_trex.rl.curves import read_curve
+
+    p = load_params_or_exit(params)
     ranking_data, agents, demos, _ = _inputs(params, ranking, policy, demonstrations)
+
+    def curve(path: Path):  # type: ignore[no-untyped-def]
+        try:
+            return read_curve(path)
+        except ValueError as err:
+            raise fail(str(err)) from None
+
+    controls = {
+        kind: curve(curves / "control" / f"{kind}.tsv")
+        for kind in p.controls.kinds
+        if kind == "ground_truth"
+    }
     paths = write_figures(ranking_data, agents, demos, out)
+    for approach in p.reward_net.approaches:
+        runs = {
+            f"{approach}_{a}": curve(curves / "policy" / f"{approach}_{a}.tsv")
+            for a in p.policy.agents
+        }
+        paths.append(out / f"curves_{approach}.png")
+        figure_learning_curves(runs, controls, approach, paths[-1])
+    try:
+        rows = [
+            {**r, "g_hat": float(r["g_hat"]), "distance": float(r["distance"])}
+            for r in csv.DictReader(probe.open())
+        ]
+    except (OSError, KeyError, ValueError) as err:
+        raise fail(f"{probe}: cannot read the reward probe ({err})") from None
+    paths.append(out / "reward_probe.png")
+    figure_reward_probe(rows, paths[-1])
+    write_figure_index(out, paths)
     write_provenance(
         out / "provenance.json", collect_provenance(params, "figures", time.perf_counter() - start)
     )

@@ -1,4 +1,4 @@
-"""The reward-probe stage command: what every reward net prefers (docs/rl.md)."""
+"""Evaluation stage commands: the reward probe and the agents beside the controls (docs/rl.md)."""
 
 from __future__ import annotations
 
@@ -13,6 +13,7 @@ from snake_trex.commands._common import (
     fail,
     load_params_or_exit,
     load_split_or_exit,
+    read_json,
     setup_logging,
 )
 
@@ -93,5 +94,62 @@ def probe(
     )
 
 
+def _stats(summary: dict) -> dict:  # type: ignore[type-arg]
+    from snake_trex.evaluation.controls import Stat
+
+    return {
+        q: Stat(float(summary[f"{q}_mean"]), float(summary[f"{q}_std"]))
+        for q in ("distance", "power_reward", "ground_truth_return")
+    }
+
+
+def audit_controls(
+    params: Path = PARAMS_OPTION,
+    policy: Path = typer.Option(Path("repro/metrics/policy"), help="evaluate-policy outputs."),
+    control: Path = typer.Option(Path("repro/metrics/control"), help="Controls' evaluations."),
+    paper_dir: Path = typer.Option(Path("paper_tables"), help="The thesis' tables as printed."),
+    out: Path = typer.Option(Path("repro/controls.md"), help="Report (Markdown)."),
+) -> None:
+    """Set the printed and regenerated agent results beside the untrained controls."""
+    setup_logging()
+    p = load_params_or_exit(params)
+    import csv
+
+    from snake_trex.evaluation.controls import QUANTITIES, control_rows, render_controls
+    from snake_trex.tables import NET_COLUMN_NAMES, atomic_write_text
+
+    controls = {}
+    for kind in p.controls.kinds:
+        d = read_json(control / f"{kind}.json")
+        controls[kind] = {k: _stats(v["summary"]) for k, v in d["protocols"].items()}
+    ours: dict[str, dict[str, dict[str, float]]] = {}
+    for approach in p.reward_net.approaches:
+        for agent in p.policy.agents:
+            d = read_json(policy / f"{approach}_{agent}.json")
+            for protocol, v in d["protocols"].items():
+                for q in QUANTITIES.values():
+                    ours.setdefault(protocol, {}).setdefault(q, {}).setdefault(approach, [])
+                    ours[protocol][q][approach].append(float(v["summary"][f"{q}_mean"]))
+    means = {
+        protocol: {q: {a: sum(v) / len(v) for a, v in by_a.items()} for q, by_a in by_q.items()}
+        for protocol, by_q in ours.items()
+    }
+    columns = {name: key for key, name in NET_COLUMN_NAMES.items()}
+    printed: dict[str, dict[str, float]] = {}
+    for table in QUANTITIES:
+        path = paper_dir / f"{table}.csv"
+        try:
+            rows = {r["Row"]: r for r in csv.DictReader(path.open())}
+            printed[table] = {
+                columns[c]: float(v) for c, v in rows["Mean"].items() if c in columns and v
+            }
+        except (OSError, KeyError, ValueError) as err:
+            raise fail(f"{path}: cannot read the printed Mean row ({err})") from None
+    text = render_controls(control_rows(printed, means, controls), controls)
+    atomic_write_text(out, text)
+    typer.echo(f"controls audit -> {out}")
+
+
 def register(app: typer.Typer) -> None:
     app.command("probe")(probe)
+    app.command("audit-controls")(audit_controls)
