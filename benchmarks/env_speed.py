@@ -31,9 +31,9 @@ import mujoco
 import numpy as np
 
 import snake_trex
+from snake_trex.envs.gait import GaitController
 from snake_trex.envs.model import CTRL_RANGE, build_snake_xml
 from snake_trex.envs.snake import PlanarSnakeEnv
-from snake_trex.gait import GaitController
 
 CANDIDATES = [(0.0125, 4), (0.01, 5), (0.005, 10), (0.0025, 20)]
 

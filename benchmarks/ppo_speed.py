@@ -29,15 +29,16 @@ from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 from snake_trex.config import load_params
 from snake_trex.envs.snake import PlanarSnakeEnv
-from snake_trex.prefnet import PrefNet
-from snake_trex.provenance import cpu_model
+from snake_trex.pipeline.provenance import cpu_model
+from snake_trex.preference.prefnet import PrefNet
 from snake_trex.rl.policy import make_learned_reward_env
-from snake_trex.rl.ppo import PPOConfig, make_ppo, make_vec_env
+from snake_trex.rl.ppo import make_ppo, make_vec_env
+from snake_trex.rl.ppo_config import PPOConfig
 
 
 def build(name: str) -> PPO:
     p = load_params("params.yaml")
-    config = PPOConfig(**p.demonstrator.model_dump(include=set(PPOConfig.model_fields)))
+    config = PPOConfig.from_section(p.demonstrator)
     if name.startswith("default-1env"):
         return PPO("MlpPolicy", DummyVecEnv([PlanarSnakeEnv]), seed=0, device="cpu")
     if name == "chosen":

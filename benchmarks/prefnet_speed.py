@@ -24,8 +24,9 @@ import time
 import numpy as np
 import torch
 
-from snake_trex.approaches import build_dataset
-from snake_trex.preference_training import DEFAULT_BATCH_SIZE, TrainConfig, train_prefnet
+from snake_trex.preference.approaches import build_dataset
+from snake_trex.preference.training import train_prefnet
+from snake_trex.testing.params import train_config
 from snake_trex.testing.synthetic import SyntheticConfig, make_trajectories
 
 
@@ -34,11 +35,11 @@ def main() -> None:
     parser.add_argument("--approach", default="pair")
     parser.add_argument("--loss", default="thesis_bce")
     parser.add_argument("--epochs", type=int, default=15)
-    parser.add_argument("--batch-size", type=int, default=DEFAULT_BATCH_SIZE)
+    parser.add_argument("--batch-size", type=int, default=train_config().batch_size)
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument(
-        "--matmul-precision", default=TrainConfig().matmul_precision, choices=["highest", "medium"]
+        "--matmul-precision", default=train_config().matmul_precision, choices=["highest", "medium"]
     )
     parser.add_argument("--verbose", action="store_true", help="log every epoch")
     args = parser.parse_args()
@@ -55,7 +56,7 @@ def main() -> None:
         trajectories, args.approach, n_sub=100, sub_len=50, rng=np.random.default_rng(args.seed + 1)
     )
     built = time.perf_counter()
-    config = TrainConfig(
+    config = train_config(
         epochs=args.epochs,
         batch_size=args.batch_size,
         loss=args.loss,

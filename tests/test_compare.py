@@ -1,4 +1,4 @@
-"""Tests of the comparison engine (snake_trex.compare) and `repro compare-tables`."""
+"""Tests of the comparison engine (snake_trex.audit.compare) and `repro compare-tables`."""
 
 from __future__ import annotations
 
@@ -11,8 +11,7 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-from snake_trex.cli import app
-from snake_trex.compare import (
+from snake_trex.audit.compare import (
     AbsoluteTolerance,
     Claim,
     ExactTolerance,
@@ -28,9 +27,10 @@ from snake_trex.compare import (
     load_claims,
     load_tolerances,
 )
-from snake_trex.paper import default_paper_dir
-from snake_trex.provenance import collect_provenance, write_provenance
-from snake_trex.tables import Table, read_table_csv, write_table
+from snake_trex.audit.paper import default_paper_dir
+from snake_trex.cli import app
+from snake_trex.pipeline.provenance import collect_provenance, write_provenance
+from snake_trex.report.tables import Table, read_table_csv, write_table
 
 PAPER = default_paper_dir()
 runner = CliRunner()
@@ -127,7 +127,7 @@ def test_statistical_judges_the_printed_value() -> None:
 
 
 def test_statistical_with_real_random_ndcg() -> None:
-    from snake_trex import metrics
+    from snake_trex.evaluation import metrics
 
     tol = StatisticalTolerance(
         kind="statistical", coverage=0.99, n_permutations=5000, seed=3, justification=J
@@ -289,7 +289,7 @@ def test_claims_file_rejects_unknown_cells_and_eval(tmp_path: Path) -> None:
     ],
 )
 def test_tolerance_file_validation(tmp_path: Path, mutate, problem: str) -> None:
-    from snake_trex.compare import load_table_dir
+    from snake_trex.audit.compare import load_table_dir
 
     data = yaml.safe_load((PAPER / "tolerances.yaml").read_text())
     mutate(data)
@@ -478,7 +478,7 @@ def test_cli_audit_thesis(tmp_path: Path) -> None:
 
 
 def test_provenance_record(tmp_path: Path) -> None:
-    from snake_trex.provenance import REQUIRED_KEYS, read_provenance, sidecar_path
+    from snake_trex.pipeline.provenance import REQUIRED_KEYS, read_provenance, sidecar_path
 
     params = tmp_path / "params.yaml"
     params.write_text("a: 1\n")

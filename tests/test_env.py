@@ -10,11 +10,11 @@ from gymnasium.utils.env_checker import check_env as gym_check_env
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
 import snake_trex
-from snake_trex.curriculum import CurriculumWrapper, TargetVelocityCurriculum
+from snake_trex.envs.curriculum import CurriculumWrapper, TargetVelocityCurriculum
+from snake_trex.envs.gait import GaitController, run_gait_episode
 from snake_trex.envs.model import ASSET_PATH, build_snake_xml
+from snake_trex.envs.rewards import ground_truth_reward
 from snake_trex.envs.snake import OBS_DIM, PlanarSnakeEnv
-from snake_trex.gait import GaitController, run_gait_episode
-from snake_trex.rewards import ground_truth_reward
 
 
 @pytest.fixture()

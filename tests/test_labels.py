@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from snake_trex.approaches import (
+from snake_trex.preference.approaches import (
     APPROACHES,
     Approach,
     build_dataset,
@@ -19,7 +19,7 @@ from snake_trex.approaches import (
     register_approach,
     sample_tuples,
 )
-from snake_trex.labels import (
+from snake_trex.preference.labels import (
     TRIPLET_TIE_LABEL,
     label_pair,
     label_pairs,
@@ -30,7 +30,7 @@ from snake_trex.labels import (
     pair_label,
     triplet_label,
 )
-from snake_trex.subtrajectories import SubTrajectories, sample_subtrajectories
+from snake_trex.preference.subtrajectories import SubTrajectories, sample_subtrajectories
 from snake_trex.testing.strategies import (
     distinct_timesteps,
     equidistant_triplets,

@@ -19,7 +19,7 @@ from snake_trex.evaluation.probe import (
     format_probe,
     probe_rows,
 )
-from snake_trex.prefnet import PrefNet, load_prefnet, predict_returns, save_prefnet
+from snake_trex.preference.prefnet import PrefNet, load_prefnet, predict_returns, save_prefnet
 from snake_trex.rl.curves import CURVE_COLUMNS, format_curve, read_curve
 from snake_trex.rl.learned_reward import (
     LearnedReward,

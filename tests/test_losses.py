@@ -10,7 +10,14 @@ import torch
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from snake_trex.losses import LOSSES, Loss, accuracy, get_loss, register_loss, tuple_correct
+from snake_trex.preference.losses import (
+    LOSSES,
+    Loss,
+    accuracy,
+    get_loss,
+    register_loss,
+    tuple_correct,
+)
 from snake_trex.testing.strategies import g_hat_and_labels
 
 torch.set_num_threads(1)

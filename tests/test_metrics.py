@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 from sklearn.metrics import ndcg_score
 
-from snake_trex.metrics import (
+from snake_trex.evaluation.metrics import (
     best_ndcg,
     ndcg,
     ndcg_of_returns,
@@ -29,7 +29,7 @@ def _printed(column: str) -> dict[int, float]:
     """The thesis' value of ``column`` for N = 200 (table 5.1) and N = 100 (table 5.2)."""
     from pathlib import Path
 
-    from snake_trex.tables import read_table_csv
+    from snake_trex.report.tables import read_table_csv
 
     paper = Path(__file__).resolve().parents[1] / "paper_tables"
     out = {}

@@ -14,7 +14,7 @@ import pytest
 import yaml
 from scipy import stats
 
-from snake_trex.compare import (
+from snake_trex.audit.compare import (
     AuditResult,
     InputError,
     RandomNdcg,
@@ -24,13 +24,13 @@ from snake_trex.compare import (
     load_table_dir,
     load_tolerances,
 )
-from snake_trex.paper import (
+from snake_trex.audit.paper import (
     HYPERPARAMETER_TABLES,
     check_hyperparameters,
     default_paper_dir,
     read_hyperparameter_table,
 )
-from snake_trex.tables import (
+from snake_trex.report.tables import (
     AGENT_ROWS,
     SUMMARY_SOURCES,
     TABLE_SPECS,

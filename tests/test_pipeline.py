@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from snake_trex.tables import TABLE_SPECS
+from snake_trex.report.tables import TABLE_SPECS
 
 ROOT = Path(__file__).resolve().parents[1]
 REGENERATED = [n for n in TABLE_SPECS if n not in ("table_A_1", "table_A_2", "table_A_3")]
@@ -95,7 +95,7 @@ def test_second_repro_does_nothing(smoke_repo: Path) -> None:
 
 @pytest.mark.slow
 def test_committed_results_match_dvc_lock(smoke_repo: Path) -> None:
-    from snake_trex.integrity import check_results, locked_outputs
+    from snake_trex.pipeline.integrity import check_results, locked_outputs
 
     outputs = locked_outputs(smoke_repo)
     assert "repro/tables" in outputs and "repro/comparison.md" in outputs
@@ -112,7 +112,7 @@ def test_committed_results_match_dvc_lock(smoke_repo: Path) -> None:
 
 def test_this_repository_results_match_dvc_lock() -> None:
     """The committed paper-scale results are the outputs dvc.lock records (issue 6)."""
-    from snake_trex.integrity import check_results
+    from snake_trex.pipeline.integrity import check_results
 
     if not (ROOT / "dvc.lock").is_file():
         pytest.skip("no dvc.lock committed yet: the paper-scale run has not been committed")

@@ -11,10 +11,9 @@ import pytest
 import torch
 from pydantic import ValidationError
 
-from snake_trex.approaches import PreferenceDataset, build_dataset
-from snake_trex.metrics import ndcg_of_returns, spearman
-from snake_trex.preference_training import TrainConfig, train_prefnet
-from snake_trex.prefnet import (
+from snake_trex.evaluation.metrics import ndcg_of_returns, spearman
+from snake_trex.preference.approaches import PreferenceDataset, build_dataset
+from snake_trex.preference.prefnet import (
     PrefNet,
     PrefNetFileError,
     load_prefnet,
@@ -22,13 +21,15 @@ from snake_trex.prefnet import (
     predict_state_rewards,
     save_prefnet,
 )
+from snake_trex.preference.training import train_prefnet
+from snake_trex.preference.trajectories import Trajectory, cumulative_rewards, split_train_test
+from snake_trex.testing.params import paper_params, train_config
 from snake_trex.testing.synthetic import (
     SyntheticConfig,
     make_preference_states,
     make_trajectories,
     true_reward,
 )
-from snake_trex.trajectories import Trajectory, cumulative_rewards, split_train_test
 
 torch.set_num_threads(1)
 
@@ -183,22 +184,24 @@ def test_load_truncated_file(tmp_path: Path) -> None:
 # ------------------------------------------------------------------ training
 
 
-def test_train_config_defaults_are_the_thesis() -> None:
-    config = TrainConfig()
-    assert (config.split_ratio, config.epochs, config.lr) == (0.9, 15, 5e-5)
-    assert config.loss == "thesis_bce"
-    assert config.matmul_precision == "medium"
-    with pytest.raises(ValidationError, match="unknown loss"):
-        TrainConfig(loss="hinge")
+def test_train_config_comes_from_params_and_validates() -> None:
+    from snake_trex.preference.train_config import TrainConfig
+
+    config = train_config()
+    assert config == paper_params().reward_net.train_config()
+    with pytest.raises(ValidationError, match="Field required"):
+        TrainConfig()  # no defaults: params.yaml is the one source of the values
+    with pytest.raises(ValueError, match="hinge"):
+        train_prefnet(_random_dataset(n=4), train_config(loss="hinge"))
     with pytest.raises(ValidationError):
-        TrainConfig(split_ratio=1.0)
+        train_config(split_ratio=1.0)
     with pytest.raises(ValidationError):
-        TrainConfig(batch_size=0)
+        train_config(batch_size=0)
 
 
 def test_training_is_deterministic_and_seed_dependent() -> None:
     ds = _random_dataset(n=50)
-    config = TrainConfig(epochs=2, batch_size=8)
+    config = train_config(epochs=2, batch_size=8)
     a, ha = train_prefnet(ds, config, seed=11)
     b, hb = train_prefnet(ds, config, seed=11)
     c, _ = train_prefnet(ds, config, seed=12)
@@ -212,14 +215,14 @@ def test_training_leaves_the_global_rng_alone() -> None:
     torch.manual_seed(123)
     expected = torch.rand(3)
     torch.manual_seed(123)
-    train_prefnet(_random_dataset(n=20), TrainConfig(epochs=1), seed=0)
+    train_prefnet(_random_dataset(n=20), train_config(epochs=1), seed=0)
     assert torch.equal(torch.rand(3), expected)
 
 
 def test_history_and_logging(caplog: pytest.LogCaptureFixture) -> None:
     ds = _random_dataset(n=40, k=3)
-    with caplog.at_level(logging.INFO, logger="snake_trex.preference_training"):
-        net, history = train_prefnet(ds, TrainConfig(epochs=3, batch_size=16), seed=0)
+    with caplog.at_level(logging.INFO, logger="snake_trex.preference.training"):
+        net, history = train_prefnet(ds, train_config(epochs=3, batch_size=16), seed=0)
     assert (history.n_train, history.n_val) == (36, 4)
     for values in (history.train_loss, history.val_loss):
         assert len(values) == 3 and all(np.isfinite(values))
@@ -228,14 +231,14 @@ def test_history_and_logging(caplog: pytest.LogCaptureFixture) -> None:
     assert history.kept_epoch == int(np.argmin(history.val_loss))
     assert sum("epoch 3/3" in r.getMessage() for r in caplog.records) == 1
     assert not net.training
-    _, last = train_prefnet(ds, TrainConfig(epochs=3, batch_size=16, keep="last"), seed=0)
+    _, last = train_prefnet(ds, train_config(epochs=3, batch_size=16, keep="last"), seed=0)
     assert last.kept_epoch == 2
     assert set(history.to_dict()) >= {"train_loss", "val_loss", "train_accuracy", "val_accuracy"}
 
 
 def test_kept_weights_reproduce_the_kept_epoch() -> None:
     ds = _random_dataset(n=40)
-    config = TrainConfig(epochs=4, batch_size=8, lr=1e-2)
+    config = train_config(epochs=4, batch_size=8, lr=1e-2)
     net, history = train_prefnet(ds, config, seed=5)
     # Rerun with as many epochs as were kept and compare the weights.
     rerun, _ = train_prefnet(
@@ -248,7 +251,7 @@ def test_kept_weights_reproduce_the_kept_epoch() -> None:
 @pytest.mark.parametrize("precision", ["highest", "medium"])
 def test_matmul_precision_is_scoped_and_deterministic(precision: str) -> None:
     ds = _random_dataset(n=30)
-    config = TrainConfig(epochs=2, batch_size=8, matmul_precision=precision)
+    config = train_config(epochs=2, batch_size=8, matmul_precision=precision)
     before = torch.get_float32_matmul_precision()
     a, _ = train_prefnet(ds, config, seed=4)
     assert torch.get_float32_matmul_precision() == before
@@ -259,7 +262,7 @@ def test_matmul_precision_is_scoped_and_deterministic(precision: str) -> None:
 
 def test_bradley_terry_refuses_triplets() -> None:
     with pytest.raises(ValueError, match=r"bradley_terry.*k = 3"):
-        train_prefnet(_random_dataset(k=3), TrainConfig(loss="bradley_terry", epochs=1))
+        train_prefnet(_random_dataset(k=3), train_config(loss="bradley_terry", epochs=1))
 
 
 # ------------------------------------------------------------------ learning works
@@ -290,7 +293,7 @@ def test_prefnet_learns_to_rank_later_trajectories(
     ds = build_dataset(train, approach, n_sub=50, sub_len=20, rng=np.random.default_rng(1))
     # Thesis learning rate and epochs; a smaller dataset and batch so that it runs in
     # seconds on one core.
-    net, history = train_prefnet(ds, TrainConfig(batch_size=16, loss=loss), seed=0)
+    net, history = train_prefnet(ds, train_config(batch_size=16, loss=loss), seed=0)
     predicted = predict_returns(net, test)
     truth = cumulative_rewards(test)
     assert np.allclose(truth, [true_reward(t.states).sum() for t in test])

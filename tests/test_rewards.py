@@ -8,7 +8,7 @@ import numpy as np
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from snake_trex.rewards import A1, ground_truth_reward, power_reward, velocity_reward
+from snake_trex.envs.rewards import A1, ground_truth_reward, power_reward, velocity_reward
 
 finite = st.floats(allow_nan=False, allow_infinity=False, min_value=-1e6, max_value=1e6)
 speeds = st.floats(min_value=-5.0, max_value=5.0, allow_nan=False)

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 import torch
 
-from snake_trex.curriculum import TargetVelocityCurriculum
-from snake_trex.prefnet import PrefNet
+from snake_trex.envs.curriculum import TargetVelocityCurriculum
+from snake_trex.preference.prefnet import PrefNet
 from snake_trex.rl.actor import NumpyGaussianActor
 from snake_trex.rl.checkpoints import list_checkpoints, load_checkpoint
 from snake_trex.rl.curves import CURVE_COLUMNS, read_curve
@@ -21,12 +21,13 @@ from snake_trex.rl.policy import (
     protocol_summary,
     train_policy,
 )
-from snake_trex.rl.ppo import PPOConfig, make_ppo, make_vec_env
+from snake_trex.rl.ppo import make_ppo, make_vec_env
 from snake_trex.rl.reward_wrapper import LearnedRewardVecEnv
 from snake_trex.rl.rollout import RolloutSettings, rollout_checkpoints
+from snake_trex.testing.params import ppo_config
 
 SHORT = {"episode_length": 100}
-TINY = PPOConfig(total_timesteps=2048, n_steps_total=512, n_envs=4, n_epochs=2, batch_size=128)
+TINY = ppo_config(total_timesteps=2048, n_steps_total=512, n_envs=4, n_epochs=2, batch_size=128)
 
 
 @pytest.fixture(scope="module")
@@ -209,6 +210,6 @@ def test_learned_reward_env_is_normalised() -> None:
 
 def test_config_rejects_bad_batches() -> None:
     with pytest.raises(ValueError, match="n_envs"):
-        PPOConfig(n_envs=3)
+        ppo_config(n_envs=3)
     with pytest.raises(ValueError, match="batch_size"):
-        PPOConfig(batch_size=100)
+        ppo_config(batch_size=100)

@@ -1,4 +1,4 @@
-"""Tests of snake_trex.tables: layout, CSV validation, atomic writes, summaries, builders."""
+"""Tests of snake_trex.report.tables: layout, CSV validation, atomic writes, summaries, builders."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from snake_trex.tables import (
+from snake_trex.report.tables import (
     AGENT_ROWS,
     TABLE_SPECS,
     Table,

@@ -9,10 +9,8 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 
-from snake_trex.subtrajectories import sample_starts, sample_subtrajectories
-from snake_trex.testing.strategies import trajectory_sets
-from snake_trex.testing.synthetic import SyntheticConfig, make_trajectories
-from snake_trex.trajectories import (
+from snake_trex.preference.subtrajectories import sample_starts, sample_subtrajectories
+from snake_trex.preference.trajectories import (
     OBS_DIM,
     Trajectory,
     TrajectoryFileError,
@@ -23,6 +21,8 @@ from snake_trex.trajectories import (
     save_trajectories,
     split_train_test,
 )
+from snake_trex.testing.strategies import trajectory_sets
+from snake_trex.testing.synthetic import SyntheticConfig, make_trajectories
 
 
 def _traj(timestep: int, length: int = 5, value: float = 0.0) -> Trajectory:

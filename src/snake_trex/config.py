@@ -1,9 +1,12 @@
 """The pipeline's parameters (``params.yaml``), validated once when a stage starts.
 
-Every section is a pydantic model with ``extra="forbid"``: an unknown key, a wrong type
-or an out-of-range value raises :class:`ConfigError` naming the file and the key (e.g.
-``params.yaml: demonstrator.total_timesteps: Input should be greater than 0``) before
-any work is done. The values and their sources are documented in ``params.yaml``.
+Every section is a pydantic model with ``extra="forbid"`` and no defaults: ``params.yaml``
+is the one source of every value (each names its source there). An unknown or missing
+key, a wrong type or an out-of-range value raises :class:`ConfigError` naming the file
+and the key (e.g. ``params.yaml: demonstrator.total_timesteps: Input should be greater
+than 0``) before any work is done. Validating imports neither torch, SB3 nor MuJoCo;
+the names of losses, which live in a torch registry, are checked by
+:func:`check_registered` when a stage starts.
 """
 
 from __future__ import annotations
@@ -11,10 +14,12 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
-from snake_trex.rl.ppo import PPOConfig
+from snake_trex import io
+from snake_trex.io import validation_messages
+from snake_trex.preference.train_config import TrainConfig
+from snake_trex.rl.ppo_config import PPOConfig
 
 
 class ConfigError(ValueError):
@@ -25,80 +30,90 @@ class _Section(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
 
+def _check_seeds(value: tuple[int, ...]) -> tuple[int, ...]:
+    """Seeds and indices must be distinct and >= 0 (DVC collapses duplicate matrix entries)."""
+    if not value:
+        raise ValueError("needs at least one entry")
+    if any(v < 0 for v in value):
+        raise ValueError(f"entries must be >= 0, got {list(value)}")
+    if len(set(value)) != len(value):
+        raise ValueError(f"entries must be distinct, got {list(value)}")
+    return value
+
+
 class EnvParams(_Section):
     """Section 2.4 and eqs. 2.28a-2.30a."""
 
-    episode_length: int = Field(1000, gt=0)
-    timestep: float = Field(0.01, gt=0)
-    frame_skip: int = Field(5, gt=0)
-    a1: float = Field(0.2, gt=0)
-    a2: float = Field(0.2, gt=0)
-    b1: float = Field(0.6, gt=0)
-    r_max: float = Field(1.0, gt=0)
+    episode_length: int = Field(gt=0)
+    timestep: float = Field(gt=0, allow_inf_nan=False)
+    frame_skip: int = Field(gt=0)
+    a1: float = Field(gt=0, allow_inf_nan=False)
+    a2: float = Field(gt=0, allow_inf_nan=False)
+    b1: float = Field(gt=0, allow_inf_nan=False)
+    r_max: float = Field(gt=0, allow_inf_nan=False)
 
     def kwargs(self) -> dict[str, Any]:
         return self.model_dump()
 
 
 class CurriculumParams(_Section):
-    warmup_episodes: int = Field(100, ge=0)
-    warmup_velocity: float = Field(0.1, ge=0)
-    cycle: tuple[float, ...] = (0.05, 0.10, 0.15, 0.20, 0.25)
+    """Target-velocity curriculum (section 2.4.1 and the original environment code)."""
+
+    warmup_episodes: int = Field(ge=0)
+    warmup_velocity: float = Field(ge=0, allow_inf_nan=False)
+    cycle: tuple[float, ...] = Field(min_length=1)
+
+    @field_validator("cycle")
+    @classmethod
+    def _finite_velocities(cls, value: tuple[float, ...]) -> tuple[float, ...]:
+        if not all(0 <= v < float("inf") for v in value):
+            raise ValueError(f"velocities must be finite and >= 0, got {list(value)}")
+        return value
 
 
 class DemonstratorParams(PPOConfig):
     """Table A.1 plus the checkpointing of section 4.1."""
 
-    seed: int = Field(0, ge=0)
-    checkpoint_every: int = Field(5000, gt=0)
+    seed: int = Field(ge=0, lt=2**32)
+    checkpoint_every: int = Field(gt=0)
     curriculum: CurriculumParams
 
 
 class RolloutParams(_Section):
     """Section 4.1 steps 2-4: one episode per checkpoint."""
 
-    steps: int = Field(1000, gt=0)
-    target_velocity: float = Field(0.1, ge=0)
-    deterministic: bool = False
-    seed: int = Field(0, ge=0)
+    steps: int = Field(gt=0)
+    target_velocity: float = Field(ge=0, allow_inf_nan=False)
+    deterministic: bool
+    seed: int = Field(ge=0, lt=2**32)
 
 
 class DataParams(_Section):
     """Section 4.1: split and sub-trajectories."""
 
-    n_train: int = Field(200, gt=0)
-    n_test: int = Field(100, gt=0)
-    n_sub: int = Field(100, gt=0)
-    sub_len: int = Field(50, gt=0)
+    n_train: int = Field(gt=0)
+    n_test: int = Field(gt=0)
+    n_sub: int = Field(gt=0)
+    sub_len: int = Field(gt=0)
 
 
-APPROACH_NAMES = ("pair", "triplet", "naive_triplet")
+class RewardNetParams(TrainConfig):
+    """Section 4.3 and table A.3: which nets to train, and how (:class:`TrainConfig`)."""
 
-
-class RewardNetParams(_Section):
-    """Section 4.3 and table A.3."""
-
-    approaches: tuple[str, ...] = APPROACH_NAMES
-    seeds: tuple[int, ...] = (0, 1, 2)
-    split_ratio: float = Field(0.9, gt=0, lt=1)
-    epochs: int = Field(15, gt=0)
-    lr: float = Field(5e-5, gt=0)
-    optimizer: Literal["adam"] = "adam"
-    batch_size: int = Field(64, gt=0)
-    loss: str = "thesis_bce"
-    keep: Literal["best_val_loss", "last"] = "best_val_loss"
-    matmul_precision: Literal["medium", "highest"] = "medium"
-    input_normalization: Literal["none", "zscore"]
-    weight_decay: float = Field(ge=0)
+    approaches: tuple[str, ...] = Field(min_length=1)
+    seeds: tuple[int, ...]
+    optimizer: Literal["adam"]
 
     @field_validator("approaches")
     @classmethod
     def _known_approaches(cls, value: tuple[str, ...]) -> tuple[str, ...]:
-        from snake_trex.approaches import APPROACHES
+        from snake_trex.preference.approaches import APPROACHES  # numpy only
 
         unknown = [a for a in value if a not in APPROACHES]
         if unknown:
             raise ValueError(f"unknown approach(es) {unknown}; known: {sorted(APPROACHES)}")
+        if len(set(value)) != len(value):
+            raise ValueError(f"entries must be distinct, got {list(value)}")
         return value
 
     @field_validator("seeds")
@@ -106,38 +121,17 @@ class RewardNetParams(_Section):
     def _distinct_seeds(cls, value: tuple[int, ...]) -> tuple[int, ...]:
         return _check_seeds(value)
 
-    @field_validator("loss")
-    @classmethod
-    def _known_loss(cls, value: str) -> str:
-        from snake_trex.losses import LOSSES
-
-        if value not in LOSSES:
-            raise ValueError(f"unknown loss {value!r}; known: {sorted(LOSSES)}")
-        return value
-
-    def train_config(self) -> Any:
-        from snake_trex.preference_training import TrainConfig
-
-        return TrainConfig(
-            split_ratio=self.split_ratio,
-            epochs=self.epochs,
-            lr=self.lr,
-            batch_size=self.batch_size,
-            loss=self.loss,
-            keep=self.keep,
-            matmul_precision=self.matmul_precision,
-            input_normalization=self.input_normalization,
-            weight_decay=self.weight_decay,
-        )
+    def train_config(self) -> TrainConfig:
+        """The training hyperparameters of this section, as :class:`TrainConfig`."""
+        return TrainConfig(**self.model_dump(include=set(TrainConfig.model_fields)))
 
 
 class PolicyParams(PPOConfig):
     """Table A.2 and section 5.2, and the choices the thesis leaves open (docs/rl.md)."""
 
-    total_timesteps: int = Field(1_000_000, gt=0)
-    agents: tuple[int, ...] = (0, 1, 2, 3, 4)
-    normalize_reward: bool = True
-    min_distance: float = Field(1.0, ge=0)
+    agents: tuple[int, ...]
+    normalize_reward: bool
+    min_distance: float = Field(ge=0, allow_inf_nan=False)
     reward_ensemble: Literal["single", "mean", "lower_bound"]
     ensemble_std_weight: float = Field(ge=0, allow_inf_nan=False)
     reward_bound: Literal["none", "demonstrations"]
@@ -160,30 +154,21 @@ class ControlParams(_Section):
     """The control agents of docs/rl.md, trained and evaluated by the policy stages' code."""
 
     kinds: tuple[Literal["untrained", "untrained_log_std_0", "ground_truth"], ...]
-    seed: int = Field(ge=0)
+    seed: int = Field(ge=0, lt=2**32)
 
     @field_validator("kinds")
     @classmethod
     def _distinct(cls, value: tuple[str, ...]) -> tuple[str, ...]:
         if len(set(value)) != len(value):
-            raise ValueError(f"duplicate entries {list(value)}")
+            raise ValueError(f"entries must be distinct, got {list(value)}")
         return value
-
-
-def _check_seeds(value: tuple[int, ...]) -> tuple[int, ...]:
-    """Seeds and indices must be distinct and >= 0 (DVC collapses duplicate matrix entries)."""
-    if any(v < 0 for v in value):
-        raise ValueError(f"entries must be >= 0, got {list(value)}")
-    if len(set(value)) != len(value):
-        raise ValueError(f"entries must be distinct, got {list(value)}")
-    return value
 
 
 class EvaluationParams(_Section):
     """Sections 5.1 and 5.3."""
 
-    random_permutations: int = Field(10_000, gt=0)
-    random_seed: int = Field(0, ge=0)
+    random_permutations: int = Field(gt=0)
+    random_seed: int = Field(ge=0, lt=2**32)
 
 
 class Params(_Section):
@@ -196,16 +181,33 @@ class Params(_Section):
     controls: ControlParams
     evaluation: EvaluationParams
 
+    @model_validator(mode="after")
+    def _enough_checkpoints(self) -> Params:
+        d = self.demonstrator
+        n_checkpoints = d.total_timesteps // d.checkpoint_every
+        needed = self.data.n_train + self.data.n_test
+        if needed > n_checkpoints:
+            raise ValueError(
+                f"data.n_train + data.n_test = {needed} trajectories, but the demonstrator "
+                f"saves only {n_checkpoints} checkpoints (demonstrator.total_timesteps / "
+                "demonstrator.checkpoint_every)"
+            )
+        if self.data.sub_len > self.rollout.steps:
+            raise ValueError(
+                f"data.sub_len = {self.data.sub_len} is longer than a roll-out "
+                f"(rollout.steps = {self.rollout.steps})"
+            )
+        return self
 
-def _format(err: ValidationError, source: str) -> str:
-    lines = []
-    for e in err.errors():
-        key = ".".join(str(p) for p in e["loc"]) or "<root>"
-        msg = e["msg"]
-        if e["type"] == "extra_forbidden":
-            msg = "unknown key"
-        lines.append(f"{source}: {key}: {msg}")
-    return "\n".join(lines)
+
+def check_registered(params: Params) -> None:
+    """:class:`ConfigError` unless ``reward_net.loss`` names a registered loss (imports torch)."""
+    from snake_trex.preference.losses import LOSSES
+
+    if params.reward_net.loss not in LOSSES:
+        raise ConfigError(
+            f"reward_net.loss: unknown loss {params.reward_net.loss!r}; known: {sorted(LOSSES)}"
+        )
 
 
 def parse_params(data: Any, source: str = "params") -> Params:
@@ -215,7 +217,7 @@ def parse_params(data: Any, source: str = "params") -> Params:
     try:
         return Params.model_validate(data)
     except ValidationError as err:
-        raise ConfigError(_format(err, source)) from None
+        raise ConfigError("\n".join(validation_messages(err, source))) from None
 
 
 def load_params(path: str | Path = "params.yaml") -> Params:
@@ -236,10 +238,7 @@ def merge_overrides(base: dict[str, Any], overrides: dict[str, Any]) -> dict[str
 
 def read_yaml(path: str | Path) -> Any:
     """Parse a YAML file; :class:`ConfigError` naming the file if missing or malformed."""
-    path = Path(path)
-    if not path.is_file():
-        raise ConfigError(f"{path}: parameter file does not exist")
     try:
-        return yaml.safe_load(path.read_text())
-    except yaml.YAMLError as err:
-        raise ConfigError(f"{path}: not valid YAML: {err}") from None
+        return io.read_yaml(path)
+    except io.YamlError as err:
+        raise ConfigError(str(err)) from None

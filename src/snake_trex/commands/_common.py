@@ -26,10 +26,12 @@ def setup_logging(verbose: bool = False) -> None:
 
 def load_params_or_exit(path: Path):  # type: ignore[no-untyped-def]
     """Validated parameters, or a one-line error and exit code 2."""
-    from snake_trex.config import ConfigError, load_params
+    from snake_trex.config import ConfigError, check_registered, load_params
 
     try:
-        return load_params(path)
+        params = load_params(path)
+        check_registered(params)
+        return params
     except ConfigError as err:
         typer.echo(f"error: {err}", err=True)
         raise typer.Exit(2) from None
@@ -50,7 +52,11 @@ def fail(message: str) -> typer.Exit:
 
 def load_split_or_exit(path: Path, n_train: int, n_test: int):  # type: ignore[no-untyped-def]
     """The train / test demonstrations of ``path`` (section 4.1), or exit 2 naming the file."""
-    from snake_trex.trajectories import TrajectoryFileError, load_trajectories, split_train_test
+    from snake_trex.preference.trajectories import (
+        TrajectoryFileError,
+        load_trajectories,
+        split_train_test,
+    )
 
     try:
         trajectories = load_trajectories(path)
@@ -71,7 +77,7 @@ def read_json(path: Path) -> Any:
 
 def write_json(path: Path, payload: Any) -> None:
     """Write ``payload`` as indented JSON, atomically (temp file + rename)."""
-    from snake_trex.tables import atomic_write_text
+    from snake_trex.io import atomic_write_text
 
     atomic_write_text(path, json.dumps(payload, indent=2, sort_keys=True) + "\n")
 
@@ -85,7 +91,7 @@ def write_metrics(
     """
     import time
 
-    from snake_trex.provenance import collect_provenance
+    from snake_trex.pipeline.provenance import collect_provenance
 
     record = collect_provenance(params, stage, time.perf_counter() - start)
     write_json(path, {**payload, "provenance": record})

@@ -53,14 +53,14 @@ def compare_tables(
     ] = False,
 ) -> None:
     """Compare every regenerated table cell and claim with the thesis; audit the thesis."""
-    from snake_trex.compare import (
+    from snake_trex.audit.compare import (
         InputError,
         print_rich,
         render_json,
         render_markdown,
         run_comparison,
     )
-    from snake_trex.tables import TableFileError, atomic_write_text
+    from snake_trex.report.tables import TableFileError, atomic_write_text
 
     try:
         report = run_comparison(paper_dir, regenerated_dir, tolerances, claims)
@@ -102,8 +102,13 @@ def audit_thesis(
     import json
     from dataclasses import asdict
 
-    from snake_trex.compare import InputError, print_audit_rich, render_audit_markdown, run_audit
-    from snake_trex.tables import TableFileError
+    from snake_trex.audit.compare import (
+        InputError,
+        print_audit_rich,
+        render_audit_markdown,
+        run_audit,
+    )
+    from snake_trex.report.tables import TableFileError
 
     try:
         audit = run_audit(paper_dir)

@@ -20,8 +20,8 @@ def gait(
     from rich.console import Console
     from rich.table import Table
 
+    from snake_trex.envs.gait import GaitController, GaitParameters, run_gait_episode
     from snake_trex.envs.snake import PlanarSnakeEnv
-    from snake_trex.gait import GaitController, GaitParameters, run_gait_episode
 
     try:
         params = GaitParameters(lambda_deg=lambda_deg, alpha_deg=alpha_deg, omega=omega, y=y)

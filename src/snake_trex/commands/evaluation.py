@@ -42,12 +42,12 @@ def probe(
         format_probe,
         probe_rows,
     )
-    from snake_trex.prefnet import PrefNetFileError, load_prefnet, predict_returns
+    from snake_trex.io import atomic_write_text
+    from snake_trex.preference.prefnet import PrefNetFileError, load_prefnet, predict_returns
     from snake_trex.rl.actor import NumpyGaussianActor
     from snake_trex.rl.checkpoints import CheckpointFileError, list_checkpoints, load_checkpoint
     from snake_trex.rl.policy import evaluation_episode
     from snake_trex.rl.rollout import RolloutSettings
-    from snake_trex.tables import atomic_write_text
 
     torch.set_num_threads(1)
     train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test)
@@ -116,7 +116,8 @@ def audit_controls(
     import csv
 
     from snake_trex.evaluation.controls import QUANTITIES, control_rows, render_controls
-    from snake_trex.tables import NET_COLUMN_NAMES, atomic_write_text
+    from snake_trex.io import atomic_write_text
+    from snake_trex.report.tables import NET_COLUMN_NAMES
 
     controls = {}
     for kind in p.controls.kinds:

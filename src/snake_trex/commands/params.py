@@ -18,7 +18,7 @@ def params(
     import yaml
 
     from snake_trex.config import ConfigError, merge_overrides, parse_params, read_yaml
-    from snake_trex.tables import atomic_write_text
+    from snake_trex.io import atomic_write_text
 
     try:
         data = read_yaml(base)
@@ -41,7 +41,7 @@ def verify_results(
     root: Path = typer.Option(Path("."), help="Repository root (holds dvc.lock)."),
 ) -> None:
     """Check that the committed results under repro/ are the ones dvc.lock recorded."""
-    from snake_trex.integrity import check_results
+    from snake_trex.pipeline.integrity import check_results
 
     try:
         problems = check_results(root)

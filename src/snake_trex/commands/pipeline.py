@@ -20,7 +20,7 @@ def run_pipeline(
 ) -> None:
     """Reproduce every DVC stage, up to --jobs at a time, then verify with `dvc repro`."""
     setup_logging()
-    from snake_trex.parallel import dvc_launcher, schedule, stage_graph, write_timing
+    from snake_trex.pipeline.parallel import dvc_launcher, schedule, stage_graph, write_timing
 
     dvc = shutil.which("dvc") or str(Path(sys.executable).with_name("dvc"))
     start = time.time()

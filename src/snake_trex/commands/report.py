@@ -21,8 +21,8 @@ DEMOS_OPTION = typer.Option(Path("repro/metrics/demonstrations.json"), help="rol
 
 
 def _inputs(params: Path, ranking: Path, policy: Path, demos: Path):  # type: ignore[no-untyped-def]
-    from snake_trex.report import DemonstrationStats
-    from snake_trex.selection import AgentResult, select
+    from snake_trex.evaluation.selection import AgentResult, select
+    from snake_trex.report.builders import DemonstrationStats
 
     p = load_params_or_exit(params)
     ranking_data = read_json(ranking)
@@ -53,9 +53,9 @@ def make_tables(
 ) -> None:
     """Tables 5.1-5.6 and A.4-A.7 (filtered as section 5; unfiltered in ``<out>/unfiltered``)."""
     start = time.perf_counter()
-    from snake_trex.provenance import collect_provenance, write_provenance
-    from snake_trex.report import build_all_tables
-    from snake_trex.tables import write_table
+    from snake_trex.pipeline.provenance import collect_provenance, write_provenance
+    from snake_trex.report.builders import build_all_tables
+    from snake_trex.report.tables import write_table
 
     ranking_data, agents, demos, selection = _inputs(params, ranking, policy, demonstrations)
     outputs = {
@@ -91,13 +91,13 @@ def make_figures(
     start = time.perf_counter()
     import csv
 
-    from snake_trex.figures import (
+    from snake_trex.pipeline.provenance import collect_provenance, write_provenance
+    from snake_trex.report.figures import (
         figure_learning_curves,
         figure_reward_probe,
         write_figure_index,
         write_figures,
     )
-    from snake_trex.provenance import collect_provenance, write_provenance
     from snake_trex.rl.curves import read_curve
 
     p = load_params_or_exit(params)

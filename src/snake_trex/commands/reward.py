@@ -34,9 +34,9 @@ def train_reward(
     import numpy as np
     import torch
 
-    from snake_trex.approaches import build_dataset
-    from snake_trex.preference_training import train_prefnet
-    from snake_trex.prefnet import save_prefnet
+    from snake_trex.preference.approaches import build_dataset
+    from snake_trex.preference.prefnet import save_prefnet
+    from snake_trex.preference.training import train_prefnet
 
     check_approach(p, approach)
     torch.set_num_threads(1)
@@ -77,9 +77,9 @@ def evaluate_ranking(
     import numpy as np
     import torch
 
-    from snake_trex import metrics
-    from snake_trex.prefnet import PrefNetFileError, load_prefnet, predict_returns
-    from snake_trex.trajectories import cumulative_rewards, timesteps
+    from snake_trex.evaluation import metrics
+    from snake_trex.preference.prefnet import PrefNetFileError, load_prefnet, predict_returns
+    from snake_trex.preference.trajectories import cumulative_rewards, timesteps
 
     torch.set_num_threads(1)
     train, test = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test)

@@ -56,12 +56,12 @@ def demonstrate(
     """Train the PPO demonstrator on the ground-truth reward (section 4.1, table A.1)."""
     setup_logging()
     p = load_params_or_exit(params)
-    from snake_trex.curriculum import TargetVelocityCurriculum
+    from snake_trex.envs.curriculum import TargetVelocityCurriculum
     from snake_trex.rl.demonstrator import train_demonstrator
-    from snake_trex.rl.ppo import PPOConfig
+    from snake_trex.rl.ppo_config import PPOConfig
 
     d = p.demonstrator
-    ppo = PPOConfig(**d.model_dump(include=set(PPOConfig.model_fields)))
+    ppo = PPOConfig.from_section(d)
     result = train_demonstrator(
         out,
         ppo,
@@ -85,8 +85,8 @@ def rollout(
     """Roll every checkpoint out for one Λ-step episode (section 4.1, steps 2-4)."""
     setup_logging()
     p = load_params_or_exit(params)
+    from snake_trex.preference.trajectories import save_trajectories
     from snake_trex.rl.rollout import rollout_checkpoints
-    from snake_trex.trajectories import save_trajectories
 
     ckpts = _checkpoints(checkpoints)
     settings = _rollout_settings(p, seed)
@@ -110,7 +110,7 @@ def rollout(
 
 
 def _load_net(path: Path):  # type: ignore[no-untyped-def]
-    from snake_trex.prefnet import PrefNetFileError, load_prefnet
+    from snake_trex.preference.prefnet import PrefNetFileError, load_prefnet
 
     try:
         return load_prefnet(path)
@@ -159,9 +159,9 @@ def train_policy(
         raise fail(f"--agent: {agent} is not in policy.agents {list(p.policy.agents)}")
     reward, seeds, paths = _learned_reward(p, approach, agent, reward_dir, demonstrations)
     from snake_trex.rl.policy import train_policy
-    from snake_trex.rl.ppo import PPOConfig
+    from snake_trex.rl.ppo_config import PPOConfig
 
-    ppo = PPOConfig(**p.policy.model_dump(include=set(PPOConfig.model_fields)))
+    ppo = PPOConfig.from_section(p.policy)
     agent_dir = out / f"{approach}_{agent}"
     ckpt = train_policy(
         reward,
@@ -204,12 +204,12 @@ def train_control(
         known = ", ".join(p.controls.kinds) or "none"
         raise fail(f"--kind: {kind!r} is not in controls.kinds ({known}; all: {CONTROL_KINDS})")
     from snake_trex.rl.policy import train_policy
-    from snake_trex.rl.ppo import PPOConfig
+    from snake_trex.rl.ppo_config import PPOConfig
 
-    fields = p.policy.model_dump(include=set(PPOConfig.model_fields))
-    if kind == "untrained_log_std_0":
-        fields["log_std_init"] = 0.0  # PPO1's default initial std 1.0
-    ppo = PPOConfig(**fields)
+    # untrained_log_std_0: PPO1's default initial std 1.0
+    ppo = PPOConfig.from_section(
+        p.policy, **({"log_std_init": 0.0} if kind == "untrained_log_std_0" else {})
+    )
     agent_dir = out / kind
     ckpt = train_policy(
         None,

@@ -34,7 +34,7 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
-from snake_trex import rewards
+from snake_trex.envs import rewards
 from snake_trex.envs.model import (
     CTRL_RANGE,
     DEFAULT_FRAME_SKIP,

@@ -27,9 +27,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from snake_trex.envs.gait import GaitController, GaitParameters
 from snake_trex.envs.snake import PlanarSnakeEnv
-from snake_trex.gait import GaitController, GaitParameters
-from snake_trex.trajectories import Trajectory
+from snake_trex.preference.trajectories import Trajectory
 
 PROBE_COLUMNS = (
     "net",

@@ -7,15 +7,14 @@ A checkpoint taken at timestep t is ``ckpt_<t:08d>.zip`` (the SB3 model) beside
 
 from __future__ import annotations
 
-import os
 import re
-import tempfile
-from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
 from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
+
+from snake_trex.io import atomic_save
 
 _NAME = re.compile(r"^ckpt_(\d{8})\.zip$")
 
@@ -36,24 +35,13 @@ def checkpoint_paths(directory: Path, timestep: int) -> Checkpoint:
     return Checkpoint(timestep, stem.with_suffix(".zip"), Path(f"{stem}.vecnormalize.pkl"))
 
 
-def _atomic(path: Path, write: Callable[[str], object]) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-
-
 def save_checkpoint(
     model: PPO, vec_normalize: VecNormalize, directory: Path, timestep: int
 ) -> Checkpoint:
     """Write both files of a checkpoint atomically (temp file + rename)."""
     ckpt = checkpoint_paths(directory, timestep)
-    _atomic(ckpt.model_path, model.save)
-    _atomic(ckpt.vecnormalize_path, vec_normalize.save)
+    atomic_save(ckpt.model_path, model.save)
+    atomic_save(ckpt.vecnormalize_path, vec_normalize.save)
     return ckpt
 
 

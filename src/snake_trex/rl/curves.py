@@ -138,6 +138,6 @@ class LearningCurveCallback(BaseCallback):
         """Write the curve (if a path was given), atomically."""
         if self.path is None:
             return
-        from snake_trex.tables import atomic_write_text
+        from snake_trex.io import atomic_write_text
 
         atomic_write_text(self.path, format_curve(self.rows))

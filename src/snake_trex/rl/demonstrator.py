@@ -19,7 +19,7 @@ import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import VecNormalize
 
-from snake_trex.curriculum import TargetVelocityCurriculum
+from snake_trex.envs.curriculum import TargetVelocityCurriculum
 from snake_trex.rl.checkpoints import Checkpoint, save_checkpoint
 from snake_trex.rl.ppo import PPOConfig, make_ppo, make_vec_env
 

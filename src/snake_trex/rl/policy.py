@@ -31,6 +31,7 @@ import torch
 from stable_baselines3.common.vec_env import VecNormalize
 
 from snake_trex.envs.snake import PlanarSnakeEnv
+from snake_trex.preference.trajectories import Trajectory
 from snake_trex.rl.actor import NumpyGaussianActor
 from snake_trex.rl.checkpoints import Checkpoint, load_checkpoint, save_checkpoint
 from snake_trex.rl.curves import LearningCurveCallback
@@ -38,7 +39,6 @@ from snake_trex.rl.learned_reward import LearnedReward
 from snake_trex.rl.ppo import PPOConfig, make_ppo, make_vec_env
 from snake_trex.rl.reward_wrapper import LearnedRewardVecEnv
 from snake_trex.rl.rollout import RolloutSettings, rollout
-from snake_trex.trajectories import Trajectory
 
 log = logging.getLogger(__name__)
 

@@ -40,60 +40,18 @@ from typing import Any, Literal
 
 import gymnasium as gym
 import torch
-from pydantic import BaseModel, ConfigDict, Field, model_validator
 from stable_baselines3 import PPO
 from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv
 
-from snake_trex.curriculum import CurriculumWrapper, TargetVelocityCurriculum
+from snake_trex.envs.curriculum import CurriculumWrapper, TargetVelocityCurriculum
 from snake_trex.envs.snake import PlanarSnakeEnv
+from snake_trex.rl.ppo_config import ALLOWED_N_ENVS, PPOConfig
+
+__all__ = ["ALLOWED_N_ENVS", "MONITOR_KEYWORDS", "PPOConfig", "make_ppo", "make_vec_env"]
 
 MONITOR_KEYWORDS = ("episode_distance", "episode_power_reward", "target_velocity")
 """Info keys of an episode's last step that ``Monitor`` copies into its episode record."""
-ALLOWED_N_ENVS = (1, 2, 4, 8)  # divide both the 2048-step batch and the 5000-step checkpoint
-
-
-class PPOConfig(BaseModel):
-    """Hyperparameters of tables A.1 / A.2 plus the set-up the thesis is silent on."""
-
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-    total_timesteps: int = Field(1_500_000, gt=0)
-    n_steps_total: int = Field(2048, gt=0)
-    clip_range: float = Field(0.2, gt=0)
-    ent_coef: float = Field(0.0, ge=0)
-    n_epochs: int = Field(10, gt=0)
-    learning_rate: float = Field(3e-4, gt=0)
-    batch_size: int = Field(64, gt=0)
-    gamma: float = Field(0.99, gt=0, le=1)
-    gae_lambda: float = Field(0.95, ge=0, le=1)
-    schedule: Literal["linear", "constant"] = "linear"
-    n_envs: int = 8
-    vec_env: Literal["dummy", "subproc"] = "dummy"
-    net_arch: tuple[int, ...] = (64, 64)
-    log_std_init: float = -1.0
-    vf_coef: float = Field(0.5, ge=0)
-    max_grad_norm: float = Field(0.5, gt=0)
-    clip_obs: float = Field(5.0, gt=0)
-
-    @model_validator(mode="after")
-    def _check_batch(self) -> PPOConfig:
-        if self.n_envs not in ALLOWED_N_ENVS:
-            raise ValueError(f"n_envs: must be one of {ALLOWED_N_ENVS}, got {self.n_envs}")
-        if self.n_steps_total % self.n_envs:
-            raise ValueError(
-                f"n_steps_total: {self.n_steps_total} is not divisible by n_envs={self.n_envs}"
-            )
-        if self.n_steps_total % self.batch_size:
-            raise ValueError(
-                f"batch_size: {self.batch_size} does not divide n_steps_total={self.n_steps_total}"
-            )
-        return self
-
-    @property
-    def n_steps(self) -> int:
-        """Steps per environment per update: ``n_steps * n_envs`` = timesteps_per_actorbatch."""
-        return self.n_steps_total // self.n_envs
 
 
 def _schedule(value: float, kind: str) -> float | Callable[[float], float]:

@@ -17,9 +17,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from snake_trex.envs.snake import EPISODE_LENGTH, PlanarSnakeEnv
+from snake_trex.preference.trajectories import Trajectory
 from snake_trex.rl.actor import NumpyGaussianActor
 from snake_trex.rl.checkpoints import Checkpoint, load_checkpoint
-from snake_trex.trajectories import Trajectory
 
 log = logging.getLogger(__name__)
 

@@ -7,7 +7,7 @@ from hypothesis import assume
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
-from snake_trex.trajectories import OBS_DIM, Trajectory
+from snake_trex.preference.trajectories import OBS_DIM, Trajectory
 
 MAX_TIMESTEP = 10**9
 
@@ -78,7 +78,7 @@ def g_hat_and_labels(
     Labels come from distinct timesteps labelled by eq. 4.1a (k = 2) or 4.2a (k = 3);
     with ``hard`` the triplet tie (label 0.5) is excluded.
     """
-    from snake_trex.labels import label_pair, label_triplet
+    from snake_trex.preference.labels import label_pair, label_triplet
 
     b = draw(st.integers(min_value=1, max_value=6))
     rows = []

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from snake_trex.trajectories import OBS_DIM, Trajectory
+from snake_trex.preference.trajectories import OBS_DIM, Trajectory
 
 TARGET_VELOCITY = 0.1
 

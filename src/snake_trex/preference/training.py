@@ -20,7 +20,7 @@ Thesis settings (table A.3): 90/10 train/validation split, Adam, learning rate 5
 * **Metrics**: training loss/accuracy are the running means over the epoch's batches
   (weights changing during the epoch); validation loss/accuracy are computed after
   the epoch with the weights at its end.  Accuracy is the fraction of tuples whose
-  predicted order matches the labels (:func:`snake_trex.losses.tuple_correct`).
+  predicted order matches the labels (:func:`snake_trex.preference.losses.tuple_correct`).
 * **Precision**: weights, activations and gradients are float32.  Training runs
   under ``torch.set_float32_matmul_precision(config.matmul_precision)``, default
   ``"medium"``: on CPUs with bfloat16 units (AMX / AVX512-BF16, like this project's
@@ -30,7 +30,7 @@ Thesis settings (table A.3): 90/10 train/validation split, Adam, learning rate 5
   on the benchmark's synthetic data.
   CPUs without such units compute in plain float32.  ``matmul_precision="highest"``
   gives plain float32 everywhere.  The previous global setting is restored after
-  training, so predictions made afterwards (:func:`snake_trex.prefnet.predict_returns`)
+  training, so predictions made afterwards (:func:`snake_trex.preference.prefnet.predict_returns`)
   use the caller's precision (float32 by default).
 * **Determinism**: the initial weights come from ``torch.manual_seed(seed)`` inside
   ``torch.random.fork_rng`` (the caller's global RNG state is left untouched) and all
@@ -44,54 +44,16 @@ import logging
 import math
 import time
 from dataclasses import dataclass, field
-from typing import Literal
 
 import numpy as np
 import torch
-from pydantic import BaseModel, ConfigDict, Field, field_validator
 
-from snake_trex.approaches import PreferenceDataset
-from snake_trex.losses import DEFAULT_LOSS, Loss, get_loss, tuple_correct
-from snake_trex.prefnet import PrefNet
+from snake_trex.preference.approaches import PreferenceDataset
+from snake_trex.preference.losses import Loss, get_loss, tuple_correct
+from snake_trex.preference.prefnet import PrefNet
+from snake_trex.preference.train_config import TrainConfig
 
 logger = logging.getLogger(__name__)
-
-DEFAULT_BATCH_SIZE = 64
-"""Tuples per Adam step (not given by the thesis; see the module docstring)."""
-
-
-class TrainConfig(BaseModel):
-    """Hyperparameters of PrefNet training; defaults are the thesis' (table A.3)."""
-
-    model_config = ConfigDict(frozen=True, extra="forbid")
-
-    split_ratio: float = Field(0.9, gt=0.0, lt=1.0, description="train fraction of the tuples")
-    epochs: int = Field(15, ge=1)
-    lr: float = Field(5e-5, gt=0.0, description="Adam learning rate")
-    batch_size: int = Field(DEFAULT_BATCH_SIZE, ge=1, description="tuples per step")
-    loss: str = Field(DEFAULT_LOSS, description="name in snake_trex.losses.LOSSES")
-    keep: Literal["best_val_loss", "last"] = "best_val_loss"
-    eval_batch_size: int = Field(1024, ge=1, description="tuples per validation forward")
-    input_normalization: Literal["none", "zscore"] = Field(
-        "none",
-        description="z-score PrefNet's inputs with the mean/std of the dataset's states "
-        "(saved with the net); the thesis is silent",
-    )
-    weight_decay: float = Field(
-        0.0, ge=0.0, description="Adam's L2 weight decay (T-REX's MuJoCo nets: 0.01)"
-    )
-    matmul_precision: Literal["highest", "medium"] = Field(
-        "medium",
-        description="torch.set_float32_matmul_precision during training; 'medium' lets "
-        "oneDNN use bfloat16 products (AMX) on CPUs that have them, 'highest' is plain "
-        "float32",
-    )
-
-    @field_validator("loss")
-    @classmethod
-    def _known_loss(cls, value: str) -> str:
-        get_loss(value)
-        return value
 
 
 @dataclass
@@ -187,15 +149,15 @@ def _progress_bar(enabled: bool, total: int):  # pragma: no cover - cosmetic
 
 def train_prefnet(
     dataset: PreferenceDataset,
-    config: TrainConfig | None = None,
+    config: TrainConfig,
     seed: int = 0,
     progress: bool = False,
 ) -> tuple[PrefNet, TrainHistory]:
     """Train a PrefNet on ``dataset`` (section 4.3) and return it with its history.
 
     Args:
-        dataset: labelled tuples from :func:`snake_trex.approaches.build_dataset`.
-        config: hyperparameters; ``TrainConfig()`` gives the thesis' (table A.3).
+        dataset: labelled tuples from :func:`snake_trex.preference.approaches.build_dataset`.
+        config: hyperparameters (``params.yaml`` section ``reward_net``, table A.3).
         seed: seeds the weight initialisation, the split and the shuffling.
         progress: show a rich progress bar over the batches.
 
@@ -203,7 +165,7 @@ def train_prefnet(
         The network (kept epoch's weights, in eval mode) and the per-epoch history.
         Per-epoch metrics are also logged at INFO level on this module's logger.
     """
-    config = config or TrainConfig()
+    get_loss(config.loss)  # a name the registry knows (validation stays torch-free)
     loss = get_loss(config.loss)
     loss.check_tuple_size(dataset.tuple_size)
     states, labels = _tensors(dataset)

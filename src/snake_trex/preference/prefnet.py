@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import os
 import pickle
-import tempfile
 import zipfile
 from collections.abc import Sequence
 from pathlib import Path
@@ -29,7 +28,8 @@ import numpy as np
 import torch
 from torch import nn
 
-from snake_trex.trajectories import OBS_DIM, Trajectory
+from snake_trex.io import atomic_write
+from snake_trex.preference.trajectories import OBS_DIM, Trajectory
 
 HIDDEN_DIM = 256
 """Width of PrefNet's two hidden layers (section 4.3)."""
@@ -221,19 +221,8 @@ def _first_line(exc: BaseException) -> str:
 
 def save_prefnet(path: str | os.PathLike[str], net: PrefNet) -> None:
     """Save ``net.state_dict()`` to ``path`` atomically (temp file + ``os.replace``)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     state = {name: tensor.detach().cpu().clone() for name, tensor in net.state_dict().items()}
-    fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            torch.save(state, handle)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp_name, path)
-    except BaseException:
-        Path(tmp_name).unlink(missing_ok=True)
-        raise
+    atomic_write(path, lambda handle: torch.save(state, handle))
 
 
 def load_prefnet(

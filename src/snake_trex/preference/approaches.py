@@ -31,9 +31,14 @@ from functools import partial
 
 import numpy as np
 
-from snake_trex.labels import LabelFunction, label_pairs, label_triplets, monotonic
-from snake_trex.subtrajectories import N_SUB, SUB_LEN, SubTrajectories, sample_subtrajectories
-from snake_trex.trajectories import OBS_DIM, Trajectory
+from snake_trex.preference.labels import LabelFunction, label_pairs, label_triplets, monotonic
+from snake_trex.preference.subtrajectories import (
+    N_SUB,
+    SUB_LEN,
+    SubTrajectories,
+    sample_subtrajectories,
+)
+from snake_trex.preference.trajectories import OBS_DIM, Trajectory
 
 AcceptFunction = Callable[[np.ndarray, np.ndarray], np.ndarray]
 """Maps (M, k) total timesteps and (M, k) starts to a (M,) bool mask of kept tuples."""

@@ -14,7 +14,7 @@ Three parts, all pure except for reading files (:func:`run_comparison`):
   Mean/Max/Std of 5.3, 5.4 from their agent rows) recomputed from its own rows, flagging
   differences beyond the rounding of the printed digits.
 
-Random-permutation NDCG comes from :mod:`snake_trex.metrics` (imported lazily).
+Random-permutation NDCG comes from :mod:`snake_trex.evaluation.metrics` (imported lazily).
 """
 
 from __future__ import annotations
@@ -27,10 +27,10 @@ from decimal import Decimal, localcontext
 from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from snake_trex.tables import (
+from snake_trex.io import YamlError, read_yaml
+from snake_trex.report.tables import (
     AGENT_ROWS,
     N_COLUMN,
     SUMMARY_SOURCES,
@@ -414,7 +414,7 @@ class ComparisonReport:
 
 
 class RandomNdcg:
-    """NDCG of uniformly random rankings of N items, via :mod:`snake_trex.metrics`.
+    """NDCG of uniformly random rankings of N items, via :mod:`snake_trex.evaluation.metrics`.
 
     ``samples(n, n_permutations, seed, mean_of)`` draws ``n_permutations * mean_of``
     permutations from ``numpy.random.default_rng(seed)`` and averages them in groups of
@@ -451,11 +451,11 @@ class RandomNdcg:
 
 
 def _metrics_sampler(n: int, count: int, seed: int) -> Sequence[float]:
-    """``count`` NDCG values of random permutations of length ``n`` (snake_trex.metrics),
+    """``count`` NDCG values of random permutations of length ``n`` (snake_trex.evaluation.metrics),
     drawn in chunks of 5000 from ``numpy.random.default_rng(seed)`` to bound memory."""
     import numpy as np
 
-    from snake_trex import metrics
+    from snake_trex.evaluation import metrics
 
     rng = np.random.default_rng(seed)
     chunks = [
@@ -473,15 +473,10 @@ DEFAULT_RANDOM_NDCG = RandomNdcg()
 
 
 def _load_yaml(path: Path) -> Any:
-    if not path.is_file():
-        raise InputError(path, "file is missing")
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except yaml.YAMLError as exc:
-        raise InputError(path, f"not valid YAML ({str(exc).splitlines()[0]})") from None
-    if not isinstance(data, dict):
-        raise InputError(path, "top level must be a mapping")
-    return data
+        return read_yaml(path, mapping=True)
+    except YamlError as exc:
+        raise InputError(path, str(exc).removeprefix(f"{path}: ")) from None
 
 
 def _validation_problem(exc: ValidationError) -> str:
@@ -594,7 +589,7 @@ def load_table_dir(directory: Path | str, what: str) -> dict[str, Table]:
 
 def find_provenance(directory: Path | str) -> tuple[dict[str, Any] | None, str]:
     """``<directory>/provenance.json`` if present (``InputError`` if malformed)."""
-    from snake_trex.provenance import read_provenance
+    from snake_trex.pipeline.provenance import read_provenance
 
     path = Path(directory) / "provenance.json"
     if not path.is_file():

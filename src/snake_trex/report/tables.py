@@ -2,11 +2,11 @@
 
 One module shared by the thesis' tables as printed (``paper_tables/``) and the tables the
 pipeline regenerates (``repro/tables/``): both use the same file names, columns and row
-labels (:data:`TABLE_SPECS`), so :mod:`snake_trex.compare` can put them side by side.
+labels (:data:`TABLE_SPECS`), so :mod:`snake_trex.audit.compare` can put them side by side.
 
 Pure apart from :func:`read_table_csv` / :func:`write_table`. The builders turn the
 pipeline's numeric results into tables; they never compute NDCG or correlations
-themselves (that is :mod:`snake_trex.metrics`).
+themselves (that is :mod:`snake_trex.evaluation.metrics`).
 
 Conventions taken from the printed thesis (checked by ``tests/test_paper_tables.py``):
 
@@ -24,13 +24,13 @@ from __future__ import annotations
 import csv
 import io
 import math
-import os
-import tempfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from decimal import Decimal, InvalidOperation
 from pathlib import Path
 from typing import Any
+
+from snake_trex.io import atomic_write_text
 
 Cell = float | None
 
@@ -106,7 +106,7 @@ def _policy_spec(name: str, caption: str, decimals: int, demo_decimals: int) -> 
 _SUMMARY = ("Mean", "Span")
 
 #: Layout of every numeric result table (the hyperparameter tables A.1-A.3 are in
-#: :mod:`snake_trex.paper`).
+#: :mod:`snake_trex.audit.paper`).
 TABLE_SPECS: dict[str, TableSpec] = {
     s.name: s
     for s in (
@@ -324,20 +324,6 @@ def table_to_markdown(table: Table, provenance: Mapping[str, Any] | None = None)
     return "\n".join(lines) + "\n"
 
 
-def atomic_write_text(path: Path | str, text: str) -> None:
-    """Write ``text`` to ``path`` via a temporary file in the same directory + ``os.replace``."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 def write_table(
     table: Table,
     csv_path: Path | str,
@@ -346,7 +332,7 @@ def write_table(
 ) -> None:
     """Write ``table`` as CSV (full precision) and optionally Markdown, each atomically.
 
-    ``provenance`` (e.g. from :func:`snake_trex.provenance.collect_provenance`) is put in the
+    ``provenance`` (from :func:`snake_trex.pipeline.provenance.collect_provenance`) goes in the
     Markdown header only; the CSV stays a plain table so it parses like the printed ones.
     """
     atomic_write_text(csv_path, table_to_csv(table))
@@ -465,7 +451,7 @@ def build_ndcg_tables(
     ``test[approach][seed]`` on the ``n_test`` extrapolation trajectories; ``best``,
     ``worst`` and ``random`` map a list length N to the NDCG of the identity ranking,
     of the reversed ranking and the mean over random permutations
-    (:func:`reference_ndcg` computes all three with :mod:`snake_trex.metrics`).
+    (:func:`reference_ndcg` computes all three with :mod:`snake_trex.evaluation.metrics`).
     """
     out: list[Table] = []
     for data, n, summary, seeds in (
@@ -547,12 +533,12 @@ def build_policy_tables(
 def reference_ndcg(n: int, n_permutations: int = 10_000, seed: int = 0) -> dict[str, float]:
     """Best, Worst and Random (mean over random permutations) NDCG for a list of length N.
 
-    Uses :mod:`snake_trex.metrics` (imported lazily); the random mean is estimated with
+    Uses :mod:`snake_trex.evaluation.metrics` (imported lazily); the random mean is estimated with
     ``n_permutations`` permutations from ``numpy.random.default_rng(seed)``.
     """
     import numpy as np
 
-    from snake_trex import metrics
+    from snake_trex.evaluation import metrics
 
     summary = metrics.random_ndcg_summary(n, n_permutations, np.random.default_rng(seed))
     return {

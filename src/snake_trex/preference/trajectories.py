@@ -28,13 +28,14 @@ problem raises :class:`TrajectoryFileError` naming the file and the problem.
 from __future__ import annotations
 
 import os
-import tempfile
 import zipfile
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+
+from snake_trex.io import atomic_write
 
 OBS_DIM = 27
 """Dimension of one observation ``s`` (26 degrees of freedom + target velocity, 2.4.1)."""
@@ -193,17 +194,7 @@ def save_trajectories(path: str | os.PathLike[str], trajectories: Sequence[Traje
     }
     for name in _FLOAT_FIELDS:
         arrays[name] = np.stack([getattr(t, name) for t in ordered]).astype(np.float64)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            np.savez_compressed(handle, **arrays)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp_name, path)
-    except BaseException:
-        Path(tmp_name).unlink(missing_ok=True)
-        raise
+    atomic_write(path, lambda handle: np.savez_compressed(handle, **arrays))
 
 
 def _read_archive(path: Path) -> dict[str, np.ndarray]:

@@ -12,9 +12,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from snake_trex.report import DemonstrationStats
-from snake_trex.selection import AgentResult
-from snake_trex.tables import NET_COLUMN_NAMES, atomic_write_text
+from snake_trex.evaluation.selection import AgentResult
+from snake_trex.io import atomic_write_text
+from snake_trex.report.builders import DemonstrationStats
+from snake_trex.report.tables import NET_COLUMN_NAMES
 
 COLOURS = {"pair": "tab:blue", "triplet": "tab:orange", "naive_triplet": "tab:green"}
 

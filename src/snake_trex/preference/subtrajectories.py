@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from snake_trex.trajectories import OBS_DIM, Trajectory
+from snake_trex.preference.trajectories import OBS_DIM, Trajectory
 
 N_SUB = 100
 """Sub-trajectories per training trajectory, n (section 4.1)."""

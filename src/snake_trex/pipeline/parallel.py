@@ -122,8 +122,8 @@ def dvc_launcher(root: Path, dvc: Sequence[str] = ("dvc",), log_dir: Path | None
 
 def write_timing(path: Path, runs: Sequence[StageRun], jobs: int, wall: float) -> None:
     """Per-stage wall times of a run, as JSON (the README's timing table reads it)."""
-    from snake_trex.provenance import cpu_model
-    from snake_trex.tables import atomic_write_text
+    from snake_trex.io import atomic_write_text
+    from snake_trex.pipeline.provenance import cpu_model
 
     payload = {
         "jobs": jobs,

@@ -136,7 +136,7 @@ def sidecar_path(output: Path | str) -> Path:
 
 def write_provenance(path: Path | str, info: Mapping[str, Any]) -> None:
     """Write ``info`` as indented JSON to ``path`` atomically (temp file + ``os.replace``)."""
-    from snake_trex.tables import atomic_write_text
+    from snake_trex.io import atomic_write_text
 
     atomic_write_text(path, json.dumps(dict(info), indent=2, sort_keys=True) + "\n")
 

@@ -13,8 +13,8 @@ from typing import Any
 
 import numpy as np
 
-from snake_trex.selection import AgentResult, Selection
-from snake_trex.tables import (
+from snake_trex.evaluation.selection import AgentResult, Selection
+from snake_trex.report.tables import (
     Table,
     build_correlation_tables,
     build_ndcg_tables,

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from snake_trex.tables import TableFileError
+from snake_trex.report.tables import TableFileError
 
 HYPERPARAMETER_TABLES: tuple[str, ...] = ("table_A_1", "table_A_2", "table_A_3")
 HYPERPARAMETER_COLUMNS: tuple[str, ...] = (
@@ -41,7 +41,7 @@ HYPERPARAMETER_COLUMNS: tuple[str, ...] = (
 
 def default_paper_dir() -> Path:
     """``paper_tables/`` of the source checkout (``src/snake_trex/../../paper_tables``)."""
-    return Path(__file__).resolve().parents[2] / "paper_tables"
+    return Path(__file__).resolve().parents[3] / "paper_tables"
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,1 @@
+"""Running the method: provenance of results, the parallel stage runner, result integrity."""

@@ -1,0 +1,37 @@
+"""PrefNet training hyperparameters (section 4.3, table A.3), validated without torch.
+
+Every value is required: they come from ``params.yaml`` (section ``reward_net``), where
+each names its source; :func:`snake_trex.preference.training.train_prefnet` uses them.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+
+class TrainConfig(BaseModel):
+    """Hyperparameters of PrefNet training (table A.3 and the choices it is silent on)."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    split_ratio: float = Field(gt=0.0, lt=1.0, description="train fraction of the tuples")
+    epochs: int = Field(ge=1)
+    lr: float = Field(gt=0.0, allow_inf_nan=False, description="Adam learning rate")
+    batch_size: int = Field(ge=1, description="tuples per Adam step")
+    loss: str = Field(description="name in snake_trex.preference.losses.LOSSES")
+    keep: Literal["best_val_loss", "last"]
+    input_normalization: Literal["none", "zscore"] = Field(
+        description="z-score PrefNet's inputs with the mean/std of the dataset's states "
+        "(saved with the net); the thesis is silent"
+    )
+    weight_decay: float = Field(
+        ge=0.0, allow_inf_nan=False, description="Adam's L2 weight decay (T-REX's nets: 0.01)"
+    )
+    matmul_precision: Literal["highest", "medium"] = Field(
+        description="torch.set_float32_matmul_precision during training; 'medium' lets "
+        "oneDNN use bfloat16 products (AMX) on CPUs that have them, 'highest' is plain "
+        "float32"
+    )
+    eval_batch_size: int = Field(1024, ge=1, description="tuples per validation forward")

@@ -1,0 +1,1 @@
+"""The thesis' tables and figures from the pipeline's metrics (chapter 5)."""

@@ -1,0 +1,61 @@
+"""PPO's hyperparameters (tables A.1 / A.2), validated without importing torch or SB3.
+
+Every field is required: the values live in ``params.yaml`` (sections ``demonstrator``
+and ``policy``), where each names its source; :mod:`snake_trex.rl.ppo` maps them to SB3.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+ALLOWED_N_ENVS = (1, 2, 4, 8)  # divide both the 2048-step batch and the 5000-step checkpoint
+
+
+class PPOConfig(BaseModel):
+    """Hyperparameters of tables A.1 / A.2 plus the set-up the thesis is silent on."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    total_timesteps: int = Field(gt=0)
+    n_steps_total: int = Field(gt=0)
+    clip_range: float = Field(gt=0, allow_inf_nan=False)
+    ent_coef: float = Field(ge=0, allow_inf_nan=False)
+    n_epochs: int = Field(gt=0)
+    learning_rate: float = Field(gt=0, allow_inf_nan=False)
+    batch_size: int = Field(gt=0)
+    gamma: float = Field(gt=0, le=1)
+    gae_lambda: float = Field(ge=0, le=1)
+    schedule: Literal["linear", "constant"]
+    n_envs: int
+    vec_env: Literal["dummy", "subproc"]
+    net_arch: tuple[int, ...] = Field(min_length=1)
+    log_std_init: float = Field(allow_inf_nan=False)
+    vf_coef: float = Field(ge=0, allow_inf_nan=False)
+    max_grad_norm: float = Field(gt=0, allow_inf_nan=False)
+    clip_obs: float = Field(gt=0, allow_inf_nan=False)
+
+    @model_validator(mode="after")
+    def _check_batch(self) -> PPOConfig:
+        if self.n_envs not in ALLOWED_N_ENVS:
+            raise ValueError(f"n_envs: must be one of {ALLOWED_N_ENVS}, got {self.n_envs}")
+        if self.n_steps_total % self.n_envs:
+            raise ValueError(
+                f"n_steps_total: {self.n_steps_total} is not divisible by n_envs={self.n_envs}"
+            )
+        if self.n_steps_total % self.batch_size:
+            raise ValueError(
+                f"batch_size: {self.batch_size} does not divide n_steps_total={self.n_steps_total}"
+            )
+        return self
+
+    @property
+    def n_steps(self) -> int:
+        """Steps per environment per update: ``n_steps * n_envs`` = timesteps_per_actorbatch."""
+        return self.n_steps_total // self.n_envs
+
+    @classmethod
+    def from_section(cls, section: BaseModel, **overrides: object) -> PPOConfig:
+        """The PPO fields of a params section (``demonstrator`` or ``policy``)."""
+        return cls(**{**section.model_dump(include=set(cls.model_fields)), **overrides})
