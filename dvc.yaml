@@ -1,16 +1,29 @@
 # The method, one stage per step (README "Pipeline"). Parameters: params.yaml.
+# Source deps: every file a stage's `repro` command can reach (tests/test_dvc_deps.py).
 # Large artifacts (data/, models/) are DVC-cached; small results under repro/ are
 # `cache: false` and committed to git.
 stages:
   demonstrate:
     cmd: repro demonstrate --out data/checkpoints --no-progress
     deps:
+      - src/snake_trex/__init__.py
+      - src/snake_trex/cli.py
+      - src/snake_trex/commands/__init__.py
+      - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/rl.py
+      - src/snake_trex/config.py
       - src/snake_trex/envs
-      - src/snake_trex/rewards.py
-      - src/snake_trex/curriculum.py
-      - src/snake_trex/rl/ppo.py
-      - src/snake_trex/rl/demonstrator.py
+      - src/snake_trex/io.py
+      - src/snake_trex/pipeline/__init__.py
+      - src/snake_trex/pipeline/provenance.py
+      - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/train_config.py
+      - src/snake_trex/preference/trajectories.py
+      - src/snake_trex/rl/__init__.py
       - src/snake_trex/rl/checkpoints.py
+      - src/snake_trex/rl/demonstrator.py
+      - src/snake_trex/rl/ppo.py
+      - src/snake_trex/rl/ppo_config.py
     params:
       - env
       - demonstrator
@@ -23,9 +36,25 @@ stages:
       --summary repro/metrics/demonstrations.json --no-progress
     deps:
       - data/checkpoints
-      - src/snake_trex/rl/rollout.py
+      - src/snake_trex/__init__.py
+      - src/snake_trex/cli.py
+      - src/snake_trex/commands/__init__.py
+      - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/rl.py
+      - src/snake_trex/config.py
+      - src/snake_trex/envs
+      - src/snake_trex/io.py
+      - src/snake_trex/pipeline/__init__.py
+      - src/snake_trex/pipeline/provenance.py
+      - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/train_config.py
+      - src/snake_trex/preference/trajectories.py
+      - src/snake_trex/rl/__init__.py
       - src/snake_trex/rl/actor.py
-      - src/snake_trex/trajectories.py
+      - src/snake_trex/rl/checkpoints.py
+      - src/snake_trex/rl/ppo.py
+      - src/snake_trex/rl/ppo_config.py
+      - src/snake_trex/rl/rollout.py
     params:
       - env
       - rollout
@@ -46,12 +75,18 @@ stages:
       --metrics repro/metrics/reward/${item.approach}_${item.seed}.json --no-progress
     deps:
       - data/demonstrations.npz
-      - src/snake_trex/subtrajectories.py
-      - src/snake_trex/labels.py
-      - src/snake_trex/approaches.py
-      - src/snake_trex/losses.py
-      - src/snake_trex/prefnet.py
-      - src/snake_trex/preference_training.py
+      - src/snake_trex/__init__.py
+      - src/snake_trex/cli.py
+      - src/snake_trex/commands/__init__.py
+      - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/reward.py
+      - src/snake_trex/config.py
+      - src/snake_trex/io.py
+      - src/snake_trex/pipeline/__init__.py
+      - src/snake_trex/pipeline/provenance.py
+      - src/snake_trex/preference
+      - src/snake_trex/rl/__init__.py
+      - src/snake_trex/rl/ppo_config.py
     params:
       - data
       - reward_net
@@ -66,7 +101,19 @@ stages:
     deps:
       - data/demonstrations.npz
       - models/reward
-      - src/snake_trex/metrics.py
+      - src/snake_trex/__init__.py
+      - src/snake_trex/cli.py
+      - src/snake_trex/commands/__init__.py
+      - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/reward.py
+      - src/snake_trex/config.py
+      - src/snake_trex/evaluation
+      - src/snake_trex/io.py
+      - src/snake_trex/pipeline/__init__.py
+      - src/snake_trex/pipeline/provenance.py
+      - src/snake_trex/preference
+      - src/snake_trex/rl/__init__.py
+      - src/snake_trex/rl/ppo_config.py
     params:
       - data
       - reward_net
@@ -86,7 +133,20 @@ stages:
     deps:
       - models/reward
       - data/demonstrations.npz
-      - src/snake_trex
+      - src/snake_trex/__init__.py
+      - src/snake_trex/cli.py
+      - src/snake_trex/commands/__init__.py
+      - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/rl.py
+      - src/snake_trex/config.py
+      - src/snake_trex/envs
+      - src/snake_trex/io.py
+      - src/snake_trex/pipeline/__init__.py
+      - src/snake_trex/pipeline/provenance.py
+      - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/train_config.py
+      - src/snake_trex/preference/trajectories.py
+      - src/snake_trex/rl
     params:
       - env
       - data
@@ -107,7 +167,20 @@ stages:
       --out repro/metrics/policy/${item.approach}_${item.agent}.json
     deps:
       - models/policy/${item.approach}_${item.agent}
-      - src/snake_trex
+      - src/snake_trex/__init__.py
+      - src/snake_trex/cli.py
+      - src/snake_trex/commands/__init__.py
+      - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/rl.py
+      - src/snake_trex/config.py
+      - src/snake_trex/envs
+      - src/snake_trex/io.py
+      - src/snake_trex/pipeline/__init__.py
+      - src/snake_trex/pipeline/provenance.py
+      - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/train_config.py
+      - src/snake_trex/preference/trajectories.py
+      - src/snake_trex/rl
     params:
       - env
       - rollout
@@ -125,7 +198,20 @@ stages:
       repro train-control --kind ${item.kind} --out models/control
       --curve repro/curves/control/${item.kind}.tsv --no-progress
     deps:
-      - src/snake_trex
+      - src/snake_trex/__init__.py
+      - src/snake_trex/cli.py
+      - src/snake_trex/commands/__init__.py
+      - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/rl.py
+      - src/snake_trex/config.py
+      - src/snake_trex/envs
+      - src/snake_trex/io.py
+      - src/snake_trex/pipeline/__init__.py
+      - src/snake_trex/pipeline/provenance.py
+      - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/train_config.py
+      - src/snake_trex/preference/trajectories.py
+      - src/snake_trex/rl
     params:
       - env
       - rollout.target_velocity
@@ -144,7 +230,20 @@ stages:
       --out repro/metrics/control/${item.kind}.json
     deps:
       - models/control/${item.kind}
-      - src/snake_trex
+      - src/snake_trex/__init__.py
+      - src/snake_trex/cli.py
+      - src/snake_trex/commands/__init__.py
+      - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/rl.py
+      - src/snake_trex/config.py
+      - src/snake_trex/envs
+      - src/snake_trex/io.py
+      - src/snake_trex/pipeline/__init__.py
+      - src/snake_trex/pipeline/provenance.py
+      - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/train_config.py
+      - src/snake_trex/preference/trajectories.py
+      - src/snake_trex/rl
     params:
       - env
       - rollout
@@ -163,7 +262,22 @@ stages:
       - data/demonstrations.npz
       - models/reward
       - models/policy
-      - src/snake_trex
+      - src/snake_trex/__init__.py
+      - src/snake_trex/cli.py
+      - src/snake_trex/commands/__init__.py
+      - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/evaluation.py
+      - src/snake_trex/config.py
+      - src/snake_trex/envs
+      - src/snake_trex/evaluation
+      - src/snake_trex/io.py
+      - src/snake_trex/pipeline/__init__.py
+      - src/snake_trex/pipeline/provenance.py
+      - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/prefnet.py
+      - src/snake_trex/preference/train_config.py
+      - src/snake_trex/preference/trajectories.py
+      - src/snake_trex/rl
     params:
       - env
       - rollout
@@ -180,9 +294,22 @@ stages:
       - repro/metrics/ranking.json
       - repro/metrics/policy
       - repro/metrics/demonstrations.json
-      - src/snake_trex/report.py
-      - src/snake_trex/tables.py
-      - src/snake_trex/selection.py
+      - src/snake_trex/__init__.py
+      - src/snake_trex/cli.py
+      - src/snake_trex/commands/__init__.py
+      - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/report.py
+      - src/snake_trex/config.py
+      - src/snake_trex/evaluation
+      - src/snake_trex/io.py
+      - src/snake_trex/pipeline/__init__.py
+      - src/snake_trex/pipeline/provenance.py
+      - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/train_config.py
+      - src/snake_trex/preference/trajectories.py
+      - src/snake_trex/report
+      - src/snake_trex/rl/__init__.py
+      - src/snake_trex/rl/ppo_config.py
     params:
       - data
       - reward_net
@@ -199,7 +326,23 @@ stages:
       - repro/metrics/demonstrations.json
       - repro/curves
       - repro/probe/probe.csv
-      - src/snake_trex
+      - src/snake_trex/__init__.py
+      - src/snake_trex/cli.py
+      - src/snake_trex/commands/__init__.py
+      - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/report.py
+      - src/snake_trex/config.py
+      - src/snake_trex/evaluation
+      - src/snake_trex/io.py
+      - src/snake_trex/pipeline/__init__.py
+      - src/snake_trex/pipeline/provenance.py
+      - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/train_config.py
+      - src/snake_trex/preference/trajectories.py
+      - src/snake_trex/report
+      - src/snake_trex/rl/__init__.py
+      - src/snake_trex/rl/curves.py
+      - src/snake_trex/rl/ppo_config.py
     params:
       - data
       - reward_net
@@ -220,7 +363,23 @@ stages:
     deps:
       - repro/tables
       - paper_tables
-      - src/snake_trex
+      - src/snake_trex/__init__.py
+      - src/snake_trex/audit
+      - src/snake_trex/cli.py
+      - src/snake_trex/commands/__init__.py
+      - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/compare.py
+      - src/snake_trex/config.py
+      - src/snake_trex/evaluation
+      - src/snake_trex/io.py
+      - src/snake_trex/pipeline/__init__.py
+      - src/snake_trex/pipeline/provenance.py
+      - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/train_config.py
+      - src/snake_trex/preference/trajectories.py
+      - src/snake_trex/report
+      - src/snake_trex/rl/__init__.py
+      - src/snake_trex/rl/ppo_config.py
     outs:
       - repro/comparison.md:
           cache: false
@@ -233,7 +392,22 @@ stages:
       - repro/metrics/policy
       - repro/metrics/control
       - paper_tables
-      - src/snake_trex
+      - src/snake_trex/__init__.py
+      - src/snake_trex/cli.py
+      - src/snake_trex/commands/__init__.py
+      - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/evaluation.py
+      - src/snake_trex/config.py
+      - src/snake_trex/evaluation
+      - src/snake_trex/io.py
+      - src/snake_trex/pipeline/__init__.py
+      - src/snake_trex/pipeline/provenance.py
+      - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/train_config.py
+      - src/snake_trex/preference/trajectories.py
+      - src/snake_trex/report
+      - src/snake_trex/rl/__init__.py
+      - src/snake_trex/rl/ppo_config.py
     params:
       - reward_net.approaches
       - policy.agents

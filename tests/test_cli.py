@@ -67,8 +67,22 @@ def test_bad_parameters_name_the_key(tmp_path: Path) -> None:
         result = runner.invoke(app, ["params", "--base", str(path)])
         assert result.exit_code == 2, key
         assert key in result.output and "Traceback" not in result.output
-        # every stage validates before doing any work
-        result = runner.invoke(app, ["rollout", "--params", str(path), "--checkpoints", "x"])
+        # every stage validates before doing any work (names of approaches and losses: the
+        # stages that use the registries)
+        stage = ["rollout", "--checkpoints", "x"]
+        if key == "reward_net.approaches":
+            stage = [
+                "train-reward",
+                "--approach",
+                "pair",
+                "--seed",
+                "0",
+                "--out",
+                "x",
+                "--metrics",
+                "y",
+            ]
+        result = runner.invoke(app, [stage[0], "--params", str(path), *stage[1:]])
         assert result.exit_code == 2 and key in result.output
 
 
@@ -197,3 +211,35 @@ def test_load_params_errors(tmp_path: Path) -> None:
             load_params(path)
     with pytest.raises(ConfigError, match="does not exist"):
         load_params(tmp_path / "missing.yaml")
+
+
+def test_validating_params_imports_no_torch_sb3_or_mujoco() -> None:
+    import subprocess
+    import sys
+
+    code = (
+        "import sys; import snake_trex.config as c; c.load_params(sys.argv[1]); "
+        "print(sorted(m for m in ('torch', 'stable_baselines3', 'mujoco') if m in sys.modules))"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code, str(ROOT / "params.yaml")],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert out.stdout.strip() == "[]"
+
+
+def test_validation_models_carry_no_values_of_their_own() -> None:
+    from pydantic import BaseModel
+
+    from snake_trex import config
+
+    models = [v for v in vars(config).values() if isinstance(v, type) and issubclass(v, BaseModel)]
+    with_defaults = {
+        f"{m.__name__}.{name}"
+        for m in models
+        for name, field in m.model_fields.items()
+        if not field.is_required() and name != "eval_batch_size"
+    }
+    assert with_defaults == set(), with_defaults

@@ -5,8 +5,9 @@ is the one source of every value (each names its source there). An unknown or mi
 key, a wrong type or an out-of-range value raises :class:`ConfigError` naming the file
 and the key (e.g. ``params.yaml: demonstrator.total_timesteps: Input should be greater
 than 0``) before any work is done. Validating imports neither torch, SB3 nor MuJoCo;
-the names of losses, which live in a torch registry, are checked by
-:func:`check_registered` when a stage starts.
+the names of approaches and losses, which live in the preference-learning registries,
+are checked by :func:`snake_trex.preference.approaches.check_names` (``repro params``
+and the stages that use them).
 """
 
 from __future__ import annotations
@@ -106,12 +107,7 @@ class RewardNetParams(TrainConfig):
 
     @field_validator("approaches")
     @classmethod
-    def _known_approaches(cls, value: tuple[str, ...]) -> tuple[str, ...]:
-        from snake_trex.preference.approaches import APPROACHES  # numpy only
-
-        unknown = [a for a in value if a not in APPROACHES]
-        if unknown:
-            raise ValueError(f"unknown approach(es) {unknown}; known: {sorted(APPROACHES)}")
+    def _distinct_approaches(cls, value: tuple[str, ...]) -> tuple[str, ...]:
         if len(set(value)) != len(value):
             raise ValueError(f"entries must be distinct, got {list(value)}")
         return value
@@ -198,16 +194,6 @@ class Params(_Section):
                 f"(rollout.steps = {self.rollout.steps})"
             )
         return self
-
-
-def check_registered(params: Params) -> None:
-    """:class:`ConfigError` unless ``reward_net.loss`` names a registered loss (imports torch)."""
-    from snake_trex.preference.losses import LOSSES
-
-    if params.reward_net.loss not in LOSSES:
-        raise ConfigError(
-            f"reward_net.loss: unknown loss {params.reward_net.loss!r}; known: {sorted(LOSSES)}"
-        )
 
 
 def parse_params(data: Any, source: str = "params") -> Params:

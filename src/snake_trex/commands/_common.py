@@ -26,12 +26,10 @@ def setup_logging(verbose: bool = False) -> None:
 
 def load_params_or_exit(path: Path):  # type: ignore[no-untyped-def]
     """Validated parameters, or a one-line error and exit code 2."""
-    from snake_trex.config import ConfigError, check_registered, load_params
+    from snake_trex.config import ConfigError, load_params
 
     try:
-        params = load_params(path)
-        check_registered(params)
-        return params
+        return load_params(path)
     except ConfigError as err:
         typer.echo(f"error: {err}", err=True)
         raise typer.Exit(2) from None

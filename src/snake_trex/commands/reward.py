@@ -19,6 +19,18 @@ from snake_trex.commands._common import (
 )
 
 
+def _params_with_registered_names(path: Path):  # type: ignore[no-untyped-def]
+    """Validated parameters whose approaches and loss are registered, or exit 2."""
+    from snake_trex.preference.approaches import check_names
+
+    p = load_params_or_exit(path)
+    try:
+        check_names(p.reward_net.approaches, p.reward_net.loss)
+    except ValueError as err:
+        raise fail(f"{path}: {err}") from None
+    return p
+
+
 def train_reward(
     params: Path = PARAMS_OPTION,
     approach: str = typer.Option(..., help="Approach: pair, triplet, naive_triplet, ..."),
@@ -30,7 +42,7 @@ def train_reward(
 ) -> None:
     """Build the labelled tuples and train one PrefNet (sections 4.1-4.3, table A.3)."""
     setup_logging()
-    p = load_params_or_exit(params)
+    p = _params_with_registered_names(params)
     import numpy as np
     import torch
 
@@ -73,7 +85,7 @@ def evaluate_ranking(
     """NDCG (section 5.1) and Pearson / Spearman correlation (5.3) of every reward net."""
     start = time.perf_counter()
     setup_logging()
-    p = load_params_or_exit(params)
+    p = _params_with_registered_names(params)
     import numpy as np
     import torch
 

@@ -275,3 +275,16 @@ def build_dataset(
         raise ValueError("pass an explicit numpy.random.Generator for reproducibility")
     pool = sample_subtrajectories(train_trajectories, n_sub=n_sub, sub_len=sub_len, rng=rng)
     return dataset_from_pool(pool, approach, rng, n_tuples=n_tuples)
+
+
+def check_names(approaches: Sequence[str], loss: str) -> None:
+    """ValueError naming the key unless every approach and the loss are registered."""
+    from snake_trex.preference.losses import LOSSES
+
+    unknown = [a for a in approaches if a not in APPROACHES]
+    if unknown:
+        raise ValueError(
+            f"reward_net.approaches: unknown approach(es) {unknown}; known: {sorted(APPROACHES)}"
+        )
+    if loss not in LOSSES:
+        raise ValueError(f"reward_net.loss: unknown loss {loss!r}; known: {sorted(LOSSES)}")

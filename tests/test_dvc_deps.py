@@ -1,0 +1,64 @@
+"""dvc.yaml's deps cover every source file a stage's command can reach (issue 10).
+
+A result that ``dvc repro`` calls up to date although the code that made it changed is
+the worst bug a reproducibility artifact can have; this test makes it impossible.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from snake_trex.cli import app
+from snake_trex.pipeline.deps import required_files, stage_commands, uncovered
+
+ROOT = Path(__file__).resolve().parents[1]
+STAGES = yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"]
+COMMANDS = {c.name: c.callback for c in app.registered_commands}
+
+
+@pytest.mark.parametrize("stage", sorted(STAGES))
+def test_stage_deps_cover_the_code_it_reaches(stage: str) -> None:
+    spec = STAGES[stage]
+    for name in stage_commands(spec["cmd"]):
+        files = required_files(COMMANDS[name])
+        assert files, name
+        missing = uncovered(files, spec.get("deps", []), ROOT)
+        assert not missing, f"stage {stage} ({name}) reaches files not in its deps: {missing}"
+
+
+def _without(stage: str, dep: str) -> list[str]:
+    deps = list(STAGES[stage]["deps"])
+    assert dep in deps
+    return [d for d in deps if d != dep]
+
+
+@pytest.mark.parametrize(
+    ("stage", "dep", "expected"),
+    [
+        # omissions of the kind issue 10 found in the committed dvc.yaml
+        ("ranking", "src/snake_trex/evaluation", "src/snake_trex/evaluation/metrics.py"),
+        ("reward_net", "src/snake_trex/preference", "src/snake_trex/preference/trajectories.py"),
+        ("policy", "src/snake_trex/rl", "src/snake_trex/rl/reward_wrapper.py"),
+        ("evaluate_policy", "src/snake_trex/rl", "src/snake_trex/rl/policy.py"),
+        ("compare", "src/snake_trex/audit", "src/snake_trex/audit/compare.py"),
+        ("tables", "src/snake_trex/commands/report.py", "src/snake_trex/commands/report.py"),
+        ("demonstrate", "src/snake_trex/config.py", "src/snake_trex/config.py"),
+    ],
+)
+def test_an_incomplete_stage_is_caught(stage: str, dep: str, expected: str) -> None:
+    (name,) = set(stage_commands(STAGES[stage]["cmd"]))
+    missing = uncovered(required_files(COMMANDS[name]), _without(stage, dep), ROOT)
+    assert expected in missing
+
+
+def test_lazy_imports_inside_the_command_count() -> None:
+    # evaluate-ranking imports the metrics only inside its function body
+    files = {str(f.relative_to(ROOT)) for f in required_files(COMMANDS["evaluate-ranking"])}
+    assert "src/snake_trex/evaluation/metrics.py" in files
+    # ... and another command's lazy imports do not: make-tables never trains a net
+    files = {str(f.relative_to(ROOT)) for f in required_files(COMMANDS["make-tables"])}
+    assert "src/snake_trex/preference/training.py" not in files
+    assert "src/snake_trex/commands/rl.py" not in files
