@@ -11,23 +11,20 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-from snake_trex.audit.compare import (
+from snake_trex.audit.claims import Claim, RandomReference, evaluate_claim, load_claims
+from snake_trex.audit.paper import default_paper_dir
+from snake_trex.audit.random_reference import RandomNdcg
+from snake_trex.audit.results import InputError
+from snake_trex.audit.tolerances import (
     AbsoluteTolerance,
-    Claim,
     ExactTolerance,
-    InputError,
-    RandomNdcg,
-    RandomReference,
     RatioTolerance,
     RelativeTolerance,
     ReportOnlyTolerance,
     StatisticalTolerance,
-    evaluate_claim,
     judge_cell,
-    load_claims,
     load_tolerances,
 )
-from snake_trex.audit.paper import default_paper_dir
 from snake_trex.cli import app
 from snake_trex.pipeline.provenance import collect_provenance, write_provenance
 from snake_trex.report.tables import Table, read_table_csv, write_table
@@ -289,7 +286,7 @@ def test_claims_file_rejects_unknown_cells_and_eval(tmp_path: Path) -> None:
     ],
 )
 def test_tolerance_file_validation(tmp_path: Path, mutate, problem: str) -> None:
-    from snake_trex.audit.compare import load_table_dir
+    from snake_trex.audit.results import load_table_dir
 
     data = yaml.safe_load((PAPER / "tolerances.yaml").read_text())
     mutate(data)

@@ -187,3 +187,21 @@ def test_correlations_on_random_and_tied_inputs() -> None:
     assert np.isnan(pearson(np.ones(5), np.arange(5.0)))
     assert pearson(x, 2 * x + 1) == pytest.approx(1.0)
     assert spearman(x, np.exp(x)) == pytest.approx(1.0)
+
+
+def test_ranking_scores_of_a_perfect_and_a_reversed_net() -> None:
+    from snake_trex.evaluation import metrics
+    from snake_trex.evaluation.ranking import random_reference, ranking_scores
+
+    true_train, true_test = np.arange(10.0), np.arange(5.0)
+    perfect = ranking_scores(true_train * 2, true_test + 1, true_train, true_test)
+    assert perfect["ndcg_train"] == pytest.approx(metrics.best_ndcg(10))
+    assert perfect["pearson_train"] == pytest.approx(1.0)
+    assert perfect["spearman_test"] == pytest.approx(1.0)
+    reversed_ = ranking_scores(-true_train, -true_test, true_train, true_test)
+    assert reversed_["ndcg_train"] == pytest.approx(metrics.worst_ndcg(10))
+    assert reversed_["spearman_train"] == pytest.approx(-1.0)
+    assert len(reversed_["predicted_returns"]) == 15
+    ref = random_reference(10, 200, seed=0)
+    assert ref["worst"] < ref["random_mean"] < ref["best"]
+    assert ref == random_reference(10, 200, seed=0)

@@ -14,22 +14,17 @@ import pytest
 import yaml
 from scipy import stats
 
-from snake_trex.audit.compare import (
-    AuditResult,
-    InputError,
-    RandomNdcg,
-    audit_thesis,
-    check_claims,
-    load_claims,
-    load_table_dir,
-    load_tolerances,
-)
+from snake_trex.audit.claims import check_claims, load_claims
 from snake_trex.audit.paper import (
     HYPERPARAMETER_TABLES,
     check_hyperparameters,
     default_paper_dir,
     read_hyperparameter_table,
 )
+from snake_trex.audit.random_reference import RandomNdcg
+from snake_trex.audit.results import AuditResult, InputError, load_table_dir
+from snake_trex.audit.thesis_audit import audit_thesis
+from snake_trex.audit.tolerances import load_tolerances
 from snake_trex.report.tables import (
     AGENT_ROWS,
     SUMMARY_SOURCES,

@@ -53,13 +53,9 @@ def compare_tables(
     ] = False,
 ) -> None:
     """Compare every regenerated table cell and claim with the thesis; audit the thesis."""
-    from snake_trex.audit.compare import (
-        InputError,
-        print_rich,
-        render_json,
-        render_markdown,
-        run_comparison,
-    )
+    from snake_trex.audit.compare import run_comparison
+    from snake_trex.audit.render import print_rich, render_json, render_markdown
+    from snake_trex.audit.results import InputError
     from snake_trex.report.tables import TableFileError, atomic_write_text
 
     try:
@@ -102,12 +98,9 @@ def audit_thesis(
     import json
     from dataclasses import asdict
 
-    from snake_trex.audit.compare import (
-        InputError,
-        print_audit_rich,
-        render_audit_markdown,
-        run_audit,
-    )
+    from snake_trex.audit.compare import run_audit
+    from snake_trex.audit.render import print_audit_rich, render_audit_markdown
+    from snake_trex.audit.results import InputError
     from snake_trex.report.tables import TableFileError
 
     try:

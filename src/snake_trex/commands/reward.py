@@ -89,27 +89,15 @@ def evaluate_ranking(
     import numpy as np
     import torch
 
-    from snake_trex.evaluation import metrics
+    from snake_trex.evaluation.ranking import ranking_scores, reference_for_splits
     from snake_trex.preference.prefnet import PrefNetFileError, load_prefnet, predict_returns
     from snake_trex.preference.trajectories import cumulative_rewards, timesteps
 
     torch.set_num_threads(1)
     train, test = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test)
     ev = p.evaluation
-    reference = {}
-    for name, n in (("train", len(train)), ("test", len(test))):
-        rng = np.random.default_rng(ev.random_seed)
-        summary = metrics.random_ndcg_summary(n, ev.random_permutations, rng)
-        reference[name] = {
-            "n": n,
-            "best": metrics.best_ndcg(n),
-            "worst": metrics.worst_ndcg(n),
-            "random_mean": summary.mean,
-            "random_std": summary.std,
-            "random_quantiles": dict(
-                zip((str(q) for q in summary.quantile_levels), summary.quantiles, strict=True)
-            ),
-        }
+    sizes = (("train", len(train)), ("test", len(test)))
+    reference = reference_for_splits(sizes, ev.random_permutations, ev.random_seed)
     true_train, true_test = cumulative_rewards(train), cumulative_rewards(test)
     nets: dict[str, dict[str, dict]] = {}
     for approach in p.reward_net.approaches:
@@ -119,17 +107,9 @@ def evaluate_ranking(
                 net = load_prefnet(path)
             except PrefNetFileError as err:
                 raise fail(str(err)) from None
-            g_train = predict_returns(net, train)
-            g_test = predict_returns(net, test)
-            nets.setdefault(approach, {})[str(seed)] = {
-                "ndcg_train": metrics.ndcg_of_returns(g_train),
-                "ndcg_test": metrics.ndcg_of_returns(g_test),
-                "pearson_train": metrics.pearson(g_train, true_train),
-                "spearman_train": metrics.spearman(g_train, true_train),
-                "pearson_test": metrics.pearson(g_test, true_test),
-                "spearman_test": metrics.spearman(g_test, true_test),
-                "predicted_returns": [float(x) for x in np.concatenate([g_train, g_test])],
-            }
+            nets.setdefault(approach, {})[str(seed)] = ranking_scores(
+                predict_returns(net, train), predict_returns(net, test), true_train, true_test
+            )
     write_metrics(
         out,
         {
