@@ -62,6 +62,15 @@ def atomic_save(path: str | os.PathLike[str], save: Callable[[str], object]) -> 
         raise
 
 
+class FileProblem(ValueError):
+    """An input file is missing or malformed; the message names the file and the problem."""
+
+    def __init__(self, path: str | os.PathLike[str], problem: str) -> None:
+        self.path = Path(path)
+        self.problem = problem
+        super().__init__(f"{path}: {problem}")
+
+
 class YamlError(ValueError):
     """A YAML file is missing, not YAML, or not a mapping; the message names the file."""
 

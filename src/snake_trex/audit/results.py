@@ -8,7 +8,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, ValidationError
 
-from snake_trex.io import YamlError, read_yaml
+from snake_trex.io import FileProblem, YamlError, read_yaml
 from snake_trex.report.tables import (
     TABLE_SPECS,
     Table,
@@ -26,13 +26,8 @@ class StrictModel(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
 
-class InputError(Exception):
+class InputError(FileProblem):
     """An input file (tables, tolerances, claims, provenance) is missing or malformed."""
-
-    def __init__(self, path: Path | str, problem: str) -> None:
-        self.path = Path(path)
-        self.problem = problem
-        super().__init__(f"{path}: {problem}")
 
 
 # =========================================================================== results

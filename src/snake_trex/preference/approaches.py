@@ -39,6 +39,7 @@ from snake_trex.preference.subtrajectories import (
     sample_subtrajectories,
 )
 from snake_trex.preference.trajectories import OBS_DIM, Trajectory
+from snake_trex.registry import Registry
 
 AcceptFunction = Callable[[np.ndarray, np.ndarray], np.ndarray]
 """Maps (M, k) total timesteps and (M, k) starts to a (M,) bool mask of kept tuples."""
@@ -73,29 +74,20 @@ class Approach:
         return np.asarray(self.accept(total_timesteps, starts), dtype=bool)
 
 
-APPROACHES: dict[str, Approach] = {}
+APPROACHES: Registry[Approach] = Registry("approach")
 """Registry of approaches by name."""
 
 
-def register_approach(approach: Approach, *, overwrite: bool = False) -> Approach:
-    """Add ``approach`` to :data:`APPROACHES`; refuse to replace one unless ``overwrite``."""
+def register_approach(approach: Approach) -> Approach:
+    """Add ``approach`` to :data:`APPROACHES` (its tuples need at least two members)."""
     if approach.tuple_size < 2:
         raise ValueError(f"tuple_size must be >= 2, got {approach.tuple_size}")
-    if approach.name in APPROACHES and not overwrite:
-        raise ValueError(f"approach {approach.name!r} is already registered")
-    APPROACHES[approach.name] = approach
-    return approach
+    return APPROACHES.register(approach)
 
 
 def get_approach(name: str | Approach) -> Approach:
     """Look up an approach by name (an :class:`Approach` is returned unchanged)."""
-    if isinstance(name, Approach):
-        return name
-    try:
-        return APPROACHES[name]
-    except KeyError:
-        known = ", ".join(sorted(APPROACHES))
-        raise ValueError(f"unknown approach {name!r}; known approaches: {known}") from None
+    return APPROACHES.get_item(name)
 
 
 PAIR = register_approach(

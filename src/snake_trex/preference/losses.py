@@ -27,6 +27,8 @@ from dataclasses import dataclass
 import torch
 import torch.nn.functional as F
 
+from snake_trex.registry import Registry
+
 LossFunction = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
 
 
@@ -64,27 +66,10 @@ class Loss:
         return self.fn(g_hat, labels.to(g_hat.dtype))
 
 
-LOSSES: dict[str, Loss] = {}
+LOSSES: Registry[Loss] = Registry("loss")
 """Registry of losses by name."""
-
-
-def register_loss(loss: Loss, *, overwrite: bool = False) -> Loss:
-    """Add ``loss`` to :data:`LOSSES`; refuse to replace one unless ``overwrite``."""
-    if loss.name in LOSSES and not overwrite:
-        raise ValueError(f"loss {loss.name!r} is already registered")
-    LOSSES[loss.name] = loss
-    return loss
-
-
-def get_loss(name: str | Loss) -> Loss:
-    """Look up a loss by name (a :class:`Loss` is returned unchanged)."""
-    if isinstance(name, Loss):
-        return name
-    try:
-        return LOSSES[name]
-    except KeyError:
-        known = ", ".join(sorted(LOSSES))
-        raise ValueError(f"unknown loss {name!r}; known losses: {known}") from None
+register_loss = LOSSES.register
+get_loss = LOSSES.get_item
 
 
 def thesis_bce(g_hat: torch.Tensor, labels: torch.Tensor) -> torch.Tensor:

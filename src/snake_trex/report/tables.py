@@ -30,7 +30,7 @@ from decimal import Decimal, InvalidOperation
 from pathlib import Path
 from typing import Any
 
-from snake_trex.io import atomic_write_text
+from snake_trex.io import FileProblem, atomic_write_text
 
 Cell = float | None
 
@@ -60,13 +60,8 @@ AGENT_ROWS: tuple[str, ...] = tuple(f"g_{a}" for a in range(5))
 SEED_ROWS: tuple[str, ...] = ("0", "1", "2")
 
 
-class TableFileError(ValueError):
+class TableFileError(FileProblem):
     """A table file is missing or malformed; the message names the file and the problem."""
-
-    def __init__(self, path: Path | str, problem: str) -> None:
-        self.path = Path(path)
-        self.problem = problem
-        super().__init__(f"{path}: {problem}")
 
 
 @dataclass(frozen=True)
