@@ -85,6 +85,7 @@ stages:
       - src/snake_trex/pipeline/__init__.py
       - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference
+      - src/snake_trex/registry.py
       - src/snake_trex/rl/__init__.py
       - src/snake_trex/rl/ppo_config.py
     params:
@@ -112,6 +113,7 @@ stages:
       - src/snake_trex/pipeline/__init__.py
       - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference
+      - src/snake_trex/registry.py
       - src/snake_trex/rl/__init__.py
       - src/snake_trex/rl/ppo_config.py
     params:

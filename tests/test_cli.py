@@ -7,10 +7,10 @@ from pathlib import Path
 import yaml
 from typer.testing import CliRunner
 
+from conftest import ROOT
 from snake_trex.cli import app
 from snake_trex.config import ConfigError, load_params, merge_overrides, read_yaml
 
-ROOT = Path(__file__).resolve().parents[1]
 runner = CliRunner()
 
 

@@ -6,15 +6,13 @@ the worst bug a reproducibility artifact can have; this test makes it impossible
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 import yaml
 
+from conftest import ROOT
 from snake_trex.cli import app
 from snake_trex.pipeline.deps import required_files, stage_commands, uncovered
 
-ROOT = Path(__file__).resolve().parents[1]
 STAGES = yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"]
 COMMANDS = {c.name: c.callback for c in app.registered_commands}
 

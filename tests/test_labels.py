@@ -6,7 +6,7 @@ import itertools
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from snake_trex.preference.approaches import (
@@ -51,7 +51,6 @@ def orders_disagree(totals: list[int] | np.ndarray, starts: list[int] | np.ndarr
 # ------------------------------------------------------------------ label functions
 
 
-@settings(deadline=None)
 @given(distinct_timesteps(2))
 def test_pair_labels_are_one_hot_on_the_later_timestep(ts: list[int]) -> None:
     labels = label_pair(ts)
@@ -60,7 +59,6 @@ def test_pair_labels_are_one_hot_on_the_later_timestep(ts: list[int]) -> None:
     assert labels[int(np.argmax(ts))] == 1.0
 
 
-@settings(deadline=None)
 @given(distinct_timesteps(3))
 def test_triplet_labels_max_min_and_middle_distance_rule(ts: list[int]) -> None:
     labels = label_triplet(ts)
@@ -73,7 +71,6 @@ def test_triplet_labels_max_min_and_middle_distance_rule(ts: list[int]) -> None:
     assert labels[mid] == expected
 
 
-@settings(deadline=None)
 @given(equidistant_triplets())
 def test_triplet_tie_rule_gives_the_equidistant_middle_one_half(ts: list[int]) -> None:
     labels = label_triplet(ts)
@@ -95,7 +92,6 @@ def test_triplet_examples() -> None:
 
 
 @pytest.mark.parametrize("k", [2, 3])
-@settings(deadline=None)
 @given(data=st.data())
 def test_labels_never_decrease_with_timestep(k: int, data: st.DataObject) -> None:
     ts = np.array(data.draw(timestep_tuples(k, 50)))
@@ -109,7 +105,6 @@ def test_labels_never_decrease_with_timestep(k: int, data: st.DataObject) -> Non
 
 
 @pytest.mark.parametrize("k", [2, 3])
-@settings(deadline=None)
 @given(data=st.data())
 def test_vectorised_labels_match_the_equations_written_out(k: int, data: st.DataObject) -> None:
     ts = data.draw(timestep_tuples(k, 30))
@@ -131,7 +126,6 @@ def test_label_functions_validate_shapes() -> None:
 
 
 @pytest.mark.parametrize("name", ["pair", "triplet"])
-@settings(deadline=None)
 @given(data=st.data())
 def test_checked_approaches_never_admit_disagreeing_orders(name: str, data: st.DataObject) -> None:
     approach = get_approach(name)
@@ -148,7 +142,6 @@ def test_checked_approaches_never_admit_disagreeing_orders(name: str, data: st.D
         )
 
 
-@settings(deadline=None)
 @given(tuple_provenance(3))
 def test_naive_triplet_admits_every_tuple(provenance: tuple[list[int], list[int]]) -> None:
     totals, starts = provenance

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
@@ -34,7 +34,6 @@ from snake_trex.testing.synthetic import SyntheticConfig, make_trajectories
 finite = st.floats(-1e3, 1e3, allow_nan=False)
 
 
-@settings(deadline=None)
 @given(arrays(np.float64, st.tuples(st.integers(1, 5), st.integers(1, 20)), elements=finite))
 def test_ensemble_mean_and_lower_bound(outputs: np.ndarray) -> None:
     mean = combine_ensemble(outputs, "mean", 1.0)

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 import torch
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from snake_trex.preference.losses import (
@@ -32,7 +32,6 @@ def _tensors(data: tuple[np.ndarray, np.ndarray]) -> tuple[torch.Tensor, torch.T
 
 
 @pytest.mark.parametrize(("name", "k"), CASES)
-@settings(deadline=None)
 @given(data=st.data())
 def test_losses_have_finite_values_and_gradients(name: str, k: int, data: st.DataObject) -> None:
     hard = name == "bradley_terry"
@@ -45,7 +44,6 @@ def test_losses_have_finite_values_and_gradients(name: str, k: int, data: st.Dat
 
 
 @pytest.mark.parametrize(("name", "k"), CASES)
-@settings(deadline=None)
 @given(data=st.data())
 def test_descent_raises_preferred_returns_relative_to_the_others(
     name: str, k: int, data: st.DataObject
@@ -66,7 +64,6 @@ def test_descent_raises_preferred_returns_relative_to_the_others(
 
 
 @pytest.mark.parametrize(("name", "k"), CASES)
-@settings(deadline=None)
 @given(data=st.data(), margin=st.floats(0.0, 30.0))
 def test_loss_falls_toward_zero_as_the_margin_grows(
     name: str, k: int, data: st.DataObject, margin: float

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.stats
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 from sklearn.metrics import ndcg_score
@@ -80,7 +80,6 @@ def test_random_baseline_is_seeded() -> None:
     assert np.all((a >= worst_ndcg(50)) & (a <= 1.0))
 
 
-@settings(deadline=None)
 @given(scores_and_relevance())
 def test_ndcg_lies_in_unit_interval(data: tuple[np.ndarray, np.ndarray]) -> None:
     scores, relevance = data
@@ -88,7 +87,6 @@ def test_ndcg_lies_in_unit_interval(data: tuple[np.ndarray, np.ndarray]) -> None
     assert 0.0 <= value <= 1.0 + 1e-12
 
 
-@settings(deadline=None)
 @given(st.integers(2, 300))
 def test_perfect_and_reversed_orders(n: int) -> None:
     idx = np.arange(n, dtype=float)
@@ -99,7 +97,6 @@ def test_perfect_and_reversed_orders(n: int) -> None:
     assert ndcg_of_returns(perm) >= worst_ndcg(n) - 1e-12
 
 
-@settings(deadline=None)
 @given(
     hnp.arrays(np.float64, st.integers(2, 80), elements=finite_floats(-50, 50), unique=True),
     st.sampled_from(["exp", "cube", "affine", "tanh", "rank"]),
@@ -118,7 +115,6 @@ def test_ndcg_invariant_to_strictly_increasing_transforms(returns: np.ndarray, k
     assert ndcg_of_returns(transformed) == pytest.approx(ndcg_of_returns(returns), abs=1e-12)
 
 
-@settings(deadline=None)
 @given(scores_and_relevance(min_size=2))
 def test_ndcg_matches_sklearn(data: tuple[np.ndarray, np.ndarray]) -> None:
     scores, relevance = data
@@ -159,7 +155,6 @@ def test_ndcg_input_validation() -> None:
         ndcg([np.nan, 2.0], [0.0, 1.0])
 
 
-@settings(deadline=None)
 @given(
     st.integers(3, 60).flatmap(
         lambda n: st.tuples(

@@ -12,9 +12,9 @@ from pathlib import Path
 
 import pytest
 
+from conftest import ROOT
 from snake_trex.report.tables import TABLE_SPECS
 
-ROOT = Path(__file__).resolve().parents[1]
 REGENERATED = [n for n in TABLE_SPECS if n not in ("table_A_1", "table_A_2", "table_A_3")]
 
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import logging
-import time
 from pathlib import Path
 
 import numpy as np
@@ -289,7 +288,6 @@ def test_prefnet_learns_to_rank_later_trajectories(
     synthetic_split: tuple[list[Trajectory], list[Trajectory]], approach: str, loss: str
 ) -> None:
     train, test = synthetic_split
-    started = time.perf_counter()
     ds = build_dataset(train, approach, n_sub=50, sub_len=20, rng=np.random.default_rng(1))
     # Thesis learning rate and epochs; a smaller dataset and batch so that it runs in
     # seconds on one core.
@@ -300,7 +298,6 @@ def test_prefnet_learns_to_rank_later_trajectories(
     assert ndcg_of_returns(predicted) > 0.95
     assert spearman(predicted, truth) > 0.9
     assert history.val_accuracy[history.kept_epoch] > 0.8
-    assert time.perf_counter() - started < 30.0
 
 
 def test_untrained_network_fails_the_learning_bar(

@@ -1,0 +1,14 @@
+"""Shared test set-up: the repository's paths and one hypothesis profile for every test."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from hypothesis import settings
+
+ROOT = Path(__file__).resolve().parents[1]
+"""The repository root (params.yaml, dvc.yaml, paper_tables/)."""
+
+# Examples run numpy / torch code whose first call can be slow: no per-example deadline.
+settings.register_profile("snake-trex", deadline=None)
+settings.load_profile("snake-trex")
