@@ -13,19 +13,56 @@ from snake_trex.commands._common import fail, setup_logging
 
 
 def run_pipeline(
-    jobs: int = typer.Option(2, "--jobs", "-j", help="Stages to run at once (cores)."),
-    root: Path = typer.Option(Path("."), help="Repository root (holds dvc.yaml)."),
+    jobs: int = typer.Option(2, "--jobs", "-j", min=1, help="Stages to run at once (cores)."),
+    root: Path = typer.Option(
+        Path("."), exists=True, file_okay=False, help="Repository root (holds dvc.yaml)."
+    ),
     timing: Path = typer.Option(Path("repro/timing.json"), help="Per-stage wall times."),
     logs: Path = typer.Option(Path("repro/logs"), help="One log file per stage."),
 ) -> None:
-    """Reproduce every DVC stage, up to --jobs at a time, then verify with `dvc repro`."""
-    setup_logging()
-    from snake_trex.pipeline.parallel import dvc_launcher, schedule, stage_graph, write_timing
+    """Reproduce every DVC stage, up to --jobs at a time.
 
+    Each stage runs as its own `dvc repro --single-item` process, started as soon as the
+    stages it depends on are done, so dvc.lock, the cache and the run-cache are DVC's own;
+    progress goes to the terminal, each stage's output to --logs, wall times to --timing.
+    A stage already up to date takes a second. On Ctrl-C / SIGTERM the signal is passed
+    to the running stages, they are awaited, and a rerun resumes where it stopped.
+    Exit codes: 0 done, 2 a stage failed or bad input, 130 / 143 interrupted.
+    """
+    setup_logging()
+    import signal
+
+    from snake_trex.pipeline.parallel import (
+        Stop,
+        dvc_launcher,
+        schedule,
+        stage_graph,
+        write_timing,
+    )
+
+    if not (root / "dvc.yaml").is_file():
+        raise fail(f"--root: {root} holds no dvc.yaml")
     dvc = shutil.which("dvc") or str(Path(sys.executable).with_name("dvc"))
     start = time.time()
-    runs = schedule(stage_graph(root), dvc_launcher(root, (dvc,), root / logs), jobs)
-    write_timing(root / timing, runs, jobs, time.time() - start)
+    stop = Stop()
+    previous = {
+        s: signal.signal(s, lambda n, _f: stop.set(n)) for s in (signal.SIGINT, signal.SIGTERM)
+    }
+    try:
+        runs = schedule(stage_graph(root), dvc_launcher(root, (dvc,), root / logs), jobs, stop=stop)
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+    write_timing(root / timing, runs, jobs, time.time() - start, interrupted=stop.is_set())
+    if stop.is_set():
+        stopped = [r.stage for r in runs if r.returncode != 0]
+        typer.echo(
+            f"interrupted ({stop.signum.name}) after {time.time() - start:.0f} s: stopped "
+            f"{', '.join(stopped) or 'no running stage'}; {sum(r.returncode == 0 for r in runs)} "
+            "stages finished and are kept. Run the same command again to resume.",
+            err=True,
+        )
+        raise typer.Exit(128 + int(stop.signum))
     bad = [r.stage for r in runs if r.returncode != 0]
     if bad:
         raise fail(f"stage(s) failed: {', '.join(bad)}; see {root / logs}")

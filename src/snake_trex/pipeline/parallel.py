@@ -8,13 +8,23 @@ starts only when every stage it depends on has finished. Nothing is reimplemente
 DVC: each process is an ordinary ``dvc repro`` of one stage, so caching, ``dvc.lock``
 and the run-cache behave as in a serial run, and a serial ``dvc repro`` afterwards
 finds nothing to do.
+
+Interrupts: when ``stop`` is set (``run-pipeline`` sets it on SIGINT / SIGTERM), no new
+stage starts and the signal is forwarded to every running stage's process group
+(``dvc`` and the stage command under it); the scheduler waits for them to exit, so no
+process is left running and DVC, which commits a stage only when its command finished,
+stays consistent: the next run resumes with the unfinished stages.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
+import os
+import signal
 import subprocess
+import threading
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
@@ -39,7 +49,9 @@ def stage_graph(root: Path) -> dict[str, set[str]]:
     """Stage name -> names of the stages it depends on, from DVC's own graph."""
     from dvc.repo import Repo
 
-    with Repo(str(root)) as repo:
+    # Stage addresses are relative to the working directory: read them from the root,
+    # where the stage processes run.
+    with contextlib.chdir(root), Repo(".") as repo:
         graph = repo.index.graph
         return {
             stage.addressing: {up.addressing for up in graph.successors(stage)}
@@ -61,16 +73,35 @@ def topological_order(upstream: Mapping[str, set[str]]) -> list[str]:
     return done
 
 
+class Stop:
+    """Set by a signal handler: which signal asked the scheduler to stop."""
+
+    def __init__(self) -> None:
+        self.event = threading.Event()
+        self.signum = signal.SIGINT
+
+    def set(self, signum: int) -> None:
+        self.signum = signal.Signals(signum)
+        self.event.set()
+
+    def is_set(self) -> bool:
+        return self.event.is_set()
+
+
 def schedule(
     upstream: Mapping[str, set[str]],
     launch: Callable[[str], subprocess.Popen],
     jobs: int,
     poll_interval: float = 0.2,
+    stop: Stop | None = None,
 ) -> list[StageRun]:
     """Run every stage once its upstream stages are done, at most ``jobs`` at a time.
 
-    ``launch(stage)`` starts the stage's process. After a failure no new stage starts;
-    running ones finish. Returns the runs in order of completion.
+    ``launch(stage)`` starts the stage's process (in its own process group). After a
+    failure no new stage starts; running ones finish. When ``stop`` is set, the signal is
+    forwarded to the running stages and the scheduler waits for them. Progress (done,
+    running, left, elapsed) is logged at every start and end. Returns the runs in order
+    of completion; an interrupted stage has a negative return code.
     """
     if jobs < 1:
         raise ValueError(f"jobs: must be >= 1, got {jobs}")
@@ -78,17 +109,35 @@ def schedule(
     pending = list(order)
     running: dict[str, tuple[subprocess.Popen, float]] = {}
     finished: dict[str, StageRun] = {}
-    failed = False
+    failed = forwarded = False
+    began = time.time()
+
+    def progress(what: str, stage: str) -> None:
+        log.info(
+            "%s %s  [%d done, %d running, %d left, %.0f s]",
+            what,
+            stage,
+            len(finished),
+            len(running),
+            len(pending),
+            time.time() - began,
+        )
+
     while pending or running:
-        if not failed:
+        stopping = stop is not None and stop.is_set()
+        if stopping and not forwarded:
+            for proc, _ in running.values():
+                _signal_group(proc, stop.signum)  # type: ignore[union-attr]
+            forwarded = True
+        if not failed and not stopping:
             for stage in list(pending):
                 if len(running) >= jobs:
                     break
                 if all(u in finished for u in upstream[stage]):
                     pending.remove(stage)
-                    log.info("start %s", stage)
                     running[stage] = (launch(stage), time.time())
-        if failed and not running:
+                    progress("start", stage)
+        if (failed or stopping) and not running:
             break
         time.sleep(poll_interval)
         for stage, (proc, start) in list(running.items()):
@@ -97,9 +146,14 @@ def schedule(
                 continue
             del running[stage]
             finished[stage] = StageRun(stage, start, time.time(), rc)
-            log.info("done  %s (%.0f s, exit %d)", stage, finished[stage].seconds, rc)
-            failed |= rc != 0
+            progress(f"done (exit {rc}, {finished[stage].seconds:.0f} s)", stage)
+            failed |= rc != 0 and not stopping
     return list(finished.values())
+
+
+def _signal_group(proc: subprocess.Popen, signum: int) -> None:
+    with contextlib.suppress(ProcessLookupError):  # it has just exited
+        os.killpg(proc.pid, signum)
 
 
 def dvc_launcher(root: Path, dvc: Sequence[str] = ("dvc",), log_dir: Path | None = None):  # type: ignore[no-untyped-def]
@@ -115,12 +169,15 @@ def dvc_launcher(root: Path, dvc: Sequence[str] = ("dvc",), log_dir: Path | None
             cwd=root,
             stdout=out,
             stderr=subprocess.STDOUT,
+            start_new_session=True,  # signals reach it only through the scheduler
         )
 
     return launch
 
 
-def write_timing(path: Path, runs: Sequence[StageRun], jobs: int, wall: float) -> None:
+def write_timing(
+    path: Path, runs: Sequence[StageRun], jobs: int, wall: float, interrupted: bool = False
+) -> None:
     """Per-stage wall times of a run, as JSON (the README's timing table reads it)."""
     from snake_trex.io import atomic_write_text
     from snake_trex.pipeline.provenance import cpu_model
@@ -128,6 +185,7 @@ def write_timing(path: Path, runs: Sequence[StageRun], jobs: int, wall: float) -
     payload = {
         "jobs": jobs,
         "wall_time_s": round(wall, 1),
+        "interrupted": interrupted,
         "cpu_model": cpu_model(),
         "stages": [
             {"stage": r.stage, "seconds": round(r.seconds, 1), "returncode": r.returncode}
