@@ -25,12 +25,13 @@ repro: $(STAMP)
 	$(BIN)/dvc repro
 
 ## The same DAG with tiny budgets (params/smoke.yaml), in a scratch copy of the repository.
+## Fails when a stage fails; the comparison's verdicts on tiny budgets are only reported.
 smoke: $(STAMP)
 	rm -rf $(SMOKE_DIR) && mkdir -p $(SMOKE_DIR)
 	git ls-files -co --exclude-standard | grep -v -e '^dvc.lock$$' -e '^repro/' \
 		| tar -cf - -T - | tar -xf - -C $(SMOKE_DIR)
 	cd $(SMOKE_DIR) && git init -q && repro params --overlay params/smoke.yaml --out params.yaml \
-		&& repro run-pipeline --jobs 2 && dvc repro && repro compare-tables --format markdown || true
+		&& repro run-pipeline --jobs 2 && dvc repro && repro compare-tables --format markdown --no-fail
 
 ## Run the whole test suite (lint included).
 test: $(STAMP)

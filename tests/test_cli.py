@@ -243,3 +243,50 @@ def test_validation_models_carry_no_values_of_their_own() -> None:
         if not field.is_required() and name != "eval_batch_size"
     }
     assert with_defaults == set(), with_defaults
+
+
+def test_bad_cli_options_exit_2_without_traceback(tmp_path: Path) -> None:
+    cases = [
+        ("--seed", ["gait", "--seed", "-1"]),
+        ("--seed", ["gait", "--seed", "99999999999999999999"]),
+        ("--seed", ["demonstrate", "--seed", "-1", "--out", str(tmp_path / "ck")]),
+        ("--seed", ["rollout", "--seed", "-1"]),
+        ("--seed", ["train-reward", "--approach", "pair", "--seed", "-1", "--out", "x"]),
+        ("--agent", ["train-policy", "--approach", "pair", "--agent", "-1"]),
+        ("--jobs", ["run-pipeline", "--jobs", "0"]),
+        ("--root", ["run-pipeline", "--root", str(tmp_path / "nonexistent")]),
+    ]
+    for option, args in cases:
+        result = runner.invoke(app, args)
+        assert result.exit_code == 2, args
+        assert "Traceback" not in result.output and option in result.output, result.output
+    assert not (tmp_path / "ck.partial").exists()
+    result = runner.invoke(app, ["run-pipeline", "--root", str(tmp_path)])
+    assert result.exit_code == 2 and "no dvc.yaml" in result.output
+
+
+def test_version_and_help_that_explains() -> None:
+    from snake_trex import __version__
+
+    result = runner.invoke(app, ["--version"])
+    assert result.exit_code == 0 and __version__ in result.output
+    text = runner.invoke(app, ["compare-tables", "--help"]).output
+    for word in ("pass", "fail", "missing", "report", "Exit codes", "--format"):
+        assert word in text
+    assert "<bool>" not in text
+
+
+def test_outputs_keep_the_users_umask(tmp_path: Path) -> None:
+    import os
+
+    from snake_trex.io import atomic_write_text
+
+    old = os.umask(0o022)
+    try:
+        atomic_write_text(tmp_path / "a.txt", "x")
+        assert (tmp_path / "a.txt").stat().st_mode & 0o777 == 0o644
+        os.umask(0o077)
+        atomic_write_text(tmp_path / "b.txt", "x")
+        assert (tmp_path / "b.txt").stat().st_mode & 0o777 == 0o600
+    finally:
+        os.umask(old)

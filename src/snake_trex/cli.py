@@ -19,11 +19,24 @@ app = typer.Typer(
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
+    rich_markup_mode=None,  # plain help: flags without a "<bool>" value they refuse
 )
 
 
+def _version(value: bool) -> None:
+    if value:
+        from snake_trex import __version__
+
+        typer.echo(f"snake-trex {__version__}")
+        raise typer.Exit()
+
+
 @app.callback()
-def _main() -> None:
+def _main(
+    version: bool = typer.Option(
+        False, "--version", callback=_version, is_eager=True, help="Print the version and exit."
+    ),
+) -> None:
     """Regenerate and audit the snake T-REX thesis experiment."""
 
 

@@ -52,7 +52,20 @@ def compare_tables(
         bool, typer.Option("--no-fail", help="Exit 0 even if cells or claims fail.")
     ] = False,
 ) -> None:
-    """Compare every regenerated table cell and claim with the thesis; audit the thesis."""
+    """Compare every regenerated table cell and claim with the thesis; audit the thesis.
+
+    Each printed cell and each claim gets a verdict: pass (within the tolerance
+    tolerances.yaml declares for it, or the claim holds), fail, missing (the
+    regenerated cell or a value the claim needs is absent) or report (shown beside
+    the thesis, not judged). The thesis' own summary rows are audited too.
+
+    --format sets what the terminal shows (rich: a table sized to the terminal;
+    markdown; json); --output also writes the report, as Markdown, or JSON with
+    --format json.
+
+    Exit codes: 0 every cell and claim passes; 1 one fails or is missing (0 with
+    --no-fail); 2 an input file is missing or malformed.
+    """
     from snake_trex.audit.compare import run_comparison
     from snake_trex.audit.render import print_rich, render_json, render_markdown
     from snake_trex.audit.results import InputError
@@ -73,7 +86,7 @@ def compare_tables(
         from rich.console import Console
 
         text = render_markdown(report)
-        print_rich(report, Console(width=160))
+        print_rich(report, Console())
     if output is not None:
         try:
             atomic_write_text(output, text)
@@ -115,7 +128,7 @@ def audit_thesis(
     else:
         from rich.console import Console
 
-        print_audit_rich(shown, Console(width=160))
+        print_audit_rich(shown, Console())
     counts: dict[str, int] = {}
     for a in audit:
         counts[a.verdict] = counts.get(a.verdict, 0) + 1

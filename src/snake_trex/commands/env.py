@@ -14,7 +14,7 @@ def gait(
     y: float = typer.Option(0.2, help="Head-to-tail amplitude growth factor."),
     target_velocity: float = typer.Option(0.1, help="Target velocity v_t (m/s)."),
     steps: int = typer.Option(1000, help="Control steps (20 Hz)."),
-    seed: int = typer.Option(0, help="Seed of the environment's reset."),
+    seed: int = typer.Option(0, min=0, max=2**32 - 1, help="Seed of the environment's reset."),
 ) -> None:
     """Run the gait equation for one episode; print distance, velocity, power and return."""
     from rich.console import Console

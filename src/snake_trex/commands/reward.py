@@ -34,7 +34,9 @@ def _params_with_registered_names(path: Path):  # type: ignore[no-untyped-def]
 def train_reward(
     params: Path = PARAMS_OPTION,
     approach: str = typer.Option(..., help="Approach: pair, triplet, naive_triplet, ..."),
-    seed: int = typer.Option(..., help="Seed of the sub-trajectories, tuples and the net."),
+    seed: int = typer.Option(
+        ..., min=0, max=2**32 - 1, help="Seed of the sub-trajectories, tuples and the net."
+    ),
     demonstrations: Path = DEMOS_OPTION,
     out: Path = typer.Option(..., help="PrefNet weights (state_dict) to write."),
     metrics: Path = typer.Option(..., help="JSON file for the dataset and training history."),

@@ -50,7 +50,7 @@ def _rollout_settings(p, seed: int | None):  # type: ignore[no-untyped-def]
 def demonstrate(
     params: Path = PARAMS_OPTION,
     out: Path = typer.Option(Path("data/checkpoints"), help="Checkpoint directory."),
-    seed: int | None = typer.Option(None, help="Override demonstrator.seed."),
+    seed: int | None = typer.Option(None, min=0, max=2**32 - 1, help="Override demonstrator.seed."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
     """Train the PPO demonstrator on the ground-truth reward (section 4.1, table A.1)."""
@@ -79,7 +79,7 @@ def rollout(
     checkpoints: Path = typer.Option(Path("data/checkpoints"), help="Checkpoint directory."),
     out: Path = typer.Option(Path("data/demonstrations.npz"), help="Trajectory file."),
     summary: Path | None = typer.Option(None, help="Write per-trajectory totals as JSON."),
-    seed: int | None = typer.Option(None, help="Override rollout.seed."),
+    seed: int | None = typer.Option(None, min=0, max=2**32 - 1, help="Override rollout.seed."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
     """Roll every checkpoint out for one Λ-step episode (section 4.1, steps 2-4)."""
