@@ -388,6 +388,38 @@ stages:
       - repro/comparison_unfiltered.md:
           cache: false
 
+  media:
+    cmd: repro media --out repro/media
+    deps:
+      - data/checkpoints
+      - repro/metrics/demonstrations.json
+      - models/policy
+      - src/snake_trex/__init__.py
+      - src/snake_trex/cli.py
+      - src/snake_trex/commands/__init__.py
+      - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/media.py
+      - src/snake_trex/config.py
+      - src/snake_trex/envs
+      - src/snake_trex/io.py
+      - src/snake_trex/pipeline/__init__.py
+      - src/snake_trex/pipeline/provenance.py
+      - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/train_config.py
+      - src/snake_trex/preference/trajectories.py
+      - src/snake_trex/report/__init__.py
+      - src/snake_trex/report/media.py
+      - src/snake_trex/rl
+    params:
+      - env
+      - rollout
+      - reward_net.approaches
+      - policy.agents
+      - policy.evaluation_seeds
+    outs:
+      - repro/media:
+          cache: false
+
   controls:
     cmd: repro audit-controls
     deps:

@@ -6,6 +6,10 @@ from pathlib import Path
 
 from hypothesis import settings
 
+from snake_trex.envs import use_offscreen_gl
+
+use_offscreen_gl()  # before anything imports MuJoCo: offscreen rendering via EGL
+
 ROOT = Path(__file__).resolve().parents[1]
 """The repository root (params.yaml, dvc.yaml, paper_tables/)."""
 

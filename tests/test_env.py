@@ -195,3 +195,25 @@ def test_curriculum_wrapper_global_episode_index() -> None:
             _, info = e.reset(seed=0)
             seen.append(info["target_velocity"])
     assert seen == [c(k) for k in range(9)]
+
+
+def test_rgb_array_rendering_tracks_the_snake(tmp_path: Path) -> None:
+    from snake_trex.envs.gait import GaitController
+    from snake_trex.report.media import episode_frames, write_gif, write_png
+
+    with pytest.raises(ValueError, match="render_mode"):
+        PlanarSnakeEnv(render_mode="ascii")
+    env = PlanarSnakeEnv(render_mode="rgb_array", render_width=160, render_height=120)
+    gait = GaitController()
+    frames = episode_frames(
+        env, lambda obs: gait.act(obs, 0.0), steps=6, seed=0, target_velocity=0.1, every=3
+    )
+    assert len(frames) == 3 and frames[0].shape == (120, 160, 3) and frames[0].dtype == np.uint8
+    assert frames[0].std() > 5  # a picture, not a blank frame
+    assert not np.array_equal(frames[0], frames[-1])  # the snake moved
+    write_gif(tmp_path / "a.gif", frames, fps=10)
+    write_png(tmp_path / "a.png", frames[0])
+    assert (tmp_path / "a.gif").read_bytes()[:3] == b"GIF"
+    assert (tmp_path / "a.png").read_bytes()[:4] == b"\x89PNG"
+    env.close()
+    assert PlanarSnakeEnv().render() is None  # no render mode: nothing to draw

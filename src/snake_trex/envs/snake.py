@@ -21,6 +21,11 @@ Each control step (20 Hz) a target point is put 2 m ahead of the head along +x
 the rate of approach to that fixed point, (distance before - distance after) / dt, and
 the step's distance d is the approach in metres. Reward: eq. 2.30a (``rewards``).
 Episodes last 1000 steps and are truncated, never terminated.
+
+Rendering (Gymnasium's ``render_mode``): ``"rgb_array"`` returns a frame from MuJoCo's
+offscreen renderer (``MUJOCO_GL=egl`` on a machine without a display), seen by a camera
+that tracks the middle of the snake; ``"human"`` opens MuJoCo's viewer where a display
+exists.
 """
 
 from __future__ import annotations
@@ -63,9 +68,11 @@ class PlanarSnakeEnv(gym.Env[np.ndarray, np.ndarray]):
             ``timestep * frame_skip`` is the control period (0.05 s, 20 Hz).
         reset_noise_scale: half-width of the uniform noise on the initial hinge angles.
         model_path: an MJCF file to load instead of the generated model.
+        render_mode: None, ``"rgb_array"`` or ``"human"``.
+        render_width, render_height: frame size of ``"rgb_array"`` in pixels.
     """
 
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": []}
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array", "human"], "render_fps": 20}
 
     def __init__(
         self,
@@ -79,7 +86,19 @@ class PlanarSnakeEnv(gym.Env[np.ndarray, np.ndarray]):
         frame_skip: int = DEFAULT_FRAME_SKIP,
         reset_noise_scale: float = 0.01,
         model_path: str | Path | None = None,
+        render_mode: str | None = None,
+        render_width: int = 480,
+        render_height: int = 360,
     ) -> None:
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(
+                f"render_mode: must be None or one of {self.metadata['render_modes']}, "
+                f"got {render_mode!r}"
+            )
+        self.render_mode = render_mode
+        self._render_size = (int(render_height), int(render_width))
+        self._renderer: Any = None
+        self._viewer: Any = None
         _check_target_velocity(target_velocity, "target_velocity")
         for name, value in (("a1", a1), ("a2", a2), ("b1", b1), ("r_max", r_max)):
             if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
@@ -249,6 +268,45 @@ class PlanarSnakeEnv(gym.Env[np.ndarray, np.ndarray]):
             info["episode_distance"] = self._episode_distance
             info["episode_power_reward"] = self._episode_power_reward
         return self._observation(), float(r_v * r_p), False, truncated, info
+
+    # -- rendering --------------------------------------------------------------------
+    def _camera(self) -> mujoco.MjvCamera:
+        cam = mujoco.MjvCamera()
+        cam.type = mujoco.mjtCamera.mjCAMERA_TRACKING
+        cam.trackbodyid = self.model.body(f"module{N_JOINTS // 2}").id
+        cam.distance, cam.elevation, cam.azimuth = 5.0, -60.0, 90.0
+        return cam
+
+    def render(self) -> np.ndarray | None:
+        """A frame (H, W, 3) uint8 for ``"rgb_array"``; draws the viewer for ``"human"``."""
+        if self.render_mode == "rgb_array":
+            if self._renderer is None:
+                height, width = self._render_size
+                self._renderer = mujoco.Renderer(self.model, height, width)
+            self._renderer.update_scene(self.data, camera=self._camera())
+            return self._renderer.render()
+        if self.render_mode == "human":
+            if self._viewer is None:
+                import os
+
+                if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
+                    raise RuntimeError(
+                        "render_mode 'human' needs a display; use 'rgb_array' (MUJOCO_GL=egl)"
+                    )
+                from mujoco import viewer
+
+                self._viewer = viewer.launch_passive(self.model, self.data)
+            self._viewer.sync()
+            return None
+        return None
+
+    def close(self) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+        if self._viewer is not None:
+            self._viewer.close()
+            self._viewer = None
 
 
 def _check_target_velocity(value: Any, name: str) -> None:
