@@ -1,4 +1,4 @@
-# The method, one stage per step (README "Pipeline"). Parameters: params.yaml.
+# The method, one stage per step (docs/pipeline.md). Parameters: params.yaml.
 # Source deps: every file a stage's `repro` command can reach (tests/test_dvc_deps.py).
 # Large artifacts (data/, models/) are DVC-cached; small results under repro/ are
 # `cache: false` and committed to git.

@@ -1,11 +1,11 @@
 # Paper-scale parameters of the pipeline. Every value names its source in the thesis
-# (shared/thesis/thesis.txt) or says why it was chosen where the thesis is silent.
+# (the thesis; its tables as printed are in paper_tables/) or says why it was chosen where the thesis is silent.
 # Validated once at the start of every stage (snake_trex.config); unknown keys fail.
 
 env:
   episode_length: 1000     # Λ = 1000 steps per episode (4.1)
-  timestep: 0.01           # silent; chosen by measurement (README "Physics substep")
-  frame_skip: 5            # 0.01 s x 5 = 0.05 s control step, 20 Hz as the original (facts file)
+  timestep: 0.01           # silent; chosen by measurement (docs/environment.md "Physics substep")
+  frame_skip: 5            # 0.01 s x 5 = 0.05 s control step, 20 Hz as the original environment
   a1: 0.2                  # eq. 2.28a, a1 = 0.2 (2.4.3)
   a2: 0.2                  # eq. 2.28a, a2 = 0.2 (2.4.3)
   b1: 0.6                  # eq. 2.29a, b1 = 0.6 (2.4.3)
@@ -22,10 +22,10 @@ demonstrator:              # table A.1 (PPO1 names -> SB3, see snake_trex.rl.ppo
   gamma: 0.99              # gamma (A.1)
   gae_lambda: 0.95         # lam (A.1)
   schedule: linear         # schedule (A.1): step size and clip range decay to 0
-  n_envs: 8                # silent; vectorised for speed (README "Performance"); batch stays 2048
-  vec_env: dummy           # silent; measured faster than subproc here (README "Performance")
-  net_arch: [64, 64]       # PPO1 MlpPolicy default: 2 x 64 tanh (facts file)
-  log_std_init: -1.0       # silent; std 0.37 instead of 1.0 (README "Demonstrator")
+  n_envs: 8                # silent; vectorised for speed (docs/rl.md "Speed"); batch stays 2048
+  vec_env: dummy           # silent; measured faster than subproc here (docs/rl.md "Speed")
+  net_arch: [64, 64]       # PPO1 MlpPolicy default: 2 x 64 tanh
+  log_std_init: -1.0       # silent; std 0.37 instead of 1.0 (docs/rl.md "Demonstrator")
   vf_coef: 0.5             # silent; SB3 default
   max_grad_norm: 0.5       # silent; SB3 default (PPO1 did not clip gradients)
   clip_obs: 5.0            # PPO1's observation normalisation clipped to +-5
@@ -38,8 +38,8 @@ demonstrator:              # table A.1 (PPO1 names -> SB3, see snake_trex.rl.ppo
 
 rollout:                   # demonstrations (4.1 steps 2-4) and agent evaluation (5.2)
   steps: 1000              # one episode of Λ = 1000 steps (4.1)
-  target_velocity: 0.1     # silent; 0.1 m/s, the curriculum's warm-up value (README "Demonstrations")
-  deterministic: false     # silent; sampled actions (README "Demonstrations")
+  target_velocity: 0.1     # silent; 0.1 m/s, the curriculum's warm-up value (docs/rl.md "Demonstrations")
+  deterministic: false     # silent; sampled actions (docs/rl.md "Demonstrations")
   seed: 0                  # silent
 
 data:                      # 4.1
@@ -55,10 +55,10 @@ reward_net:                # 4.2-4.3, table A.3
   epochs: 15               # epochs 15 (A.3)
   lr: 0.00005              # lr 5e-5 (A.3)
   optimizer: adam          # adam (A.3)
-  batch_size: 64           # silent; README "Preference learning"
+  batch_size: 64           # silent; docs/preference.md
   loss: thesis_bce         # sigmoid + BCE per member (4.3); bradley_terry is T-REX's
-  keep: best_val_loss      # silent; README "Preference learning"
-  matmul_precision: medium # silent; bfloat16 products where the CPU has them (README "Preference learning")
+  keep: best_val_loss      # silent; docs/preference.md
+  matmul_precision: medium # silent; bfloat16 products where the CPU has them (docs/preference.md)
   input_normalization: none  # silent; none | zscore (mitigation study, docs/rl.md)
   weight_decay: 0.0          # silent; Adam L2 (T-REX's MuJoCo nets used 0.01; mitigation study)
 

@@ -9,7 +9,7 @@ Prints, measured in one run on one core:
 ``--sweep`` also measures every (wheel shape, substep) candidate: control steps/s under
 uniform random actions, the highest any body rose above the floor, NaN and MuJoCo
 instability warnings, and the default gait's distance. That sweep is how the physics
-substep was chosen (README, "Physics substep").
+substep was chosen (docs/environment.md, "Physics substep").
 
 Usage: ``python benchmarks/env_speed.py [--steps 5000] [--sweep]``
 """

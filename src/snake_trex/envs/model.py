@@ -3,7 +3,7 @@
 The model is written by :func:`build_snake_xml` so that its variants (wheel shape,
 physics substep) can be measured by ``benchmarks/env_speed.py``; the committed
 ``assets/snake.xml`` is the output for the chosen defaults, and a test checks that the
-two agree. Figures are those of the original model, ``shared/design/snake-env-facts.md``:
+two agree. Figures are those of the original model (the public RL_Snake package):
 
 * 9 modules 0.35 m apart along x, module 0 is the head; 8 body hinges about z,
   range -90..90 degrees, driven by position servos (kp 20, force +-20 N m,
@@ -39,7 +39,7 @@ CTRL_RANGE = 1.5
 MAX_FORCE = 20.0
 GEAR = 1.0
 
-# Chosen by measurement (benchmarks/env_speed.py --sweep, README "Physics substep").
+# Chosen by measurement (benchmarks/env_speed.py --sweep, docs/environment.md "Physics substep").
 DEFAULT_TIMESTEP = 0.01
 DEFAULT_FRAME_SKIP = 5
 DEFAULT_WHEEL: Literal["sphere", "cylinder"] = "sphere"

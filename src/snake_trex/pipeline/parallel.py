@@ -1,4 +1,4 @@
-"""Run the DVC pipeline's independent stages in parallel (README "Using both cores").
+"""Run the DVC pipeline's independent stages in parallel (docs/pipeline.md "Using both cores").
 
 ``dvc repro`` runs one stage at a time. DVC releases its repository lock while a
 stage's command runs, so independent stages can be reproduced by separate
@@ -178,7 +178,7 @@ def dvc_launcher(root: Path, dvc: Sequence[str] = ("dvc",), log_dir: Path | None
 def write_timing(
     path: Path, runs: Sequence[StageRun], jobs: int, wall: float, interrupted: bool = False
 ) -> None:
-    """Per-stage wall times of a run, as JSON (the README's timing table reads it)."""
+    """Per-stage wall times of a run, as JSON (docs/pipeline.md reads it)."""
     from snake_trex.io import atomic_write_text
     from snake_trex.pipeline.provenance import cpu_model
 

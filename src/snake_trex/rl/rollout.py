@@ -5,7 +5,7 @@ step's reward belongs to; the learned-reward wrapper scores the same state), the
 distance d, the total reward r (eq. 2.30a) and the power reward r^p (eq. 2.29a).
 
 Whether the checkpoints act deterministically (the Gaussian's mean) or sample, and the
-target velocity of the roll-outs, are parameters (README, "Demonstrations").
+target velocity of the roll-outs, are parameters (docs/rl.md, "Demonstrations").
 """
 
 from __future__ import annotations
