@@ -450,6 +450,37 @@ stages:
       - repro/controls.md:
           cache: false
 
+  results:
+    cmd: >-
+      repro results-page --report repro/comparison.md --report repro/comparison_unfiltered.md
+      --report repro/controls.md --out repro/results.md
+    deps:
+      - repro/tables
+      - paper_tables
+      - repro/comparison.md
+      - repro/comparison_unfiltered.md
+      - repro/controls.md
+      - src/snake_trex/__init__.py
+      - src/snake_trex/audit
+      - src/snake_trex/cli.py
+      - src/snake_trex/commands/__init__.py
+      - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/report.py
+      - src/snake_trex/config.py
+      - src/snake_trex/evaluation
+      - src/snake_trex/io.py
+      - src/snake_trex/pipeline/__init__.py
+      - src/snake_trex/pipeline/provenance.py
+      - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/train_config.py
+      - src/snake_trex/preference/trajectories.py
+      - src/snake_trex/report
+      - src/snake_trex/rl/__init__.py
+      - src/snake_trex/rl/ppo_config.py
+    outs:
+      - repro/results.md:
+          cache: false
+
 plots:
   - repro/curves/policy:
       x: timestep

@@ -288,3 +288,19 @@ def test_build_policy_tables_with_left_out_agents() -> None:
     assert distance.get("Mean", "Tripletnet") is None
     assert distance.get("g_1", "NaiveTripletnet") is None
     assert power.get("Mean", "NaiveTripletnet") == 400.0
+
+
+def test_results_page_quotes_every_table_and_verdict() -> None:
+    from conftest import ROOT
+    from snake_trex.audit.results import load_table_dir
+    from snake_trex.report.results_page import TABLE_ORDER, render_results_page, summary_line
+
+    printed = load_table_dir(ROOT / "paper_tables", "paper tables")
+    report = "# r\n\n## Summary\n\nFAIL: cells 1 fail\n"
+    assert summary_line(report) == "FAIL: cells 1 fail"
+    page = render_results_page(printed, printed, printed, [("comparison.md", report)], {})
+    assert "- **comparison.md**: FAIL: cells 1 fail" in page
+    for name in TABLE_ORDER:
+        assert f"## {name}:" in page and f"paper_tables/{name}.csv" in page
+    # every printed cell appears (here the "regenerated" tables are the printed ones)
+    assert page.count("| Mean |") >= 3 * 6

@@ -138,6 +138,35 @@ def make_figures(
     typer.echo(f"{len(paths)} figures -> {out}")
 
 
+def results_page(
+    tables: Path = typer.Option(Path("repro/tables"), help="Regenerated tables."),
+    paper_dir: Path = typer.Option(Path("paper_tables"), help="The thesis' tables as printed."),
+    reports: list[Path] = typer.Option(
+        [Path("repro/comparison.md"), Path("repro/comparison_unfiltered.md")],
+        "--report",
+        help="Audit reports whose verdict line the page quotes.",
+    ),
+    out: Path = typer.Option(Path("repro/results.md"), help="The results page (Markdown)."),
+) -> None:
+    """The results page: regenerated tables beside the printed ones, and the verdicts."""
+    from snake_trex.audit.results import InputError, find_provenance, load_table_dir
+    from snake_trex.io import atomic_write_text
+    from snake_trex.report.results_page import read_report, render_results_page
+
+    try:
+        regenerated = load_table_dir(tables, "regenerated tables")
+        unfiltered = load_table_dir(tables / "unfiltered", "unfiltered tables")
+        printed = load_table_dir(paper_dir, "paper tables")
+        provenance, _ = find_provenance(tables)
+        texts = [(path.name, read_report(path)) for path in reports]
+    except (InputError, ValueError) as err:
+        raise fail(str(err)) from None
+    text = render_results_page(regenerated, unfiltered, printed, texts, provenance or {})
+    atomic_write_text(out, text)
+    typer.echo(f"results page -> {out}")
+
+
 def register(app: typer.Typer) -> None:
+    app.command("results-page")(results_page)
     app.command("make-tables")(make_tables)
     app.command("make-figures")(make_figures)

@@ -109,7 +109,8 @@ def render_controls(
         )
     thesis = [r for r in rows if r.source == "thesis"]
     same = [r for r in thesis if any(r.verdicts.values())]
-    lines += [
+    summary = [
+        "## Summary",
         "",
         f"Of the thesis' {len(thesis)} printed agent means, {len(same)} "
         "are indistinguishable from at least one untrained control: "
@@ -117,4 +118,4 @@ def render_controls(
         + ".",
         "",
     ]
-    return "\n".join(lines)
+    return "\n".join(lines[:5] + summary + lines[5:]) + "\n"
