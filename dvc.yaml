@@ -131,7 +131,7 @@ stages:
     cmd: >-
       repro train-policy --approach ${item.approach} --agent ${item.agent}
       --reward-dir models/reward --demonstrations data/demonstrations.npz --out models/policy
-      --curve repro/curves/policy/${item.approach}_${item.agent}.tsv --no-progress
+      --no-progress
     deps:
       - models/reward
       - data/demonstrations.npz
@@ -157,8 +157,6 @@ stages:
       - policy
     outs:
       - models/policy/${item.approach}_${item.agent}
-      - repro/curves/policy/${item.approach}_${item.agent}.tsv:
-          cache: false
 
   evaluate_policy:
     matrix:
@@ -167,6 +165,7 @@ stages:
     cmd: >-
       repro evaluate-policy --policy models/policy/${item.approach}_${item.agent}
       --out repro/metrics/policy/${item.approach}_${item.agent}.json
+      --curve repro/curves/policy/${item.approach}_${item.agent}.tsv
     deps:
       - models/policy/${item.approach}_${item.agent}
       - src/snake_trex/__init__.py
@@ -189,6 +188,9 @@ stages:
       - policy.min_distance
       - policy.evaluation_seeds
       - policy.table_protocol
+    outs:
+      - repro/curves/policy/${item.approach}_${item.agent}.tsv:
+          cache: false
     metrics:
       - repro/metrics/policy/${item.approach}_${item.agent}.json:
           cache: false
@@ -197,8 +199,7 @@ stages:
     matrix:
       kind: ${controls.kinds}
     cmd: >-
-      repro train-control --kind ${item.kind} --out models/control
-      --curve repro/curves/control/${item.kind}.tsv --no-progress
+      repro train-control --kind ${item.kind} --out models/control --no-progress
     deps:
       - src/snake_trex/__init__.py
       - src/snake_trex/cli.py
@@ -221,8 +222,6 @@ stages:
       - controls
     outs:
       - models/control/${item.kind}
-      - repro/curves/control/${item.kind}.tsv:
-          cache: false
 
   evaluate_control:
     matrix:
@@ -230,6 +229,7 @@ stages:
     cmd: >-
       repro evaluate-policy --policy models/control/${item.kind}
       --out repro/metrics/control/${item.kind}.json
+      --curve repro/curves/control/${item.kind}.tsv
     deps:
       - models/control/${item.kind}
       - src/snake_trex/__init__.py
@@ -252,6 +252,9 @@ stages:
       - policy.min_distance
       - policy.evaluation_seeds
       - policy.table_protocol
+    outs:
+      - repro/curves/control/${item.kind}.tsv:
+          cache: false
     metrics:
       - repro/metrics/control/${item.kind}.json:
           cache: false

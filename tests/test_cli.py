@@ -290,3 +290,54 @@ def test_outputs_keep_the_users_umask(tmp_path: Path) -> None:
         assert (tmp_path / "b.txt").stat().st_mode & 0o777 == 0o600
     finally:
         os.umask(old)
+
+
+# Keys whose values must be positive (> 0) integers, and finite non-negative floats.
+_POSITIVE_INTS = [
+    ("env", "episode_length"),
+    ("demonstrator", "total_timesteps"),
+    ("demonstrator", "checkpoint_every"),
+    ("rollout", "steps"),
+    ("data", "n_sub"),
+    ("data", "sub_len"),
+    ("reward_net", "epochs"),
+    ("policy", "n_epochs"),
+]
+_FINITE_FLOATS = [
+    ("rollout", "target_velocity"),
+    ("policy", "ctrl_cost"),
+    ("policy", "min_distance"),
+    ("reward_net", "weight_decay"),
+    ("env", "a1"),
+]
+
+
+def test_params_property_every_bad_value_names_its_key() -> None:
+    from hypothesis import given
+    from hypothesis import strategies as st
+
+    from snake_trex.config import parse_params
+
+    base = read_yaml(ROOT / "params.yaml")
+
+    @given(
+        st.one_of(
+            st.tuples(st.sampled_from(_POSITIVE_INTS), st.integers(max_value=0)),
+            st.tuples(
+                st.sampled_from(_FINITE_FLOATS),
+                st.sampled_from([float("nan"), float("inf"), -float("inf"), -1.0]),
+            ),
+            st.tuples(st.sampled_from(_POSITIVE_INTS + _FINITE_FLOATS), st.text(max_size=3)),
+        )
+    )
+    def check(case: tuple[tuple[str, str], object]) -> None:
+        (section, key), value = case
+        data = merge_overrides(base, {section: {key: value}})
+        try:
+            parse_params(data, "p.yaml")
+        except ConfigError as err:
+            assert f"p.yaml: {section}.{key}:" in str(err)
+        else:
+            raise AssertionError(f"{section}.{key} = {value!r} was accepted")
+
+    check()

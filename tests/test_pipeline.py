@@ -117,3 +117,114 @@ def test_this_repository_results_match_dvc_lock() -> None:
     if not (ROOT / "dvc.lock").is_file():
         pytest.skip("no dvc.lock committed yet: the paper-scale run has not been committed")
     assert check_results(ROOT) == []
+
+
+@pytest.mark.slow
+def test_learned_reward_outputs(smoke_repo: Path) -> None:
+    """Curves, probe, controls, the results page and the media of docs/rl.md."""
+    from snake_trex.rl.curves import read_curve
+
+    curves = sorted((smoke_repo / "repro" / "curves" / "policy").glob("*.tsv"))
+    assert len(curves) == 3 * 2  # approaches x agents of the smoke profile
+    for path in curves:
+        curve = read_curve(path)
+        assert (
+            curve["timestep"].size > 0
+            and (curve["learned_return"] == curve["learned_return"]).all()
+        )
+    ground_truth = read_curve(smoke_repo / "repro" / "curves" / "control" / "ground_truth.tsv")
+    assert ground_truth["timestep"].size > 0
+    probe = (smoke_repo / "repro" / "probe" / "probe.csv").read_text().splitlines()
+    behaviours = 4 + 4 + 3 * 2  # fixed, demonstration groups, the agents
+    assert len(probe) == 1 + 3 * 2 * behaviours
+    controls = (smoke_repo / "repro" / "controls.md").read_text()
+    assert "## Summary" in controls and "untrained_log_std_0" in controls
+    results = (smoke_repo / "repro" / "results.md").read_text()
+    assert "## table_5_4:" in results and "comparison_unfiltered.md" in results
+    media = smoke_repo / "repro" / "media"
+    assert (media / "snake_model.png").read_bytes()[:4] == b"\x89PNG"
+    for name in ("best_demonstration.gif", "agent_pair_0.gif", "agent_naive_triplet_0.gif"):
+        assert (media / name).read_bytes()[:3] == b"GIF"
+    for name in ("curves_pair.png", "reward_probe.png"):
+        assert (smoke_repo / "repro" / "figures" / name).read_bytes()[:4] == b"\x89PNG"
+
+
+def _env() -> dict[str, str]:
+    return {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+
+
+def _clone(source: Path, target: Path, with_results: bool) -> None:
+    """What `git clone` of the committed state gives: tracked files (with the .gitignore
+    files DVC writes beside its outputs), no DVC cache and no DVC-tracked outputs."""
+    for path in source.rglob("*"):
+        rel = path.relative_to(source)
+        top = rel.parts[0]
+        dvc_output = top in ("data", "models") and rel.name != ".gitignore"
+        if path.is_dir() or top == ".git" or dvc_output or rel.parts[:2] == (".dvc", "cache"):
+            continue
+        if rel.parts[:2] in ((".dvc", "tmp"),) or (not with_results and top == "repro"):
+            continue
+        if not with_results and rel.name == "dvc.lock":
+            continue
+        (target / rel).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(path, target / rel)
+    run = lambda *cmd: subprocess.run(cmd, cwd=target, env=_env(), capture_output=True, text=True)  # noqa: E731
+    assert run("git", "init", "-q").returncode == 0
+
+
+@pytest.mark.slow
+def test_remote_round_trip(smoke_repo: Path, tmp_path: Path) -> None:
+    """push the outputs and run-cache; a fresh clone pulls them and has nothing to do."""
+    run = lambda cwd, *cmd: subprocess.run(cmd, cwd=cwd, env=_env(), capture_output=True, text=True)  # noqa: E731
+    remote = tmp_path / "remote"
+    assert run(smoke_repo, "dvc", "remote", "add", "-d", "shared", str(remote)).returncode == 0
+    pushed = run(smoke_repo, "dvc", "push", "--run-cache")
+    assert pushed.returncode == 0, pushed.stderr
+    clone = tmp_path / "clone"
+    clone.mkdir()
+    _clone(smoke_repo, clone, with_results=True)
+    pulled = run(clone, "dvc", "pull")
+    assert pulled.returncode == 0, pulled.stderr
+    status = run(clone, "dvc", "status")
+    assert "up to date" in status.stdout, status.stdout
+    again = run(clone, "dvc", "repro")
+    assert again.returncode == 0 and "Running stage" not in again.stdout, again.stdout
+    verify = run(clone, "repro", "verify-results")
+    assert verify.returncode == 0, verify.stdout + verify.stderr
+
+
+@pytest.mark.slow
+def test_stages_spread_over_two_machines(smoke_repo: Path, tmp_path: Path) -> None:
+    """Two clones share a remote and the run-cache: each runs its share of the policy
+    stages and pushes; a third pulls the run-cache and reproduces without training."""
+    run = lambda cwd, *cmd: subprocess.run(cmd, cwd=cwd, env=_env(), capture_output=True, text=True)  # noqa: E731
+    remote = tmp_path / "remote"
+    machines = []
+    for name in ("a", "b", "final"):
+        clone = tmp_path / name
+        clone.mkdir()
+        _clone(smoke_repo, clone, with_results=False)
+        assert run(clone, "dvc", "remote", "add", "-d", "shared", str(remote)).returncode == 0
+        machines.append(clone)
+    a, b, final = machines
+    # machine a runs the shared upstream (demonstrator, roll-outs, nets) and pushes
+    upstream = run(a, "dvc", "repro", "reward_net")
+    assert upstream.returncode == 0, upstream.stdout[-2000:]
+    assert run(a, "dvc", "push", "--run-cache").returncode == 0
+    # then each machine takes its share of the agents
+    shares = {
+        a: ["policy@pair-0", "policy@triplet-0", "policy@naive_triplet-0"],
+        b: ["policy@pair-1", "policy@triplet-1", "policy@naive_triplet-1"],
+    }
+    assert run(b, "dvc", "pull", "--run-cache").returncode == 0
+    for machine, stages in shares.items():
+        out = run(machine, "dvc", "repro", *stages)
+        assert out.returncode == 0, out.stdout[-2000:]
+        assert run(machine, "dvc", "push", "--run-cache").returncode == 0
+    # the final machine assembles everything; no agent is trained again
+    assert run(final, "dvc", "pull", "--run-cache").returncode == 0
+    assembled = run(final, "dvc", "repro")
+    assert assembled.returncode == 0, assembled.stdout[-3000:]
+    for stage in (*shares[a], *shares[b], "demonstrate", "rollout"):
+        assert f"Running stage '{stage}'" not in assembled.stdout, stage
+    assert run(final, "dvc", "status").stdout.strip().endswith("up to date.")

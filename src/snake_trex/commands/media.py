@@ -105,6 +105,7 @@ def media(
     except (KeyError, ValueError, TypeError) as err:
         raise fail(f"{demonstrations}: no per-trajectory returns ({err})") from None
     r = p.rollout
+    steps = min(steps, r.steps)  # never beyond an evaluation episode
     shows = {
         "best_demonstration.gif": (_actor(checkpoints, best_timestep), r.seed + best),
         **{

@@ -20,6 +20,9 @@ from snake_trex.commands._common import (
     write_metrics,
 )
 
+CURVE_NAME = "curve.tsv"
+"""The learning curve's file name in an agent's directory."""
+
 
 def _checkpoints(directory: Path):  # type: ignore[no-untyped-def]
     """The checkpoints in ``directory``, or exit 2 naming the directory."""
@@ -141,6 +144,24 @@ def _learned_reward(p, approach: str, agent: int, reward_dir: Path, demonstratio
     return reward, seeds, paths
 
 
+def _train(p, reward, ppo, seed: int, agent_dir: Path, progress: bool, steps=None):  # type: ignore[no-untyped-def]
+    """One agent (or control) with the policy stage's settings; its curve in its directory."""
+    from snake_trex.rl.policy import train_policy
+
+    return train_policy(
+        reward,
+        ppo,
+        seed=seed,
+        out_dir=agent_dir,
+        target_velocity=p.rollout.target_velocity,
+        normalize_reward=p.policy.normalize_reward,
+        env_kwargs=p.env.kwargs(),
+        progress=progress,
+        curve_path=agent_dir / CURVE_NAME,
+        total_timesteps=steps,
+    )
+
+
 def train_policy(
     params: Path = PARAMS_OPTION,
     approach: str = typer.Option(..., help="Preference approach of the reward net."),
@@ -148,32 +169,23 @@ def train_policy(
     reward_dir: Path = typer.Option(Path("models/reward"), help="Directory of reward nets."),
     demonstrations: Path = DEMOS_OPTION,
     out: Path = typer.Option(Path("models/policy"), help="Directory for the agent."),
-    curve: Path | None = typer.Option(None, help="Learning-curve TSV to write."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
-    """Train agent a with PPO on a learned reward (section 5.2, table A.2)."""
+    """Train agent a with PPO on a learned reward (section 5.2, table A.2).
+
+    The agent's directory holds its checkpoint, ``agent.json`` and its learning curve
+    (``curve.tsv``), so the stage's one output is cacheable (DVC's run-cache).
+    """
     setup_logging()
     p = load_params_or_exit(params)
     check_approach(p, approach)
     if agent not in p.policy.agents:
         raise fail(f"--agent: {agent} is not in policy.agents {list(p.policy.agents)}")
     reward, seeds, paths = _learned_reward(p, approach, agent, reward_dir, demonstrations)
-    from snake_trex.rl.policy import train_policy
     from snake_trex.rl.ppo_config import PPOConfig
 
-    ppo = PPOConfig.from_section(p.policy)
     agent_dir = out / f"{approach}_{agent}"
-    ckpt = train_policy(
-        reward,
-        ppo,
-        seed=agent,
-        out_dir=agent_dir,
-        target_velocity=p.rollout.target_velocity,
-        normalize_reward=p.policy.normalize_reward,
-        env_kwargs=p.env.kwargs(),
-        progress=progress,
-        curve_path=curve,
-    )
+    ckpt = _train(p, reward, PPOConfig.from_section(p.policy), agent, agent_dir, progress)
     write_json(
         agent_dir / "agent.json",
         {
@@ -192,7 +204,6 @@ def train_control(
     params: Path = PARAMS_OPTION,
     kind: str = typer.Option(..., help="untrained, untrained_log_std_0 or ground_truth."),
     out: Path = typer.Option(Path("models/control"), help="Directory for the control agent."),
-    curve: Path | None = typer.Option(None, help="Learning-curve TSV to write."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
     """A control agent through the policy stage's code: untrained, or on the true reward."""
@@ -203,7 +214,6 @@ def train_control(
     if kind not in p.controls.kinds:
         known = ", ".join(p.controls.kinds) or "none"
         raise fail(f"--kind: {kind!r} is not in controls.kinds ({known}; all: {CONTROL_KINDS})")
-    from snake_trex.rl.policy import train_policy
     from snake_trex.rl.ppo_config import PPOConfig
 
     # untrained_log_std_0: PPO1's default initial std 1.0
@@ -211,18 +221,8 @@ def train_control(
         p.policy, **({"log_std_init": 0.0} if kind == "untrained_log_std_0" else {})
     )
     agent_dir = out / kind
-    ckpt = train_policy(
-        None,
-        ppo,
-        seed=p.controls.seed,
-        out_dir=agent_dir,
-        target_velocity=p.rollout.target_velocity,
-        normalize_reward=p.policy.normalize_reward,
-        env_kwargs=p.env.kwargs(),
-        progress=progress,
-        curve_path=curve,
-        total_timesteps=p.policy.total_timesteps if kind == "ground_truth" else 0,
-    )
+    steps = p.policy.total_timesteps if kind == "ground_truth" else 0
+    ckpt = _train(p, None, ppo, p.controls.seed, agent_dir, progress, steps)
     write_json(
         agent_dir / "agent.json",
         {"control": kind, "agent": p.controls.seed, "log_std_init": ppo.log_std_init},
@@ -234,8 +234,13 @@ def evaluate_policy(
     params: Path = PARAMS_OPTION,
     policy: Path = typer.Option(..., help="Agent directory written by train-policy."),
     out: Path = typer.Option(..., help="JSON file for ĝ^d, ĝ^{r_p} and the true return."),
+    curve: Path | None = typer.Option(None, help="Publish the agent's learning curve here."),
 ) -> None:
-    """Evaluate a trained agent: mean action and sampled actions over seeds (section 5.2)."""
+    """Evaluate a trained agent: mean action and sampled actions over seeds (section 5.2).
+
+    With --curve, the agent's learning curve (``curve.tsv`` in its directory) is copied
+    there too (the committed, plotted copy under repro/curves/).
+    """
     start = time.perf_counter()
     setup_logging()
     p = load_params_or_exit(params)
@@ -269,6 +274,13 @@ def evaluate_policy(
         "kept": cell["distance_mean"] >= pol.min_distance,
         "protocols": protocols,
     }
+    if curve is not None:
+        from snake_trex.io import atomic_write_text
+
+        source = policy / CURVE_NAME
+        if not source.is_file():
+            raise fail(f"{source}: the agent has no learning curve")
+        atomic_write_text(curve, source.read_text())
     write_metrics(out, {**agent_info, **result}, params, "evaluate_policy", start)
     summary = {k: v["summary"] for k, v in protocols.items()}
     typer.echo(
