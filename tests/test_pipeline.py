@@ -162,7 +162,8 @@ def _clone(source: Path, target: Path, with_results: bool) -> None:
         dvc_output = top in ("data", "models") and rel.name != ".gitignore"
         if path.is_dir() or top == ".git" or dvc_output or rel.parts[:2] == (".dvc", "cache"):
             continue
-        if rel.parts[:2] in ((".dvc", "tmp"),) or (not with_results and top == "repro"):
+        local = rel.parts[:2] in ((".dvc", "tmp"), (".dvc", "config.local"))  # not in git
+        if local or (not with_results and top == "repro"):
             continue
         if not with_results and rel.name == "dvc.lock":
             continue
@@ -177,7 +178,10 @@ def test_remote_round_trip(smoke_repo: Path, tmp_path: Path) -> None:
     """push the outputs and run-cache; a fresh clone pulls them and has nothing to do."""
     run = lambda cwd, *cmd: subprocess.run(cmd, cwd=cwd, env=_env(), capture_output=True, text=True)  # noqa: E731
     remote = tmp_path / "remote"
-    assert run(smoke_repo, "dvc", "remote", "add", "-d", "shared", str(remote)).returncode == 0
+    assert (
+        run(smoke_repo, "dvc", "remote", "add", "--local", "-d", "shared", str(remote)).returncode
+        == 0
+    )
     pushed = run(smoke_repo, "dvc", "push", "--run-cache")
     assert pushed.returncode == 0, pushed.stderr
     clone = tmp_path / "clone"
@@ -204,7 +208,10 @@ def test_stages_spread_over_two_machines(smoke_repo: Path, tmp_path: Path) -> No
         clone = tmp_path / name
         clone.mkdir()
         _clone(smoke_repo, clone, with_results=False)
-        assert run(clone, "dvc", "remote", "add", "-d", "shared", str(remote)).returncode == 0
+        assert (
+            run(clone, "dvc", "remote", "add", "--local", "-d", "shared", str(remote)).returncode
+            == 0
+        )
         machines.append(clone)
     a, b, final = machines
     # machine a runs the shared upstream (demonstrator, roll-outs, nets) and pushes

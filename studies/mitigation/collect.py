@@ -169,9 +169,52 @@ def collect(study, results: Path) -> None:  # type: ignore[no-untyped-def]
         [{"scale": r["variant"], "control": r["approach"], **r} for r in controls],
         cols,
     )
+    _probes(study, results)
     _figure(results, rows)
     shutil.copy(Path(__file__).with_name("study.yaml"), results / "study.yaml")
     print(f"{len(rows)} agents, {len(controls)} controls -> {results}")
+
+
+PROBE_BEHAVIOURS = (
+    "zero_action",
+    "action_noise",
+    "gait_forward",
+    "gait_reversed",
+    "demos_early",
+    "demos_late",
+    "demo_best",
+)
+
+
+def _probes(study, results: Path) -> None:  # type: ignore[no-untyped-def]
+    """All probe rows with their variant, and per variant and approach the mean ĝ (over
+    the three nets) of each behaviour and of the agents' own episodes under their net."""
+    rows, summary = [], []
+    for vdir in sorted((study.work / "variants").iterdir()):
+        for path in sorted(vdir.glob("probe_*.csv")):
+            approach = path.stem.removeprefix("probe_")
+            with path.open() as fh:
+                probe = list(csv.DictReader(fh))
+            rows += [{"variant": vdir.name, **r} for r in probe]
+            entry: dict = {"variant": vdir.name, "approach": approach}
+            for b in PROBE_BEHAVIOURS:
+                entry[f"g_{b}"] = statistics.fmean(
+                    float(r["g_hat"]) for r in probe if r["behaviour"] == b
+                )
+            own = [
+                float(r["g_hat"])
+                for r in probe
+                if r["behaviour"].startswith("agent:")
+                and int(r["behaviour"].rsplit("_", 1)[1]) % 3 == int(r["net"].rsplit("_", 1)[1])
+            ]
+            entry["g_agents_own_net"] = statistics.fmean(own) if own else math.nan
+            entry["forward_above_reversed"] = entry["g_gait_forward"] > entry["g_gait_reversed"]
+            entry["best_demo_above_standstill"] = entry["g_demo_best"] > entry["g_zero_action"]
+            entry["agents_above_best_demo"] = entry["g_agents_own_net"] > entry["g_demo_best"]
+            summary.append(entry)
+    if rows:
+        _write_csv(results / "probe.csv", rows, list(rows[0]))
+        _write_csv(results / "probe_summary.csv", summary, list(summary[0]))
 
 
 def _figure(results: Path, rows: list[dict]) -> None:

@@ -201,6 +201,48 @@ class Study:
                 )
                 agent_tasks.append(name)
 
+    def probes(self) -> None:
+        """A reward probe per variant and approach whose agents are done: the variant's nets
+        score the fixed behaviours, the demonstrations and the variant's own agents."""
+        for variant in self.spec["variants"]:
+            vdir = self.work / "variants" / variant
+            if not (vdir / "metrics").is_dir():
+                continue
+            done = sorted(m.stem for m in (vdir / "metrics").glob("*.json"))
+            for approach in sorted({d.rsplit("_", 1)[0] for d in done}):
+                base = self.params(variant)
+                _, demos = self.demos(base)
+                _, net_dir = self.nets(base, approach)
+                # the nets were trained on ``base``; only the probe's lists differ
+                p = copy.deepcopy(base)
+                p["reward_net"]["approaches"] = [approach]
+                p["policy"]["agents"] = sorted(
+                    int(d.rsplit("_", 1)[1]) for d in done if d.rsplit("_", 1)[0] == approach
+                )
+                pfile = self.write_params(vdir / f"params_probe_{approach}.yaml", p)
+                out = vdir / f"probe_{approach}.csv"
+                self.add(
+                    Task(
+                        f"{variant}/probe_{approach}",
+                        [
+                            self.repro(
+                                "probe",
+                                "--params",
+                                str(pfile),
+                                "--demonstrations",
+                                str(demos),
+                                "--reward-dir",
+                                str(net_dir),
+                                "--policy-dir",
+                                str(vdir / "policy"),
+                                "--out",
+                                str(out),
+                            )
+                        ],
+                        out,
+                    )
+                )
+
     def controls(self, kinds: list[str], label: str, extra: dict | None = None) -> None:
         p = self.params("baseline", extra)
         p["controls"]["kinds"] = list(kinds)
@@ -283,7 +325,7 @@ def stage_b_variants(results: Path, n_best: int) -> list[str]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("action", choices=["run", "collect"])
+    parser.add_argument("action", choices=["run", "probe", "collect"])
     parser.add_argument("--stage", choices=["a", "b"], default="a")
     parser.add_argument("--work", type=Path, default=DEFAULT_WORK)
     parser.add_argument("--checkpoints", type=Path, default=ROOT / "data/checkpoints")
@@ -302,7 +344,10 @@ def main() -> None:
     if args.code is not None:
         env["PYTHONPATH"] = str(args.code)
     spec = study.spec
-    if args.stage == "a":
+    if args.action == "probe":
+        study.probes()
+        study.tasks = {n: t for n, t in study.tasks.items() if "/probe_" in n}
+    elif args.stage == "a":
         for variant in spec["variants"]:
             study.variant(variant, spec["approaches_a"])
         study.controls(spec["controls"], "study_scale")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import typer
 
@@ -15,8 +16,14 @@ def gait(
     target_velocity: float = typer.Option(0.1, help="Target velocity v_t (m/s)."),
     steps: int = typer.Option(1000, help="Control steps (20 Hz)."),
     seed: int = typer.Option(0, min=0, max=2**32 - 1, help="Seed of the environment's reset."),
+    gif: Path | None = typer.Option(None, help="Also write a GIF of the first 300 steps."),
+    picture: Path | None = typer.Option(None, help="Also write a PNG of the model at rest."),
 ) -> None:
     """Run the gait equation for one episode; print distance, velocity, power and return."""
+    if gif is not None or picture is not None:
+        from snake_trex.envs import use_offscreen_gl
+
+        use_offscreen_gl()
     from rich.console import Console
     from rich.table import Table
 
@@ -39,6 +46,37 @@ def gait(
         f"{result.episode_return:.2f}",
     )
     Console().print(table)
+    if gif is not None or picture is not None:
+        _pictures(params, target_velocity, seed, gif, picture)
+
+
+def _pictures(params, target_velocity: float, seed: int, gif, picture) -> None:  # type: ignore[no-untyped-def]
+    """The model at rest (PNG) and the gait's first 300 steps (GIF, every 3rd step)."""
+    from snake_trex.envs.gait import GaitController
+    from snake_trex.envs.snake import PlanarSnakeEnv
+    from snake_trex.report.media import episode_frames, write_gif, write_png
+
+    env = PlanarSnakeEnv(
+        target_velocity=target_velocity,
+        render_mode="rgb_array",
+        render_width=320,
+        render_height=240,
+    )
+    if picture is not None:
+        env.reset(seed=seed)
+        write_png(picture, env.render())
+        typer.echo(f"model -> {picture}")
+    if gif is not None:
+        controller, step = GaitController(params), [0]
+
+        def act(obs):  # type: ignore[no-untyped-def]
+            step[0] += 1
+            return controller.act(obs, (step[0] - 1) * env.dt)
+
+        frames = episode_frames(env, act, 300, seed, target_velocity, every=3)
+        write_gif(gif, frames, fps=20.0 / 3)
+        typer.echo(f"gait -> {gif}")
+    env.close()
 
 
 def register(app: typer.Typer) -> None:

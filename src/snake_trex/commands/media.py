@@ -123,9 +123,9 @@ def media(
     for name, (actor, seed) in shows.items():
         deterministic = not name.startswith("best_demonstration") or r.deterministic
         frames = episode_frames(
-            env, _policy(actor, deterministic, seed), steps, seed, r.target_velocity, every=2
+            env, _policy(actor, deterministic, seed), steps, seed, r.target_velocity, every=3
         )
-        write_gif(out / name, frames, fps=10.0)
+        write_gif(out / name, frames, fps=20.0 / 3)
         written[name] = f"{steps} steps, seed {seed}, " + (
             "mean action" if deterministic else "sampled actions"
         )

@@ -42,14 +42,28 @@ def episode_frames(
     return frames
 
 
-def write_gif(path: Path, frames: list[np.ndarray], fps: float) -> None:
-    """An endlessly looping GIF of ``frames`` (written atomically)."""
-    import imageio.v3 as iio
+def write_gif(path: Path, frames: list[np.ndarray], fps: float, colors: int = 48) -> None:
+    """An endlessly looping GIF of ``frames`` (written atomically).
+
+    Every frame uses one palette of ``colors`` colours taken from the first frame, without
+    dithering: the floor's smooth shading otherwise makes the file several times larger.
+    """
+    from PIL import Image
 
     if not frames:
         raise ValueError("frames: need at least one frame")
+    first = Image.fromarray(frames[0]).quantize(colors=colors, dither=Image.Dither.NONE)
+    images = [Image.fromarray(f).quantize(palette=first, dither=Image.Dither.NONE) for f in frames]
     buffer = io.BytesIO()
-    iio.imwrite(buffer, np.stack(frames), extension=".gif", duration=1000.0 / fps, loop=0)
+    images[0].save(
+        buffer,
+        format="GIF",
+        save_all=True,
+        append_images=images[1:],
+        duration=round(1000.0 / fps),
+        loop=0,
+        optimize=True,
+    )
     atomic_write(path, lambda handle: handle.write(buffer.getvalue()))
 
 
