@@ -187,6 +187,9 @@ def test_remote_round_trip(smoke_repo: Path, tmp_path: Path) -> None:
     clone = tmp_path / "clone"
     clone.mkdir()
     _clone(smoke_repo, clone, with_results=True)
+    assert (
+        run(clone, "dvc", "remote", "add", "--local", "-d", "shared", str(remote)).returncode == 0
+    )
     pulled = run(clone, "dvc", "pull")
     assert pulled.returncode == 0, pulled.stderr
     status = run(clone, "dvc", "status")
