@@ -178,6 +178,11 @@ def test_rl_commands_reject_missing_and_corrupt_nets_and_agents(tmp_path: Path) 
     )
     assert result.exit_code == 2 and "vecnormalize.pkl" in result.output
     assert "Traceback" not in result.output and not out.exists()
+    demos = tmp_path / "demos.npz"
+    result = runner.invoke(
+        app, ["rollout", "--params", params, "--checkpoints", str(agent), "--out", str(demos)]
+    )
+    assert result.exit_code == 2 and "ckpt_00000000" in result.output and not demos.exists()
     result = runner.invoke(
         app,
         [

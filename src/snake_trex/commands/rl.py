@@ -89,12 +89,16 @@ def rollout(
     setup_logging()
     p = load_params_or_exit(params)
     from snake_trex.preference.trajectories import save_trajectories
+    from snake_trex.rl.checkpoints import CheckpointFileError
     from snake_trex.rl.rollout import rollout_checkpoints
 
     ckpts = _checkpoints(checkpoints)
     settings = _rollout_settings(p, seed)
     start = time.perf_counter()
-    trajectories = rollout_checkpoints(ckpts, settings, p.env.kwargs(), progress=progress)
+    try:
+        trajectories = rollout_checkpoints(ckpts, settings, p.env.kwargs(), progress=progress)
+    except CheckpointFileError as err:
+        raise fail(str(err)) from None
     save_trajectories(out, trajectories)
     if summary is not None:
         write_metrics(
