@@ -146,6 +146,7 @@ stages:
       - src/snake_trex/pipeline/__init__.py
       - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/prefnet.py
       - src/snake_trex/preference/train_config.py
       - src/snake_trex/preference/trajectories.py
       - src/snake_trex/rl
@@ -212,6 +213,7 @@ stages:
       - src/snake_trex/pipeline/__init__.py
       - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/prefnet.py
       - src/snake_trex/preference/train_config.py
       - src/snake_trex/preference/trajectories.py
       - src/snake_trex/rl

@@ -40,6 +40,8 @@ def _without(stage: str, dep: str) -> list[str]:
         ("ranking", "src/snake_trex/evaluation", "src/snake_trex/evaluation/metrics.py"),
         ("reward_net", "src/snake_trex/preference", "src/snake_trex/preference/trajectories.py"),
         ("policy", "src/snake_trex/rl", "src/snake_trex/rl/reward_wrapper.py"),
+        # reached only through a helper function the command calls (_learned_reward)
+        ("policy", "src/snake_trex/preference/prefnet.py", "src/snake_trex/preference/prefnet.py"),
         ("evaluate_policy", "src/snake_trex/rl", "src/snake_trex/rl/policy.py"),
         ("compare", "src/snake_trex/audit", "src/snake_trex/audit/compare.py"),
         ("tables", "src/snake_trex/commands/report.py", "src/snake_trex/commands/report.py"),

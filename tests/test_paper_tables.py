@@ -25,15 +25,17 @@ from snake_trex.audit.random_reference import RandomNdcg
 from snake_trex.audit.results import AuditResult, InputError, load_table_dir
 from snake_trex.audit.thesis_audit import audit_thesis
 from snake_trex.audit.tolerances import load_tolerances
+from snake_trex.report.builders import (
+    build_correlation_tables,
+    build_ndcg_tables,
+    build_policy_tables,
+)
 from snake_trex.report.tables import (
     AGENT_ROWS,
     SUMMARY_SOURCES,
     TABLE_SPECS,
     Table,
     TableFileError,
-    build_correlation_tables,
-    build_ndcg_tables,
-    build_policy_tables,
     read_table_csv,
 )
 

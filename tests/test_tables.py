@@ -10,20 +10,21 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from snake_trex.report.builders import (
+    build_correlation_tables,
+    build_ndcg_tables,
+    build_policy_tables,
+    summary_rows,
+    summary_statistics,
+)
 from snake_trex.report.tables import (
     AGENT_ROWS,
     TABLE_SPECS,
     Table,
     TableFileError,
-    build_correlation_tables,
-    build_ndcg_tables,
-    build_policy_tables,
     decimals_of,
     parse_cell,
     read_table_csv,
-    reference_ndcg,
-    summary_rows,
-    summary_statistics,
     write_table,
 )
 
@@ -265,13 +266,6 @@ def test_build_policy_tables() -> None:
     assert power.get("Mean", "tau") == 800.0 and power.get("Max", "tau") == 999.0
     assert distance.get("Mean", "tau") == 4.0 and distance.get("Max", "tau") == 6.0
     assert power.get("Std", "tau") is None and power.get("g_0", "tau") is None
-
-
-def test_reference_ndcg_uses_metrics() -> None:
-    ref = reference_ndcg(10, n_permutations=2000, seed=1)
-    assert ref["best"] == pytest.approx(1.0)
-    assert ref["worst"] < ref["random"] < ref["best"]
-    assert reference_ndcg(10, n_permutations=2000, seed=1) == ref  # seeded
 
 
 def test_build_policy_tables_with_left_out_agents() -> None:

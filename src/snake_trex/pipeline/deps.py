@@ -92,15 +92,32 @@ def reached_modules(start: Iterable[tuple[ast.AST, str]]) -> set[str]:
     return seen
 
 
+def _local_calls(function: ast.AST, module: ast.Module) -> list[ast.AST]:
+    """``function`` and every function of ``module`` it calls by name, transitively."""
+    defs = {n.name: n for n in module.body if isinstance(n, ast.FunctionDef | ast.AsyncFunctionDef)}
+    todo, seen = [function], []
+    while todo:
+        node = todo.pop()
+        if any(node is s for s in seen):
+            continue
+        seen.append(node)
+        for call in ast.walk(node):
+            if isinstance(call, ast.Name) and call.id in defs:
+                todo.append(defs[call.id])
+    return seen
+
+
 def command_modules(function: Callable[..., object]) -> set[str]:
-    """Modules a command function reaches: the CLI, its module's top-level imports and
-    its own body's imports, followed transitively."""
+    """Modules a command function reaches: the CLI, its module's top-level imports, its own
+    body's imports and those of the module's functions it calls, followed transitively."""
     module = inspect.getmodule(function)
     assert module is not None and module.__file__ is not None
-    top = _top_level(ast.parse(Path(module.__file__).read_text()))
-    body = ast.parse(textwrap.dedent(inspect.getsource(function)))
+    tree = ast.parse(Path(module.__file__).read_text())
+    body = ast.parse(textwrap.dedent(inspect.getsource(function))).body[0]
     cli = ast.parse(f"import {PACKAGE}.cli")
-    return reached_modules([(cli, PACKAGE), (top, module.__name__), (body, module.__name__)])
+    start = [(cli, PACKAGE), (_top_level(tree), module.__name__)]
+    start += [(node, module.__name__) for node in _local_calls(body, tree)]
+    return reached_modules(start)
 
 
 def module_files(modules: Iterable[str]) -> set[Path]:
