@@ -221,20 +221,22 @@ def test_stages_spread_over_two_machines(smoke_repo: Path, tmp_path: Path) -> No
     upstream = run(a, "dvc", "repro", "reward_net")
     assert upstream.returncode == 0, upstream.stdout[-2000:]
     assert run(a, "dvc", "push", "--run-cache").returncode == 0
-    # then each machine takes its share of the agents
+    # then each machine takes its share of the agents; the upstream comes from the run-cache
     shares = {
         a: ["policy@pair-0", "policy@triplet-0", "policy@naive_triplet-0"],
         b: ["policy@pair-1", "policy@triplet-1", "policy@naive_triplet-1"],
     }
-    assert run(b, "dvc", "pull", "--run-cache").returncode == 0
     for machine, stages in shares.items():
-        out = run(machine, "dvc", "repro", *stages)
+        out = run(machine, "dvc", "repro", "--pull", *stages)
         assert out.returncode == 0, out.stdout[-2000:]
+        if machine is b:
+            assert "Running stage 'demonstrate'" not in out.stdout
         assert run(machine, "dvc", "push", "--run-cache").returncode == 0
-    # the final machine assembles everything; no agent is trained again
-    assert run(final, "dvc", "pull", "--run-cache").returncode == 0
-    assembled = run(final, "dvc", "repro")
+    # the final machine assembles everything: no agent and no demonstrator is trained again
+    # (stages with committed, uncached metrics -- roll-outs, nets, evaluations -- rerun)
+    assembled = run(final, "dvc", "repro", "--pull")
     assert assembled.returncode == 0, assembled.stdout[-3000:]
-    for stage in (*shares[a], *shares[b], "demonstrate", "rollout"):
+    for stage in (*shares[a], *shares[b], "demonstrate"):
         assert f"Running stage '{stage}'" not in assembled.stdout, stage
+        assert f"Stage '{stage}' is cached" in assembled.stdout, stage
     assert run(final, "dvc", "status").stdout.strip().endswith("up to date.")
