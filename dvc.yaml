@@ -21,6 +21,7 @@ stages:
       - src/snake_trex/preference/trajectories.py
       - src/snake_trex/rl/__init__.py
       - src/snake_trex/rl/checkpoints.py
+      - src/snake_trex/rl/curves.py
       - src/snake_trex/rl/demonstrator.py
       - src/snake_trex/rl/ppo.py
       - src/snake_trex/rl/ppo_config.py
@@ -33,7 +34,8 @@ stages:
   rollout:
     cmd: >-
       repro rollout --checkpoints data/checkpoints --out data/demonstrations.npz
-      --summary repro/metrics/demonstrations.json --no-progress
+      --summary repro/metrics/demonstrations.json --curve repro/curves/demonstrator.tsv
+      --no-progress
     deps:
       - data/checkpoints
       - src/snake_trex/__init__.py
@@ -60,6 +62,8 @@ stages:
       - rollout
     outs:
       - data/demonstrations.npz
+      - repro/curves/demonstrator.tsv:
+          cache: false
     metrics:
       - repro/metrics/demonstrations.json:
           cache: false
@@ -493,6 +497,9 @@ plots:
   - repro/curves/control:
       x: timestep
       y: [ground_truth_return, distance]
+  - repro/curves/demonstrator.tsv:
+      x: timestep
+      y: [ground_truth_return, distance, target_velocity]
   - repro/figures/figure_5_2.png
   - repro/figures/figure_5_4.png
   - repro/figures/figure_5_5.png

@@ -49,6 +49,10 @@ def test_checkpoints_at_expected_timesteps(demonstrator: Path) -> None:
     ckpts = list_checkpoints(demonstrator)
     assert [c.timestep for c in ckpts] == [1000, 2000, 3000, 4000]
     assert not demonstrator.with_name("checkpoints.partial").exists()
+    # the demonstrator's learning curve lies beside its checkpoints, under the curriculum
+    curve = read_curve(demonstrator / "curve.tsv")
+    assert curve["timestep"].size == 4000 // 100 and np.isnan(curve["learned_return"]).all()
+    assert set(np.round(curve["target_velocity"], 2)) <= {0.05, 0.1, 0.15, 0.2, 0.25}
     for ckpt in ckpts:
         model, vec_normalize = load_checkpoint(ckpt)
         assert vec_normalize.obs_rms.count > 1  # statistics travelled with the checkpoint

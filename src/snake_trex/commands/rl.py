@@ -24,6 +24,15 @@ CURVE_NAME = "curve.tsv"
 """The learning curve's file name in an agent's directory."""
 
 
+def _publish_curve(source: Path, target: Path) -> None:
+    """Copy a run's learning curve to its committed place, or exit 2 naming the file."""
+    from snake_trex.io import atomic_write_text
+
+    if not source.is_file():
+        raise fail(f"{source}: the run has no learning curve")
+    atomic_write_text(target, source.read_text())
+
+
 def _checkpoints(directory: Path):  # type: ignore[no-untyped-def]
     """The checkpoints in ``directory``, or exit 2 naming the directory."""
     from snake_trex.rl.checkpoints import list_checkpoints
@@ -82,6 +91,7 @@ def rollout(
     checkpoints: Path = typer.Option(Path("data/checkpoints"), help="Checkpoint directory."),
     out: Path = typer.Option(Path("data/demonstrations.npz"), help="Trajectory file."),
     summary: Path | None = typer.Option(None, help="Write per-trajectory totals as JSON."),
+    curve: Path | None = typer.Option(None, help="Publish the demonstrator's learning curve."),
     seed: int | None = typer.Option(None, min=0, max=2**32 - 1, help="Override rollout.seed."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
@@ -113,6 +123,8 @@ def rollout(
             "rollout",
             start,
         )
+    if curve is not None:
+        _publish_curve(checkpoints / CURVE_NAME, curve)
     typer.echo(f"{len(trajectories)} trajectories -> {out} ({time.perf_counter() - start:.0f} s)")
 
 
@@ -279,12 +291,7 @@ def evaluate_policy(
         "protocols": protocols,
     }
     if curve is not None:
-        from snake_trex.io import atomic_write_text
-
-        source = policy / CURVE_NAME
-        if not source.is_file():
-            raise fail(f"{source}: the agent has no learning curve")
-        atomic_write_text(curve, source.read_text())
+        _publish_curve(policy / CURVE_NAME, curve)
     write_metrics(out, {**agent_info, **result}, params, "evaluate_policy", start)
     summary = {k: v["summary"] for k, v in protocols.items()}
     typer.echo(

@@ -4,7 +4,8 @@ Trains for table A.1's 1.5 M timesteps under the target-velocity curriculum and 
 a checkpoint every 5,000 timesteps (300 in all), each with its observation statistics.
 Checkpoints are written into ``<out>.partial`` and the directory is renamed to ``<out>``
 only when training has finished, so an interrupted run leaves no half-written output
-and simply restarts.
+and simply restarts. The learning curve (:mod:`snake_trex.rl.curves`) is written beside
+the checkpoints as ``curve.tsv``.
 """
 
 from __future__ import annotations
@@ -16,14 +17,18 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 from stable_baselines3.common.vec_env import VecNormalize
 
 from snake_trex.envs.curriculum import TargetVelocityCurriculum
 from snake_trex.rl.checkpoints import Checkpoint, save_checkpoint
+from snake_trex.rl.curves import LearningCurveCallback
 from snake_trex.rl.ppo import PPOConfig, make_ppo, make_vec_env
 
 log = logging.getLogger(__name__)
+
+CURVE_FILE = "curve.tsv"
+"""The demonstrator's learning curve, beside its checkpoints (docs/rl.md)."""
 
 
 @dataclass(frozen=True)
@@ -94,12 +99,18 @@ def train_demonstrator(
     )
     model = make_ppo(vec_normalize, config, seed)
     callback = CheckpointCallback(partial, checkpoint_every, vec_normalize)
+    curve = LearningCurveCallback(partial / CURVE_FILE, config.total_timesteps, "demonstrator")
     log.info(
         "demonstrator: %d timesteps, %d envs, seed %d", config.total_timesteps, config.n_envs, seed
     )
     start = time.perf_counter()
-    model.learn(total_timesteps=config.total_timesteps, callback=callback, progress_bar=progress)
+    model.learn(
+        total_timesteps=config.total_timesteps,
+        callback=CallbackList([callback, curve]),
+        progress_bar=progress,
+    )
     wall = time.perf_counter() - start
+    curve.save()
     vec_normalize.close()
     if out_dir.exists():
         shutil.rmtree(out_dir)
