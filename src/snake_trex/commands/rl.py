@@ -103,6 +103,8 @@ def rollout(
     from snake_trex.rl.rollout import rollout_checkpoints
 
     ckpts = _checkpoints(checkpoints)
+    if curve is not None and not (checkpoints / CURVE_NAME).is_file():
+        raise fail(f"{checkpoints / CURVE_NAME}: the demonstrator has no learning curve")
     settings = _rollout_settings(p, seed)
     start = time.perf_counter()
     try:
