@@ -6,8 +6,9 @@ Eqs. 2.28a-2.30a of the thesis (after Bing et al.):
 * ``r_p = r_max * |1 - P_hat| ** (b1 ** -2)``          (eq. 2.29a)
 * ``r   = r_v * r_p``                                   (eq. 2.30a)
 
-with a1 = a2 = 0.2, b1 = 0.6, r_max = 1 (the thesis' maximum return of 999.97 over
-1000 steps confirms r_max = 1).
+with a1 = a2 = 0.2, b1 = 0.6, r_max = 1 (the maximum demonstration return printed in
+table 5.3, ``paper_tables/table_5_3.csv``, is just below 1000 over 1000 steps, which
+confirms r_max = 1).
 
 Documented deviations from the printed equations:
 
