@@ -150,13 +150,26 @@ class Study:
     def add(self, task: Task) -> None:
         self.tasks[task.name] = task
 
+    def evaluate(self, pfile: Path, vdir: Path, agent_dir: Path, run: str) -> list[str]:
+        """The evaluation of one trained agent or control: metrics and its published curve."""
+        return self.repro(
+            "evaluate-policy",
+            "--params",
+            str(pfile),
+            "--policy",
+            str(agent_dir),
+            "--out",
+            str(vdir / "metrics" / f"{run}.json"),
+            "--curve",
+            str(vdir / "curves" / f"{run}.tsv"),
+        )
+
     # -- variants ---------------------------------------------------------------------
     def variant(self, variant: str, approaches: list[str]) -> None:
         p = self.params(variant)
         vdir = self.work / "variants" / variant
         pfile = self.write_params(vdir / "params.yaml", p)
         demos_task, demos = self.demos(p)
-        agent_tasks = []
         for approach in approaches:
             net_tasks, net_dir = self.nets(p, approach)
             for agent in p["policy"]["agents"]:
@@ -183,23 +196,12 @@ class Study:
                                 str(vdir / "policy"),
                                 "--no-progress",
                             ),
-                            self.repro(
-                                "evaluate-policy",
-                                "--params",
-                                str(pfile),
-                                "--policy",
-                                str(vdir / "policy" / run),
-                                "--out",
-                                str(metrics),
-                                "--curve",
-                                str(vdir / "curves" / f"{run}.tsv"),
-                            ),
+                            self.evaluate(pfile, vdir, vdir / "policy" / run, run),
                         ],
                         metrics,
                         [*net_tasks, demos_task],
                     )
                 )
-                agent_tasks.append(name)
 
     def probes(self) -> None:
         """A reward probe per variant and approach whose agents are done: the variant's nets
@@ -264,17 +266,7 @@ class Study:
                             str(vdir / "control"),
                             "--no-progress",
                         ),
-                        self.repro(
-                            "evaluate-policy",
-                            "--params",
-                            str(pfile),
-                            "--policy",
-                            str(vdir / "control" / kind),
-                            "--out",
-                            str(metrics),
-                            "--curve",
-                            str(vdir / "curves" / f"{kind}.tsv"),
-                        ),
+                        self.evaluate(pfile, vdir, vdir / "control" / kind, kind),
                     ],
                     metrics,
                 )
