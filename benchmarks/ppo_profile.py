@@ -1,0 +1,167 @@
+"""Where a PPO iteration's time goes, and the byte-identical speed-ups (issue: paper-scale re-run).
+
+Part 1, profile: the demonstrator's set-up (``params.demonstrator``, curriculum) and one
+``policy`` stage's set-up (``params.policy``, a PrefNet as learned reward, reward
+normalisation), each timed over whole PPO iterations of 2048 steps after one warm-up
+iteration, split into
+
+* physics: ``mujoco.mj_step`` (the 5 substeps of every control step),
+* reward net: the batched PrefNet forward pass of :class:`LearnedRewardVecEnv`,
+* logging: the learning-curve callback,
+* rest of the roll-out: policy inference, wrappers, observation normalisation,
+* update: PPO's 10 epochs of 32 minibatches (table A.1/A.2, fixed).
+
+Part 2, speed-ups: ``before`` (torch.distributions' argument checks on, Adam's loop over
+tensors) against ``after`` (what :func:`snake_trex.rl.ppo.make_ppo` does), each in a
+fresh process from the same seed, alternating, ``--rounds`` times; the SHA-256 of the
+trained parameters and observation statistics must be equal.
+
+Usage: ``python benchmarks/ppo_profile.py [--iterations 4] [--rounds 3]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+
+ITERATION = 2048
+
+
+def _build(kind: str, variant: str = "after"):  # type: ignore[no-untyped-def]
+    import torch
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from snake_trex.config import load_params
+    from snake_trex.envs.curriculum import TargetVelocityCurriculum
+    from snake_trex.preference.prefnet import PrefNet
+    from snake_trex.rl.policy import make_learned_reward_env
+    from snake_trex.rl.ppo import make_ppo, make_vec_env
+    from snake_trex.rl.ppo_config import PPOConfig
+
+    p = load_params("params.yaml")
+    if kind == "demonstrator":
+        config = PPOConfig.from_section(p.demonstrator)
+        venv = make_vec_env(config.n_envs, None, TargetVelocityCurriculum(), config.vec_env)
+        env = VecNormalize(venv, norm_obs=True, norm_reward=False, clip_obs=config.clip_obs)
+    else:
+        config = PPOConfig.from_section(p.policy)
+        torch.manual_seed(0)
+        env = make_learned_reward_env(PrefNet(), config, target_velocity=p.rollout.target_velocity)
+    model = make_ppo(env, config, seed=0)
+    if variant == "before":  # undo make_ppo's two speed-ups
+        torch.distributions.Distribution.set_default_validate_args(True)
+        for group in model.policy.optimizer.param_groups:
+            group["foreach"] = None
+    return model, env
+
+
+def _timed(obj, name: str, bucket: list[float]) -> None:  # type: ignore[no-untyped-def]
+    inner = getattr(obj, name)
+
+    def wrapper(*args, **kwargs):  # type: ignore[no-untyped-def]
+        start = time.perf_counter()
+        try:
+            return inner(*args, **kwargs)
+        finally:
+            bucket[0] += time.perf_counter() - start
+
+    setattr(obj, name, wrapper)
+
+
+def profile(kind: str, iterations: int) -> dict[str, float]:
+    """Seconds per PPO iteration, by part."""
+    import mujoco
+
+    from snake_trex.envs import snake
+    from snake_trex.rl.curves import LearningCurveCallback
+    from snake_trex.rl.reward_wrapper import LearnedRewardVecEnv
+
+    model, env = _build(kind)
+    model.learn(ITERATION)  # warm-up
+    parts = {k: [0.0] for k in ("physics", "reward net", "logging", "roll-out", "update")}
+    real_step = mujoco.mj_step
+    snake.mujoco = type("M", (), {})()  # a namespace: mujoco with a timed mj_step
+    for attr in dir(mujoco):
+        if not attr.startswith("__"):
+            setattr(snake.mujoco, attr, getattr(mujoco, attr))
+    _timed(snake.mujoco, "mj_step", parts["physics"])
+    if isinstance(env.venv, LearnedRewardVecEnv):
+        _timed(env.venv, "learned_reward", parts["reward net"])
+    _timed(model, "collect_rollouts", parts["roll-out"])
+    _timed(model, "train", parts["update"])
+    curve = LearningCurveCallback(None, 10**7, "profile")
+    _timed(curve, "_on_step", parts["logging"])
+    start = time.perf_counter()
+    model.learn(iterations * ITERATION, reset_num_timesteps=False, callback=curve)
+    wall = time.perf_counter() - start
+    snake.mujoco = mujoco
+    assert mujoco.mj_step is real_step
+    out = {k: v[0] / iterations for k, v in parts.items()}
+    out["roll-out"] -= out["physics"] + out["reward net"] + out["logging"]
+    out["total"] = wall / iterations
+    return out
+
+
+def one_run(kind: str, variant: str, iterations: int) -> None:
+    """Child process: train ``iterations`` iterations, print steps/s and the digest."""
+    model, env = _build(kind, variant)
+    start = time.perf_counter()
+    model.learn(iterations * ITERATION)
+    rate = iterations * ITERATION / (time.perf_counter() - start)
+    digest = hashlib.sha256()
+    for tensor in model.policy.state_dict().values():
+        digest.update(tensor.numpy().tobytes())
+    digest.update(env.obs_rms.mean.tobytes() + env.obs_rms.var.tobytes())
+    print(json.dumps({"rate": rate, "digest": digest.hexdigest()}))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--iterations", type=int, default=4)
+    parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--child", nargs=2, metavar=("KIND", "VARIANT"), help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.child:
+        one_run(*args.child, args.iterations)
+        return
+    from snake_trex.pipeline.provenance import cpu_model
+
+    print(f"machine: {cpu_model()}, {os.cpu_count()} cores; load average {os.getloadavg()}")
+    for kind in ("demonstrator", "policy"):
+        parts = profile(kind, args.iterations)
+        total = parts.pop("total")
+        print(f"\n{kind}: {total:.3f} s per iteration of {ITERATION} steps")
+        for name, seconds in parts.items():
+            print(f"  {name:11s} {seconds:.3f} s  {seconds / total:6.1%}")
+    for kind in ("demonstrator", "policy"):
+        rates: dict[str, list[float]] = {"before": [], "after": []}
+        digests: dict[str, set[str]] = {"before": set(), "after": set()}
+        for _ in range(args.rounds):
+            for variant in ("before", "after"):
+                cmd = [sys.executable, __file__, "--iterations", str(args.iterations)]
+                done = subprocess.run(
+                    [*cmd, "--child", kind, variant], capture_output=True, text=True, check=True
+                )
+                result = json.loads(done.stdout.strip().splitlines()[-1])
+                rates[variant].append(result["rate"])
+                digests[variant].add(result["digest"])
+        same = len(digests["before"] | digests["after"]) == 1
+        med = {v: statistics.median(r) for v, r in rates.items()}
+        print(
+            f"\n{kind} speed-ups: before {med['before']:.0f}, after {med['after']:.0f} steps/s "
+            f"({med['after'] / med['before']:.3f}x; rounds before "
+            + ", ".join(f"{r:.0f}" for r in rates["before"])
+            + "; after "
+            + ", ".join(f"{r:.0f}" for r in rates["after"])
+            + f"); parameters identical: {same}"
+        )
+
+
+if __name__ == "__main__":
+    main()
