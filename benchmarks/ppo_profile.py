@@ -11,10 +11,21 @@ iteration, split into
 * rest of the roll-out: policy inference, wrappers, observation normalisation,
 * update: PPO's 10 epochs of 32 minibatches (table A.1/A.2, fixed).
 
-Part 2, speed-ups: ``before`` (torch.distributions' argument checks on, Adam's loop over
-tensors) against ``after`` (what :func:`snake_trex.rl.ppo.make_ppo` does), each in a
-fresh process from the same seed, alternating, ``--rounds`` times; the SHA-256 of the
-trained parameters and observation statistics must be equal.
+Part 2, candidate speed-ups, each against the pipeline's set-up (``pipeline``), each run
+in a fresh process from the same seed, in alternating order, ``--rounds`` times; the
+SHA-256 of the trained parameters and observation statistics says whether a candidate
+changes results:
+
+* ``no-checks+foreach``: torch.distributions without its argument checks, and Adam's
+  ``foreach`` update of all tensors at once instead of its Python loop over them;
+* ``subproc``: the 8 snakes in SB3's SubprocVecEnv (one process each) instead of one
+  DummyVecEnv, so the physics can use the second core;
+* ``sparse-jacobian``: MuJoCo's sparse constraint Jacobian instead of its dense one
+  (``auto`` picks dense for this model's 30 degrees of freedom).
+
+Part 3, two at a time: the pipeline's ``policy`` set-up alone, then two copies at once
+(as ``repro run-pipeline --jobs 2`` runs two stages), ``--rounds`` times: how much of
+the second core a second stage really adds.
 
 Usage: ``python benchmarks/ppo_profile.py [--iterations 4] [--rounds 3]``
 """
@@ -33,7 +44,11 @@ import time
 ITERATION = 2048
 
 
-def _build(kind: str, variant: str = "after"):  # type: ignore[no-untyped-def]
+CANDIDATES = ("pipeline", "no-checks+foreach", "subproc", "sparse-jacobian")
+
+
+def _build(kind: str, candidate: str = "pipeline"):  # type: ignore[no-untyped-def]
+    import mujoco
     import torch
     from stable_baselines3.common.vec_env import VecNormalize
 
@@ -45,19 +60,25 @@ def _build(kind: str, variant: str = "after"):  # type: ignore[no-untyped-def]
     from snake_trex.rl.ppo_config import PPOConfig
 
     p = load_params("params.yaml")
+    section = p.demonstrator if kind == "demonstrator" else p.policy
+    config = PPOConfig.from_section(section)
+    if candidate == "subproc":
+        config = config.model_copy(update={"vec_env": "subproc"})
     if kind == "demonstrator":
-        config = PPOConfig.from_section(p.demonstrator)
         venv = make_vec_env(config.n_envs, None, TargetVelocityCurriculum(), config.vec_env)
         env = VecNormalize(venv, norm_obs=True, norm_reward=False, clip_obs=config.clip_obs)
     else:
-        config = PPOConfig.from_section(p.policy)
         torch.manual_seed(0)
         env = make_learned_reward_env(PrefNet(), config, target_velocity=p.rollout.target_velocity)
     model = make_ppo(env, config, seed=0)
-    if variant == "before":  # undo make_ppo's two speed-ups
-        torch.distributions.Distribution.set_default_validate_args(True)
+    if candidate == "no-checks+foreach":
+        torch.distributions.Distribution.set_default_validate_args(False)
         for group in model.policy.optimizer.param_groups:
-            group["foreach"] = None
+            group["foreach"] = True
+    if candidate == "sparse-jacobian":
+        jacobian = int(mujoco.mjtJacobian.mjJAC_SPARSE)
+        for snake_model in env.get_attr("model"):
+            snake_model.opt.jacobian = jacobian
     return model, env
 
 
@@ -108,9 +129,9 @@ def profile(kind: str, iterations: int) -> dict[str, float]:
     return out
 
 
-def one_run(kind: str, variant: str, iterations: int) -> None:
+def one_run(kind: str, candidate: str, iterations: int) -> None:
     """Child process: train ``iterations`` iterations, print steps/s and the digest."""
-    model, env = _build(kind, variant)
+    model, env = _build(kind, candidate)
     start = time.perf_counter()
     model.learn(iterations * ITERATION)
     rate = iterations * ITERATION / (time.perf_counter() - start)
@@ -118,6 +139,7 @@ def one_run(kind: str, variant: str, iterations: int) -> None:
     for tensor in model.policy.state_dict().values():
         digest.update(tensor.numpy().tobytes())
     digest.update(env.obs_rms.mean.tobytes() + env.obs_rms.var.tobytes())
+    env.close()
     print(json.dumps({"rate": rate, "digest": digest.hexdigest()}))
 
 
@@ -125,7 +147,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--iterations", type=int, default=4)
     parser.add_argument("--rounds", type=int, default=3)
-    parser.add_argument("--child", nargs=2, metavar=("KIND", "VARIANT"), help=argparse.SUPPRESS)
+    parser.add_argument("--child", nargs=2, metavar=("KIND", "CANDIDATE"), help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:
         one_run(*args.child, args.iterations)
@@ -140,27 +162,51 @@ def main() -> None:
         for name, seconds in parts.items():
             print(f"  {name:11s} {seconds:.3f} s  {seconds / total:6.1%}")
     for kind in ("demonstrator", "policy"):
-        rates: dict[str, list[float]] = {"before": [], "after": []}
-        digests: dict[str, set[str]] = {"before": set(), "after": set()}
-        for _ in range(args.rounds):
-            for variant in ("before", "after"):
+        rates: dict[str, list[float]] = {c: [] for c in CANDIDATES}
+        digests: dict[str, set[str]] = {c: set() for c in CANDIDATES}
+        for r in range(args.rounds):
+            order = CANDIDATES if r % 2 == 0 else CANDIDATES[::-1]
+            for candidate in order:
                 cmd = [sys.executable, __file__, "--iterations", str(args.iterations)]
                 done = subprocess.run(
-                    [*cmd, "--child", kind, variant], capture_output=True, text=True, check=True
+                    [*cmd, "--child", kind, candidate], capture_output=True, text=True, check=True
                 )
                 result = json.loads(done.stdout.strip().splitlines()[-1])
-                rates[variant].append(result["rate"])
-                digests[variant].add(result["digest"])
-        same = len(digests["before"] | digests["after"]) == 1
-        med = {v: statistics.median(r) for v, r in rates.items()}
-        print(
-            f"\n{kind} speed-ups: before {med['before']:.0f}, after {med['after']:.0f} steps/s "
-            f"({med['after'] / med['before']:.3f}x; rounds before "
-            + ", ".join(f"{r:.0f}" for r in rates["before"])
-            + "; after "
-            + ", ".join(f"{r:.0f}" for r in rates["after"])
-            + f"); parameters identical: {same}"
-        )
+                rates[candidate].append(result["rate"])
+                digests[candidate].add(result["digest"])
+        base = statistics.median(rates["pipeline"])
+        print(f"\n{kind}: candidate speed-ups ({args.rounds} rounds, median)")
+        print("| candidate | timesteps/s (rounds) | vs pipeline | same parameters |")
+        print("| --- | --- | --- | --- |")
+        for candidate in CANDIDATES:
+            med = statistics.median(rates[candidate])
+            same = digests[candidate] == digests["pipeline"] and len(digests["pipeline"]) == 1
+            print(
+                f"| {candidate} | {med:.0f} ("
+                + ", ".join(f"{x:.0f}" for x in rates[candidate])
+                + f") | {med / base:.3f}x | {'yes' if same else 'no'} |"
+            )
+    child = [sys.executable, __file__, "--iterations", str(args.iterations), "--child"]
+    alone: list[float] = []
+    paired: list[float] = []
+    for _ in range(args.rounds):
+        done = subprocess.run([*child, "policy", "pipeline"], capture_output=True, text=True)
+        alone.append(json.loads(done.stdout.strip().splitlines()[-1])["rate"])
+        procs = [
+            subprocess.Popen([*child, "policy", "pipeline"], stdout=subprocess.PIPE, text=True)
+            for _ in range(2)
+        ]
+        for proc in procs:
+            out, _ = proc.communicate()
+            paired.append(json.loads(out.strip().splitlines()[-1])["rate"])
+    a, b = statistics.median(alone), statistics.median(paired)
+    print(
+        f"\npolicy set-up alone {a:.0f} timesteps/s (rounds "
+        + ", ".join(f"{x:.0f}" for x in alone)
+        + f"); two at once {b:.0f} each (runs "
+        + ", ".join(f"{x:.0f}" for x in paired)
+        + f"): {b / a:.3f}x per process, {2 * b / a:.2f}x throughput of one"
+    )
 
 
 if __name__ == "__main__":

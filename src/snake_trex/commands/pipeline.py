@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 import sys
 import time
@@ -44,6 +45,7 @@ def run_pipeline(
         raise fail(f"--root: {root} holds no dvc.yaml")
     dvc = shutil.which("dvc") or str(Path(sys.executable).with_name("dvc"))
     start = time.time()
+    load = os.getloadavg()
     stop = Stop()
     previous = {
         s: signal.signal(s, lambda n, _f: stop.set(n)) for s in (signal.SIGINT, signal.SIGTERM)
@@ -53,7 +55,15 @@ def run_pipeline(
     finally:
         for s, handler in previous.items():
             signal.signal(s, handler)
-    write_timing(root / timing, runs, jobs, time.time() - start, interrupted=stop.is_set())
+    write_timing(
+        root / timing,
+        runs,
+        jobs,
+        time.time() - start,
+        interrupted=stop.is_set(),
+        began=start,
+        load_average=load,
+    )
     if stop.is_set():
         stopped = [r.stage for r in runs if r.returncode != 0]
         typer.echo(

@@ -176,20 +176,39 @@ def dvc_launcher(root: Path, dvc: Sequence[str] = ("dvc",), log_dir: Path | None
 
 
 def write_timing(
-    path: Path, runs: Sequence[StageRun], jobs: int, wall: float, interrupted: bool = False
+    path: Path,
+    runs: Sequence[StageRun],
+    jobs: int,
+    wall: float,
+    interrupted: bool = False,
+    began: float | None = None,
+    load_average: tuple[float, float, float] | None = None,
 ) -> None:
-    """Per-stage wall times of a run, as JSON (docs/pipeline.md reads it)."""
+    """Per-stage wall times of a run, as JSON (docs/pipeline.md reads it).
+
+    With ``began`` (the run's ``time.time()`` at its start) each stage also gets its
+    start and end in seconds since then, so the schedule can be drawn and its idle core
+    time counted (``benchmarks/schedule_bound.py``). ``load_average`` is the machine's
+    1/5/15-minute load when the run started: how quiet it was.
+    """
     from snake_trex.io import atomic_write_text
     from snake_trex.pipeline.provenance import cpu_model
+
+    def entry(r: StageRun) -> dict:
+        out = {"stage": r.stage, "seconds": round(r.seconds, 1), "returncode": r.returncode}
+        if began is not None:
+            out["start_s"] = round(r.start - began, 1)
+            out["end_s"] = round(r.end - began, 1)
+        return out
 
     payload = {
         "jobs": jobs,
         "wall_time_s": round(wall, 1),
         "interrupted": interrupted,
         "cpu_model": cpu_model(),
-        "stages": [
-            {"stage": r.stage, "seconds": round(r.seconds, 1), "returncode": r.returncode}
-            for r in runs
-        ],
+        "cpu_count": os.cpu_count(),
+        "stages": [entry(r) for r in runs],
     }
+    if load_average is not None:
+        payload["load_average_at_start"] = [round(x, 2) for x in load_average]
     atomic_write_text(path, json.dumps(payload, indent=2) + "\n")

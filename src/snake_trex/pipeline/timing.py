@@ -1,0 +1,78 @@
+"""What a pipeline run's wall time is made of (docs/pipeline.md "Where the time goes").
+
+Pure functions over a run's per-stage durations (``repro/timing.json``) and DVC's stage
+graph (stage -> the stages it depends on). No schedule on ``jobs`` cores can finish
+before the longer of two bounds: the critical path (the longest chain of dependent
+stages, by duration) and the total work divided by ``jobs``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+
+from snake_trex.pipeline.parallel import topological_order
+
+
+def critical_path(
+    upstream: Mapping[str, set[str]], seconds: Mapping[str, float]
+) -> tuple[float, list[str]]:
+    """Length and stages of the longest dependent chain; stages without a time count 0."""
+    finish: dict[str, float] = {}
+    before: dict[str, str | None] = {}
+    for stage in topological_order(upstream):
+        last = max(sorted(upstream[stage]), key=finish.__getitem__, default=None)  # ties: by name
+        finish[stage] = seconds.get(stage, 0.0) + (finish[last] if last is not None else 0.0)
+        before[stage] = last
+    if not finish:
+        return 0.0, []
+    end: str | None = max(finish, key=finish.__getitem__)
+    length = finish[end]  # type: ignore[index]
+    chain: list[str] = []
+    while end is not None:
+        chain.append(end)
+        end = before[end]
+    return length, chain[::-1]
+
+
+def lower_bound(upstream: Mapping[str, set[str]], seconds: Mapping[str, float], jobs: int) -> float:
+    """max(critical path, work / jobs): the least wall time of any schedule on ``jobs`` cores."""
+    if jobs < 1:
+        raise ValueError(f"jobs: must be >= 1, got {jobs}")
+    work = sum(seconds.get(s, 0.0) for s in upstream)
+    return max(critical_path(upstream, seconds)[0], work / jobs)
+
+
+def speedup_needed(
+    upstream: Mapping[str, set[str]],
+    seconds: Mapping[str, float],
+    jobs: int,
+    target: float,
+    faster: Iterable[str],
+) -> float | None:
+    """Least factor by which the ``faster`` stages must speed up for the bound to reach ``target``.
+
+    1.0 when the bound already meets it; None when even infinitely fast ``faster``
+    stages leave the bound above ``target``.
+    """
+    chosen = set(faster)
+
+    def bound(factor: float) -> float:
+        scaled = {s: t / factor if s in chosen else t for s, t in seconds.items()}
+        return lower_bound(upstream, scaled, jobs)
+
+    if bound(1.0) <= target:
+        return 1.0
+    if bound(float("inf")) > target:
+        return None
+    low, high = 1.0, 2.0
+    while bound(high) > target:
+        low, high = high, high * 2
+    for _ in range(60):
+        mid = (low + high) / 2
+        low, high = (mid, high) if bound(mid) > target else (low, mid)
+    return high
+
+
+def stage_kind(stage: str) -> str:
+    """``policy@pair-0`` -> ``policy``: the stage's name in dvc.yaml, without its matrix item."""
+    return stage.split("@", 1)[0]

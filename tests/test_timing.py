@@ -1,0 +1,92 @@
+"""The wall-time bounds of a pipeline run (snake_trex.pipeline.timing) and timing.json."""
+
+from __future__ import annotations
+
+import itertools
+import json
+from pathlib import Path
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from snake_trex.pipeline.parallel import StageRun, write_timing
+from snake_trex.pipeline.timing import critical_path, lower_bound, speedup_needed, stage_kind
+
+# the pipeline's shape in small: one upstream stage, then independent ones, then a report
+GRAPH = {
+    "demonstrate": set(),
+    "policy@a": {"demonstrate"},
+    "policy@b": {"demonstrate"},
+    "policy@c": {"demonstrate"},
+    "control@x": set(),
+    "report": {"policy@a", "policy@b", "policy@c", "control@x"},
+}
+SECONDS = {
+    "demonstrate": 10.0,
+    "policy@a": 5.0,
+    "policy@b": 5.0,
+    "policy@c": 5.0,
+    "control@x": 5.0,
+    "report": 1.0,
+}
+
+
+def test_critical_path_and_bound_of_a_known_graph() -> None:
+    length, chain = critical_path(GRAPH, SECONDS)
+    assert length == 16.0 and chain == ["demonstrate", "policy@a", "report"]
+    assert lower_bound(GRAPH, SECONDS, jobs=1) == 31.0
+    assert lower_bound(GRAPH, SECONDS, jobs=2) == 16.0  # the path, not 31 / 2
+    with pytest.raises(ValueError, match="jobs"):
+        lower_bound(GRAPH, SECONDS, jobs=0)
+    assert stage_kind("policy@pair-0") == "policy" and stage_kind("ranking") == "ranking"
+
+
+def test_speedup_needed() -> None:
+    ppo = ["demonstrate", "policy@a", "policy@b", "policy@c", "control@x"]
+    assert speedup_needed(GRAPH, SECONDS, 2, 16.0, ppo) == 1.0
+    factor = speedup_needed(GRAPH, SECONDS, 2, 8.0, ppo)
+    assert factor is not None and factor == pytest.approx(15 / 7, rel=1e-6)  # (10 + 5) / f + 1 = 8
+    assert speedup_needed(GRAPH, SECONDS, 2, 0.5, ppo) is None  # 'report' alone takes 1 s
+
+
+@st.composite
+def graphs(draw):  # type: ignore[no-untyped-def]
+    n = draw(st.integers(1, 8))
+    names = [f"s{i}" for i in range(n)]
+    upstream = {
+        name: set(draw(st.lists(st.sampled_from(names[:i]), max_size=i))) if i else set()
+        for i, name in enumerate(names)
+    }
+    seconds = {name: draw(st.floats(0, 100)) for name in names}
+    return upstream, seconds
+
+
+@given(graphs(), st.integers(1, 4))
+def test_bound_properties(graph, jobs: int) -> None:  # type: ignore[no-untyped-def]
+    upstream, seconds = graph
+    length, chain = critical_path(upstream, seconds)
+    # the chain is a chain of dependencies and its length is its stages' sum
+    assert all(a in upstream[b] for a, b in itertools.pairwise(chain))
+    assert length == pytest.approx(sum(seconds[s] for s in chain))
+    bound = lower_bound(upstream, seconds, jobs)
+    assert bound >= max(seconds.values()) - 1e-9
+    assert bound >= sum(seconds.values()) / jobs - 1e-9
+    assert lower_bound(upstream, seconds, jobs + 1) <= bound + 1e-9
+
+
+def test_timing_json_has_offsets_and_load(tmp_path: Path) -> None:
+    runs = [StageRun("a", 100.0, 103.0, 0), StageRun("b", 101.5, 104.0, 1)]
+    path = tmp_path / "timing.json"
+    write_timing(path, runs, 2, 4.0, began=100.0, load_average=(0.1234, 0.5, 1.0))
+    payload = json.loads(path.read_text())
+    assert payload["load_average_at_start"] == [0.12, 0.5, 1.0]
+    assert payload["stages"][1] == {
+        "stage": "b",
+        "seconds": 2.5,
+        "returncode": 1,
+        "start_s": 1.5,
+        "end_s": 4.0,
+    }
+    write_timing(path, runs, 2, 4.0)  # without a start: durations only
+    assert "start_s" not in json.loads(path.read_text())["stages"][0]
