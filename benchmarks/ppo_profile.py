@@ -99,7 +99,6 @@ def profile(kind: str, iterations: int) -> dict[str, float]:
     """Seconds per PPO iteration, by part."""
     import mujoco
 
-    from snake_trex.envs import snake
     from snake_trex.rl.curves import LearningCurveCallback
     from snake_trex.rl.reward_wrapper import LearnedRewardVecEnv
 
@@ -107,11 +106,7 @@ def profile(kind: str, iterations: int) -> dict[str, float]:
     model.learn(ITERATION)  # warm-up
     parts = {k: [0.0] for k in ("physics", "reward net", "logging", "roll-out", "update")}
     real_step = mujoco.mj_step
-    snake.mujoco = type("M", (), {})()  # a namespace: mujoco with a timed mj_step
-    for attr in dir(mujoco):
-        if not attr.startswith("__"):
-            setattr(snake.mujoco, attr, getattr(mujoco, attr))
-    _timed(snake.mujoco, "mj_step", parts["physics"])
+    _timed(mujoco, "mj_step", parts["physics"])  # the env calls it as mujoco.mj_step
     if isinstance(env.venv, LearnedRewardVecEnv):
         _timed(env.venv, "learned_reward", parts["reward net"])
     _timed(model, "collect_rollouts", parts["roll-out"])
@@ -121,8 +116,7 @@ def profile(kind: str, iterations: int) -> dict[str, float]:
     start = time.perf_counter()
     model.learn(iterations * ITERATION, reset_num_timesteps=False, callback=curve)
     wall = time.perf_counter() - start
-    snake.mujoco = mujoco
-    assert mujoco.mj_step is real_step
+    mujoco.mj_step = real_step
     out = {k: v[0] / iterations for k, v in parts.items()}
     out["roll-out"] -= out["physics"] + out["reward net"] + out["logging"]
     out["total"] = wall / iterations
