@@ -25,6 +25,8 @@ stages:
       - src/snake_trex/rl/demonstrator.py
       - src/snake_trex/rl/ppo.py
       - src/snake_trex/rl/ppo_config.py
+      - src/snake_trex/rl/ppo_maths.py
+      - src/snake_trex/rl/ppo_update.py
     params:
       - env
       - demonstrator
@@ -56,6 +58,8 @@ stages:
       - src/snake_trex/rl/checkpoints.py
       - src/snake_trex/rl/ppo.py
       - src/snake_trex/rl/ppo_config.py
+      - src/snake_trex/rl/ppo_maths.py
+      - src/snake_trex/rl/ppo_update.py
       - src/snake_trex/rl/rollout.py
     params:
       - env

@@ -24,6 +24,8 @@ demonstrator:              # table A.1 (PPO1 names -> SB3, see snake_trex.rl.ppo
   schedule: linear         # schedule (A.1): step size and clip range decay to 0
   n_envs: 8                # silent; vectorised for speed (docs/rl.md "Speed"); batch stays 2048
   vec_env: dummy           # silent; measured faster than subproc here (docs/rl.md "Speed")
+  update: numpy            # silent; PPO's update in numpy, same algorithm, float32 rounding
+                           # differs from SB3's (torch: byte-identical); docs/pipeline.md
   net_arch: [64, 64]       # PPO1 MlpPolicy default: 2 x 64 tanh
   log_std_init: -1.0       # silent; std 0.37 instead of 1.0 (docs/rl.md "Demonstrator")
   vf_coef: 0.5             # silent; SB3 default
@@ -75,6 +77,7 @@ policy:                    # table A.2 and 5.2
   schedule: linear         # schedule (A.2)
   n_envs: 8                # silent; as the demonstrator
   vec_env: dummy           # silent; as the demonstrator
+  update: numpy            # silent; as the demonstrator
   net_arch: [64, 64]       # as the demonstrator
   log_std_init: -1.0       # as the demonstrator
   vf_coef: 0.5             # SB3 default

@@ -1,9 +1,9 @@
-"""Where a PPO iteration's time goes, and the byte-identical speed-ups (issue: paper-scale re-run).
+"""Where a PPO iteration's time goes, and what each PPO update costs (issue: paper-scale re-run).
 
-Part 1, profile: the demonstrator's set-up (``params.demonstrator``, curriculum) and one
-``policy`` stage's set-up (``params.policy``, a PrefNet as learned reward, reward
-normalisation), each timed over whole PPO iterations of 2048 steps after one warm-up
-iteration, split into
+Part 1, profile, for the ``sb3`` and the ``numpy`` update (part 2): the demonstrator's
+set-up (``params.demonstrator``, curriculum) and one ``policy`` stage's set-up
+(``params.policy``, a PrefNet as learned reward, reward normalisation), each timed over
+whole PPO iterations of 2048 steps after one warm-up iteration, split into
 
 * physics: ``mujoco.mj_step`` (the 5 substeps of every control step),
 * reward net: the batched PrefNet forward pass of :class:`LearnedRewardVecEnv`,
@@ -11,17 +11,15 @@ iteration, split into
 * rest of the roll-out: policy inference, wrappers, observation normalisation,
 * update: PPO's 10 epochs of 32 minibatches (table A.1/A.2, fixed).
 
-Part 2, candidate speed-ups, each against the pipeline's set-up (``pipeline``), each run
-in a fresh process from the same seed, in alternating order, ``--rounds`` times; the
-SHA-256 of the trained parameters and observation statistics says whether a candidate
-changes results:
+Part 2, PPO's update, each run in a fresh process from the same seed, in alternating
+order, ``--rounds`` times; the SHA-256 of the trained parameters and observation
+statistics says whether a variant changes results (``same as sb3``):
 
-* ``no-checks+foreach``: torch.distributions without its argument checks, and Adam's
-  ``foreach`` update of all tensors at once instead of its Python loop over them;
-* ``subproc``: the 8 snakes in SB3's SubprocVecEnv (one process each) instead of one
-  DummyVecEnv, so the physics can use the second core;
-* ``sparse-jacobian``: MuJoCo's sparse constraint Jacobian instead of its dense one
-  (``auto`` picks dense for this model's 30 degrees of freedom).
+* ``sb3``: SB3's own ``PPO.train`` (the pipeline before issue 12's speed-up);
+* ``torch``: :class:`~snake_trex.rl.ppo_update.LeanPPO`'s torch update, SB3's operations
+  without its per-minibatch overhead (byte-identical by design);
+* ``numpy``: LeanPPO's numpy update (``update: numpy`` in ``params.yaml``, the pipeline's
+  setting), the same algorithm in :mod:`snake_trex.rl.ppo_maths`.
 
 Part 3, two at a time: the pipeline's ``policy`` set-up alone, then two copies at once
 (as ``repro run-pipeline --jobs 2`` runs two stages), ``--rounds`` times: how much of
@@ -44,42 +42,40 @@ import time
 ITERATION = 2048
 
 
-CANDIDATES = ("pipeline", "no-checks+foreach", "subproc", "sparse-jacobian")
+CANDIDATES = ("sb3", "torch", "numpy")
 
 
-def _build(kind: str, candidate: str = "pipeline"):  # type: ignore[no-untyped-def]
-    import mujoco
+def _build(kind: str, candidate: str | None = None):  # type: ignore[no-untyped-def]
+    """The demonstrator's or a policy stage's PPO; ``candidate`` overrides the update."""
     import torch
+    from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import VecNormalize
 
     from snake_trex.config import load_params
     from snake_trex.envs.curriculum import TargetVelocityCurriculum
     from snake_trex.preference.prefnet import PrefNet
+    from snake_trex.rl import ppo
     from snake_trex.rl.policy import make_learned_reward_env
-    from snake_trex.rl.ppo import make_ppo, make_vec_env
     from snake_trex.rl.ppo_config import PPOConfig
 
     p = load_params("params.yaml")
     section = p.demonstrator if kind == "demonstrator" else p.policy
     config = PPOConfig.from_section(section)
-    if candidate == "subproc":
-        config = config.model_copy(update={"vec_env": "subproc"})
+    if candidate in ("torch", "numpy"):
+        config = config.model_copy(update={"update": candidate})
     if kind == "demonstrator":
-        venv = make_vec_env(config.n_envs, None, TargetVelocityCurriculum(), config.vec_env)
+        venv = ppo.make_vec_env(config.n_envs, None, TargetVelocityCurriculum(), config.vec_env)
         env = VecNormalize(venv, norm_obs=True, norm_reward=False, clip_obs=config.clip_obs)
     else:
         torch.manual_seed(0)
         env = make_learned_reward_env(PrefNet(), config, target_velocity=p.rollout.target_velocity)
-    model = make_ppo(env, config, seed=0)
-    if candidate == "no-checks+foreach":
-        torch.distributions.Distribution.set_default_validate_args(False)
-        for group in model.policy.optimizer.param_groups:
-            group["foreach"] = True
-    if candidate == "sparse-jacobian":
-        jacobian = int(mujoco.mjtJacobian.mjJAC_SPARSE)
-        for snake_model in env.get_attr("model"):
-            snake_model.opt.jacobian = jacobian
-    return model, env
+    original = ppo.LeanPPO
+    if candidate == "sb3":  # SB3's PPO class with the same arguments
+        ppo.LeanPPO = lambda *args, update, **kwargs: PPO(*args, **kwargs)  # type: ignore[assignment,misc]
+    try:
+        return ppo.make_ppo(env, config, seed=0), env
+    finally:
+        ppo.LeanPPO = original  # type: ignore[misc]
 
 
 def _timed(obj, name: str, bucket: list[float]) -> None:  # type: ignore[no-untyped-def]
@@ -95,14 +91,14 @@ def _timed(obj, name: str, bucket: list[float]) -> None:  # type: ignore[no-unty
     setattr(obj, name, wrapper)
 
 
-def profile(kind: str, iterations: int) -> dict[str, float]:
+def profile(kind: str, candidate: str, iterations: int) -> dict[str, float]:
     """Seconds per PPO iteration, by part."""
     import mujoco
 
     from snake_trex.rl.curves import LearningCurveCallback
     from snake_trex.rl.reward_wrapper import LearnedRewardVecEnv
 
-    model, env = _build(kind)
+    model, env = _build(kind, candidate)
     model.learn(ITERATION)  # warm-up
     parts = {k: [0.0] for k in ("physics", "reward net", "logging", "roll-out", "update")}
     real_step = mujoco.mj_step
@@ -150,11 +146,12 @@ def main() -> None:
 
     print(f"machine: {cpu_model()}, {os.cpu_count()} cores; load average {os.getloadavg()}")
     for kind in ("demonstrator", "policy"):
-        parts = profile(kind, args.iterations)
-        total = parts.pop("total")
-        print(f"\n{kind}: {total:.3f} s per iteration of {ITERATION} steps")
-        for name, seconds in parts.items():
-            print(f"  {name:11s} {seconds:.3f} s  {seconds / total:6.1%}")
+        for candidate in ("sb3", "numpy"):
+            parts = profile(kind, candidate, args.iterations)
+            total = parts.pop("total")
+            print(f"\n{kind}, {candidate} update: {total:.3f} s per iteration of {ITERATION} steps")
+            for name, seconds in parts.items():
+                print(f"  {name:11s} {seconds:.3f} s  {seconds / total:6.1%}")
     for kind in ("demonstrator", "policy"):
         rates: dict[str, list[float]] = {c: [] for c in CANDIDATES}
         digests: dict[str, set[str]] = {c: set() for c in CANDIDATES}
@@ -168,13 +165,13 @@ def main() -> None:
                 result = json.loads(done.stdout.strip().splitlines()[-1])
                 rates[candidate].append(result["rate"])
                 digests[candidate].add(result["digest"])
-        base = statistics.median(rates["pipeline"])
-        print(f"\n{kind}: candidate speed-ups ({args.rounds} rounds, median)")
-        print("| candidate | timesteps/s (rounds) | vs pipeline | same parameters |")
+        base = statistics.median(rates["sb3"])
+        print(f"\n{kind}: PPO's update ({args.rounds} rounds, median)")
+        print("| update | timesteps/s (rounds) | vs sb3 | same as sb3 |")
         print("| --- | --- | --- | --- |")
         for candidate in CANDIDATES:
             med = statistics.median(rates[candidate])
-            same = digests[candidate] == digests["pipeline"] and len(digests["pipeline"]) == 1
+            same = digests[candidate] == digests["sb3"] and len(digests["sb3"]) == 1
             print(
                 f"| {candidate} | {med:.0f} ("
                 + ", ".join(f"{x:.0f}" for x in rates[candidate])
@@ -184,10 +181,10 @@ def main() -> None:
     alone: list[float] = []
     paired: list[float] = []
     for _ in range(args.rounds):
-        done = subprocess.run([*child, "policy", "pipeline"], capture_output=True, text=True)
+        done = subprocess.run([*child, "policy", "numpy"], capture_output=True, text=True)
         alone.append(json.loads(done.stdout.strip().splitlines()[-1])["rate"])
         procs = [
-            subprocess.Popen([*child, "policy", "pipeline"], stdout=subprocess.PIPE, text=True)
+            subprocess.Popen([*child, "policy", "numpy"], stdout=subprocess.PIPE, text=True)
             for _ in range(2)
         ]
         for proc in procs:

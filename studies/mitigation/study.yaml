@@ -18,9 +18,14 @@
 # stage B runs the best of stage A by the criterion, and the baseline, on the
 # Triplet and NaiveTriplet approaches.
 scale:
+  # Added with issue 12, when params.yaml moved PPO's update to numpy: the study ran
+  # SB3's update, and `update: torch` is byte-identical to it, so a re-run reproduces it.
+  demonstrator:
+    update: torch
   policy:
     total_timesteps: 300000
     agents: [0, 1, 2]
+    update: torch
 approaches_a: [pair]
 approaches_b: [triplet, naive_triplet]
 n_best: 1

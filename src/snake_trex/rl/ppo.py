@@ -39,14 +39,15 @@ from collections.abc import Callable
 from typing import Any, Literal
 
 import gymnasium as gym
+import threadpoolctl
 import torch
-from stable_baselines3 import PPO
 from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv
 
 from snake_trex.envs.curriculum import CurriculumWrapper, TargetVelocityCurriculum
 from snake_trex.envs.snake import PlanarSnakeEnv
 from snake_trex.rl.ppo_config import ALLOWED_N_ENVS, PPOConfig
+from snake_trex.rl.ppo_update import LeanPPO
 
 __all__ = ["ALLOWED_N_ENVS", "MONITOR_KEYWORDS", "PPOConfig", "make_ppo", "make_vec_env"]
 
@@ -96,10 +97,11 @@ def make_vec_env(
     return DummyVecEnv(fns)
 
 
-def make_ppo(env: VecEnv, config: PPOConfig, seed: int) -> PPO:
-    """A PPO agent with ``config``'s hyperparameters, on the CPU, seeded."""
+def make_ppo(env: VecEnv, config: PPOConfig, seed: int) -> LeanPPO:
+    """A PPO agent with ``config``'s hyperparameters and update, on the CPU, seeded."""
     torch.set_num_threads(1)
-    return PPO(
+    threadpoolctl.threadpool_limits(1, user_api="blas")  # the numpy update's matmuls
+    return LeanPPO(
         "MlpPolicy",
         env,
         learning_rate=_schedule(config.learning_rate, config.schedule),
@@ -120,4 +122,5 @@ def make_ppo(env: VecEnv, config: PPOConfig, seed: int) -> PPO:
         seed=seed,
         device="cpu",
         verbose=0,
+        update=config.update,
     )

@@ -30,6 +30,7 @@ class PPOConfig(BaseModel):
     schedule: Literal["linear", "constant"]
     n_envs: int
     vec_env: Literal["dummy", "subproc"]
+    update: Literal["torch", "numpy"]
     net_arch: tuple[int, ...] = Field(min_length=1)
     log_std_init: float = Field(allow_inf_nan=False)
     vf_coef: float = Field(ge=0, allow_inf_nan=False)
