@@ -6,9 +6,14 @@ set-up (``params.demonstrator``, curriculum) and one ``policy`` stage's set-up
 whole PPO iterations of 2048 steps after one warm-up iteration, split into
 
 * physics: ``mujoco.mj_step`` (the 5 substeps of every control step),
+* envs: the rest of the 8 snakes' ``step`` (Python), their ``Monitor`` and ``DummyVecEnv``,
 * reward net: the batched PrefNet forward pass of :class:`LearnedRewardVecEnv`,
+* reward wrapper: the rest of :class:`LearnedRewardVecEnv` (states, infos),
+* vecnormalize: SB3's observation (and reward) normalisation,
+* policy: SB3's policy forward in the roll-out (inference, sampling, log-probabilities),
+* buffer: ``RolloutBuffer.add``,
 * logging: the learning-curve callback,
-* rest of the roll-out: policy inference, wrappers, observation normalisation,
+* other roll-out: the rest of SB3's ``collect_rollouts`` loop (tensors, clipping, GAE),
 * update: PPO's 10 epochs of 32 minibatches (table A.1/A.2, fixed).
 
 Part 2, PPO's update, each run in a fresh process from the same seed, in alternating
@@ -92,7 +97,7 @@ def _timed(obj, name: str, bucket: list[float]) -> None:  # type: ignore[no-unty
 
 
 def profile(kind: str, candidate: str, iterations: int) -> dict[str, float]:
-    """Seconds per PPO iteration, by part."""
+    """Seconds per PPO iteration, by part (exclusive times: nested parts are subtracted)."""
     import mujoco
 
     from snake_trex.rl.curves import LearningCurveCallback
@@ -100,21 +105,45 @@ def profile(kind: str, candidate: str, iterations: int) -> dict[str, float]:
 
     model, env = _build(kind, candidate)
     model.learn(ITERATION)  # warm-up
-    parts = {k: [0.0] for k in ("physics", "reward net", "logging", "roll-out", "update")}
+    names = ("physics", "envs", "reward net", "reward wrapper", "vecnormalize", "policy", "buffer")
+    t = {k: [0.0] for k in (*names, "logging", "roll-out", "update")}
     real_step = mujoco.mj_step
-    _timed(mujoco, "mj_step", parts["physics"])  # the env calls it as mujoco.mj_step
-    if isinstance(env.venv, LearnedRewardVecEnv):
-        _timed(env.venv, "learned_reward", parts["reward net"])
-    _timed(model, "collect_rollouts", parts["roll-out"])
-    _timed(model, "train", parts["update"])
+    _timed(mujoco, "mj_step", t["physics"])  # the env calls it as mujoco.mj_step
+    learned = env.venv if isinstance(env.venv, LearnedRewardVecEnv) else None
+    dummy = learned.venv if learned is not None else env.venv
+    _timed(dummy, "step_wait", t["envs"])
+    if learned is not None:
+        _timed(learned, "learned_reward", t["reward net"])
+        _timed(learned, "step_wait", t["reward wrapper"])
+    _timed(env, "step_wait", t["vecnormalize"])
+    _timed(model.policy, "forward", t["policy"])
+    _timed(model.rollout_buffer, "add", t["buffer"])
+    _timed(model, "collect_rollouts", t["roll-out"])
+    _timed(model, "train", t["update"])
     curve = LearningCurveCallback(None, 10**7, "profile")
-    _timed(curve, "_on_step", parts["logging"])
+    _timed(curve, "_on_step", t["logging"])
     start = time.perf_counter()
     model.learn(iterations * ITERATION, reset_num_timesteps=False, callback=curve)
     wall = time.perf_counter() - start
     mujoco.mj_step = real_step
-    out = {k: v[0] / iterations for k, v in parts.items()}
-    out["roll-out"] -= out["physics"] + out["reward net"] + out["logging"]
+    s = {k: v[0] / iterations for k, v in t.items()}
+    inner = s["reward wrapper"] if learned is not None else s["envs"]
+    out = {
+        "physics": s["physics"],
+        "envs": s["envs"] - s["physics"],  # the 8 snakes' Python step, Monitor, DummyVecEnv
+        "reward net": s["reward net"],
+        "reward wrapper": (s["reward wrapper"] - s["envs"] - s["reward net"]) if learned else 0.0,
+        "vecnormalize": s["vecnormalize"] - inner,
+        "policy": s["policy"],  # SB3's policy forward: inference and sampling
+        "buffer": s["buffer"],
+        "logging": s["logging"],
+        "other roll-out": s["roll-out"]
+        - s["vecnormalize"]
+        - s["policy"]
+        - s["buffer"]
+        - s["logging"],
+        "update": s["update"],
+    }
     out["total"] = wall / iterations
     return out
 
@@ -151,7 +180,7 @@ def main() -> None:
             total = parts.pop("total")
             print(f"\n{kind}, {candidate} update: {total:.3f} s per iteration of {ITERATION} steps")
             for name, seconds in parts.items():
-                print(f"  {name:11s} {seconds:.3f} s  {seconds / total:6.1%}")
+                print(f"  {name:14s} {seconds:.3f} s  {seconds / total:6.1%}")
     for kind in ("demonstrator", "policy"):
         rates: dict[str, list[float]] = {c: [] for c in CANDIDATES}
         digests: dict[str, set[str]] = {c: set() for c in CANDIDATES}
