@@ -14,14 +14,15 @@ from torch.nn import functional as F
 from snake_trex.rl import ppo_maths
 
 
-def _torch_net(rng: np.random.Generator, hidden: tuple[int, ...], obs_dim: int, act_dim: int):  # type: ignore[no-untyped-def]
+def _torch_net(rng, hidden, obs_dim, act_dim, dtype=torch.float32):  # type: ignore[no-untyped-def]
     def mlp() -> list[torch.nn.Linear]:
         sizes = (obs_dim, *hidden)
-        return [torch.nn.Linear(a, b) for a, b in itertools.pairwise(sizes)]
+        return [torch.nn.Linear(a, b, dtype=dtype) for a, b in itertools.pairwise(sizes)]
 
     pi, vf = mlp(), mlp()
-    mu, value = torch.nn.Linear(hidden[-1], act_dim), torch.nn.Linear(hidden[-1], 1)
-    log_std = torch.nn.Parameter(torch.tensor(rng.uniform(-1.5, 0.5, act_dim), dtype=torch.float32))
+    mu = torch.nn.Linear(hidden[-1], act_dim, dtype=dtype)
+    value = torch.nn.Linear(hidden[-1], 1, dtype=dtype)
+    log_std = torch.nn.Parameter(torch.tensor(rng.uniform(-1.5, 0.5, act_dim), dtype=dtype))
     with torch.no_grad():
         for layer in (*pi, *vf, mu, value):
             layer.weight.copy_(torch.tensor(rng.normal(0, 0.4, layer.weight.shape)))
@@ -29,11 +30,11 @@ def _torch_net(rng: np.random.Generator, hidden: tuple[int, ...], obs_dim: int, 
     return pi, vf, mu, value, log_std
 
 
-def _views(pi, vf, mu, value, log_std, grad: bool) -> ppo_maths.PolicyParams:  # type: ignore[no-untyped-def]
+def _views(pi, vf, mu, value, log_std, grad: bool, dtype=np.float32) -> ppo_maths.PolicyParams:  # type: ignore[no-untyped-def]
     tensors = [t for layer in (*pi, *vf, mu, value) for t in (layer.weight, layer.bias)]
     tensors.append(log_std)
     sizes = [t.numel() for t in tensors]
-    flat = np.zeros(sum(sizes), dtype=np.float32)
+    flat = np.zeros(sum(sizes), dtype=dtype)
     out, offset = [], 0
     for t, size in zip(tensors, sizes, strict=True):
         view = flat[offset : offset + size].reshape(tuple(t.shape))
@@ -70,14 +71,37 @@ def test_surrogate_gradients_equal_autograd(
     ent_coef: float,
     spread: float,
 ) -> None:
-    """d loss / d θ of the numpy maths = autograd on SB3's loss, to float32 rounding."""
+    """d loss / d θ of the numpy maths = autograd on SB3's loss (both in float64)."""
+    got, want = _gradients_both_ways(seed, n, hidden, clip_range, ent_coef, spread, np.float64)
+    assert got.dtype == np.float64
+    np.testing.assert_allclose(got, want, rtol=1e-7, atol=1e-10 * np.abs(want).max())
+
+
+def test_surrogate_gradients_in_float32() -> None:
+    """The pipeline's float32: the dtype is kept and the gradients agree to its rounding."""
+    got, want = _gradients_both_ways(7, 64, (64, 64), 0.2, 0.0, 0.1, np.float32)
+    assert got.dtype == np.float32
+    np.testing.assert_allclose(got, want, rtol=1e-3, atol=1e-4 * np.abs(want).max())
+
+
+def _gradients_both_ways(  # type: ignore[no-untyped-def]
+    seed: int,
+    n: int,
+    hidden: tuple[int, ...],
+    clip_range: float,
+    ent_coef: float,
+    spread: float,
+    dtype,
+):
+    """(numpy, autograd) gradients of SB3's PPO loss for random inputs; losses checked."""
     rng = np.random.default_rng(seed)
     obs_dim, act_dim = 5, 3
-    pi, vf, mu, value, log_std = _torch_net(rng, hidden, obs_dim, act_dim)
-    obs = rng.normal(size=(n, obs_dim)).astype(np.float32)
-    actions = rng.normal(size=(n, act_dim)).astype(np.float32)
-    advantages = rng.normal(size=n).astype(np.float32)
-    returns = rng.normal(size=n).astype(np.float32)
+    tdtype = torch.float64 if dtype == np.float64 else torch.float32
+    pi, vf, mu, value, log_std = _torch_net(rng, hidden, obs_dim, act_dim, tdtype)
+    obs = rng.normal(size=(n, obs_dim)).astype(dtype)
+    actions = rng.normal(size=(n, act_dim)).astype(dtype)
+    advantages = rng.normal(size=n).astype(dtype)
+    returns = rng.normal(size=n).astype(dtype)
 
     def forward(x: torch.Tensor):  # type: ignore[no-untyped-def]
         h, g = x, x
@@ -93,7 +117,7 @@ def test_surrogate_gradients_equal_autograd(
         dist0 = torch.distributions.Normal(mean0, torch.ones_like(mean0) * log_std.exp())
         # old log-probabilities near the new ones, so that some ratios are clipped
         old = dist0.log_prob(torch.from_numpy(actions)).sum(1) + torch.from_numpy(
-            rng.normal(0, spread, n).astype(np.float32)
+            rng.normal(0, spread, n).astype(dtype)
         )
     mean, values = forward(x)
     dist = torch.distributions.Normal(mean, torch.ones_like(mean) * log_std.exp())
@@ -108,19 +132,18 @@ def test_surrogate_gradients_equal_autograd(
     loss = policy_loss + ent_coef * -dist.entropy().sum(1).mean() + 0.5 * value_loss
     loss.backward()
 
-    theta = _views(pi, vf, mu, value, log_std, grad=False)
-    grads = _views(pi, vf, mu, value, log_std, grad=True)
+    theta = _views(pi, vf, mu, value, log_std, grad=False, dtype=dtype)
+    grads = _views(pi, vf, mu, value, log_std, grad=True, dtype=dtype)
     got = ppo_maths.surrogate_gradients(
         theta, grads, obs, actions, advantages, old.numpy(), returns, clip_range, 0.5, ent_coef
     )
-    assert got[0] == pytest.approx(policy_loss.item(), rel=1e-4, abs=1e-4)
-    assert got[1] == pytest.approx(value_loss.item(), rel=1e-4, abs=1e-5)
+    scale = 1e-4 if dtype == np.float32 else 1e-9
+    assert got[0] == pytest.approx(policy_loss.item(), rel=scale, abs=scale)
+    assert got[1] == pytest.approx(value_loss.item(), rel=scale, abs=scale)
     expected = [p.grad for layer in (*pi, *vf, mu, value) for p in (layer.weight, layer.bias)]
     expected.append(log_std.grad)
     want = torch.cat([g.flatten() for g in expected]).numpy()
-    assert grads.flat.dtype == np.float32
-    # float32 rounding relative to the largest gradient (terms of opposite sign cancel)
-    np.testing.assert_allclose(grads.flat, want, rtol=2e-4, atol=3e-5 * np.abs(want).max())
+    return grads.flat, want
 
 
 @settings(max_examples=20, deadline=None)
