@@ -36,6 +36,7 @@ Usage: ``python benchmarks/ppo_profile.py [--iterations 4] [--rounds 3]``
 from __future__ import annotations
 
 import argparse
+import contextlib
 import hashlib
 import json
 import os
@@ -53,7 +54,6 @@ CANDIDATES = ("sb3", "torch", "numpy")
 def _build(kind: str, candidate: str | None = None):  # type: ignore[no-untyped-def]
     """The demonstrator's or a policy stage's PPO; ``candidate`` overrides the update."""
     import torch
-    from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import VecNormalize
 
     from snake_trex.config import load_params
@@ -62,6 +62,7 @@ def _build(kind: str, candidate: str | None = None):  # type: ignore[no-untyped-
     from snake_trex.rl import ppo
     from snake_trex.rl.policy import make_learned_reward_env
     from snake_trex.rl.ppo_config import PPOConfig
+    from snake_trex.testing.ppo import sb3_ppo
 
     p = load_params("params.yaml")
     section = p.demonstrator if kind == "demonstrator" else p.policy
@@ -74,13 +75,8 @@ def _build(kind: str, candidate: str | None = None):  # type: ignore[no-untyped-
     else:
         torch.manual_seed(0)
         env = make_learned_reward_env(PrefNet(), config, target_velocity=p.rollout.target_velocity)
-    original = ppo.LeanPPO
-    if candidate == "sb3":  # SB3's PPO class with the same arguments
-        ppo.LeanPPO = lambda *args, update, **kwargs: PPO(*args, **kwargs)  # type: ignore[assignment,misc]
-    try:
+    with sb3_ppo() if candidate == "sb3" else contextlib.nullcontext():
         return ppo.make_ppo(env, config, seed=0), env
-    finally:
-        ppo.LeanPPO = original  # type: ignore[misc]
 
 
 def _timed(obj, name: str, bucket: list[float]) -> None:  # type: ignore[no-untyped-def]

@@ -2,17 +2,17 @@
 
 from __future__ import annotations
 
-import functools
+import contextlib
 
 import pytest
 import torch
 from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import VecNormalize
 
-from snake_trex.rl import ppo as ppo_module
 from snake_trex.rl.ppo import make_ppo, make_vec_env
 from snake_trex.rl.ppo_update import LeanPPO
 from snake_trex.testing.params import ppo_config
+from snake_trex.testing.ppo import sb3_ppo
 
 SHORT = {"episode_length": 100}
 TINY = ppo_config(
@@ -20,22 +20,23 @@ TINY = ppo_config(
 )
 
 
+def _model(update: str, seed: int = 3, sb3: bool = False):  # type: ignore[no-untyped-def]
+    config = TINY.model_copy(update={"update": update})
+    env = VecNormalize(make_vec_env(config.n_envs, SHORT), norm_reward=False)
+    with sb3_ppo() if sb3 else contextlib.nullcontext():  # sb3: SB3's own PPO class
+        return make_ppo(env, config, seed)
+
+
+def _params(model) -> dict[str, torch.Tensor]:  # type: ignore[no-untyped-def]
+    return {k: v.clone() for k, v in model.policy.state_dict().items()}
+
+
 def _trained(
     update: str, seed: int = 3, sb3: bool = False
 ) -> tuple[dict[str, torch.Tensor], object]:
-    config = TINY.model_copy(update={"update": update})
-    env = VecNormalize(make_vec_env(config.n_envs, SHORT), norm_reward=False)
-    if sb3:  # the same set-up with SB3's own PPO class
-        original = ppo_module.LeanPPO
-        ppo_module.LeanPPO = lambda *a, update, **k: PPO(*a, **k)  # type: ignore[assignment,misc]
-        try:
-            model = make_ppo(env, config, seed)
-        finally:
-            ppo_module.LeanPPO = original  # type: ignore[misc]
-    else:
-        model = make_ppo(env, config, seed)
-    model.learn(total_timesteps=config.total_timesteps)
-    return {k: v.clone() for k, v in model.policy.state_dict().items()}, model
+    model = _model(update, seed, sb3)
+    model.learn(total_timesteps=TINY.total_timesteps)
+    return _params(model), model
 
 
 def test_torch_update_is_byte_identical_to_sb3() -> None:
@@ -52,26 +53,17 @@ def test_numpy_update_is_close_to_sb3_and_deterministic() -> None:
     ours, model = _trained("numpy")
     again, _ = _trained("numpy")
     theirs, _ = _trained("torch", sb3=True)
+    initial = _params(_model("numpy"))  # the same seed: the parameters before training
     assert all(torch.equal(ours[k], again[k]) for k in ours)
-    moved = max(float((theirs[k] - _initial(k)).abs().max()) for k in ours)
+    moved = max(float((theirs[k] - initial[k]).abs().max()) for k in ours)
     diff = max(float((ours[k] - theirs[k]).abs().max()) for k in ours)
     assert moved > 1e-3 and diff < 1e-3 * moved
     # Adam's moments live in the torch optimizer's state, so a saved model is complete.
     state = model.policy.optimizer.state_dict()["state"]
     assert len(state) == len(list(model.policy.parameters()))
-    assert all(float(s["step"]) == 2 * TINY.n_epochs * 512 // 64 for s in state.values())
-
-
-@functools.cache
-def _initial_params() -> dict[str, torch.Tensor]:
-    config = TINY.model_copy(update={"total_timesteps": 1})
-    env = VecNormalize(make_vec_env(config.n_envs, SHORT), norm_reward=False)
-    model = make_ppo(env, config, 3)
-    return {k: v.clone() for k, v in model.policy.state_dict().items()}
-
-
-def _initial(key: str) -> torch.Tensor:
-    return _initial_params()[key]
+    updates = TINY.total_timesteps // TINY.n_steps_total  # 2 iterations of 8 minibatches
+    steps = updates * TINY.n_epochs * TINY.n_steps_total // TINY.batch_size
+    assert steps == 32 and all(float(s["step"]) == steps for s in state.values())
 
 
 def test_numpy_update_saves_and_loads(tmp_path) -> None:  # type: ignore[no-untyped-def]
