@@ -27,6 +27,7 @@ stages:
       - src/snake_trex/rl/ppo_config.py
       - src/snake_trex/rl/ppo_maths.py
       - src/snake_trex/rl/ppo_update.py
+      - src/snake_trex/rl/vec_env.py
     params:
       - env
       - demonstrator
@@ -60,6 +61,7 @@ stages:
       - src/snake_trex/rl/ppo_config.py
       - src/snake_trex/rl/ppo_maths.py
       - src/snake_trex/rl/ppo_update.py
+      - src/snake_trex/rl/vec_env.py
       - src/snake_trex/rl/rollout.py
     params:
       - env

@@ -23,9 +23,12 @@ demonstrator:              # table A.1 (PPO1 names -> SB3, see snake_trex.rl.ppo
   gae_lambda: 0.95         # lam (A.1)
   schedule: linear         # schedule (A.1): step size and clip range decay to 0
   n_envs: 8                # silent; vectorised for speed (docs/rl.md "Speed"); batch stays 2048
-  vec_env: dummy           # silent; measured faster than subproc here (docs/rl.md "Speed")
+  vec_env: threads         # silent; one process, the second half of the snakes' physics in a
+                           # worker thread: same results as dummy (docs/rl.md "Speed")
   update: numpy            # silent; PPO's update in numpy, same algorithm, float32 rounding
                            # differs from SB3's (torch: byte-identical); docs/pipeline.md
+  inference: numpy         # silent; the roll-out's policy forward pass in numpy, same noise,
+                           # float32 rounding differs from SB3's (torch: SB3's); docs/pipeline.md
   net_arch: [64, 64]       # PPO1 MlpPolicy default: 2 x 64 tanh
   log_std_init: -1.0       # silent; std 0.37 instead of 1.0 (docs/rl.md "Demonstrator")
   vf_coef: 0.5             # silent; SB3 default
@@ -43,6 +46,7 @@ rollout:                   # demonstrations (4.1 steps 2-4) and agent evaluation
   target_velocity: 0.1     # silent; 0.1 m/s, the curriculum's warm-up value (docs/rl.md "Demonstrations")
   deterministic: false     # silent; sampled actions (docs/rl.md "Demonstrations")
   seed: 0                  # silent
+  workers: 2               # silent; processes sharing the checkpoints out (same results for any number)
 
 data:                      # 4.1
   n_train: 200             # N_train = 200 (4.1)
@@ -76,8 +80,9 @@ policy:                    # table A.2 and 5.2
   gae_lambda: 0.95         # lam (A.2)
   schedule: linear         # schedule (A.2)
   n_envs: 8                # silent; as the demonstrator
-  vec_env: dummy           # silent; as the demonstrator
+  vec_env: threads         # silent; as the demonstrator
   update: numpy            # silent; as the demonstrator
+  inference: numpy         # silent; as the demonstrator, and the learned reward R̂ in numpy too
   net_arch: [64, 64]       # as the demonstrator
   log_std_init: -1.0       # as the demonstrator
   vf_coef: 0.5             # SB3 default

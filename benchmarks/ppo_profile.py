@@ -1,34 +1,36 @@
-"""Where a PPO iteration's time goes, and what each PPO update costs (issue: paper-scale re-run).
+"""Where a PPO iteration's time goes, and what each speed-up of issue 12 gains.
 
-Part 1, profile, for the ``sb3`` and the ``numpy`` update (part 2): the demonstrator's
-set-up (``params.demonstrator``, curriculum) and one ``policy`` stage's set-up
-(``params.policy``, a PrefNet as learned reward, reward normalisation), each timed over
-whole PPO iterations of 2048 steps after one warm-up iteration, split into
+Set-ups (``--child KIND SETUP``), each the demonstrator's (``params.demonstrator``,
+curriculum) or one ``policy`` stage's (``params.policy``, a PrefNet as learned reward,
+reward normalisation):
+
+* ``sb3``: SB3's ``PPO``, ``DummyVecEnv``, torch roll-out forward passes (the first re-run);
+* ``update``: ``update: numpy`` only (LeanPPO's numpy update; the second re-run's settings);
+* ``pipeline``: ``params.yaml`` as it is (numpy update, ``inference: numpy`` for the policy
+  and the learned reward, ``vec_env: threads``);
+* ``pipeline-1thread``: the same with ``vec_env: dummy`` (one thread; same results).
+
+Part 1, profile of ``sb3`` and ``pipeline-1thread`` (one thread, so that the parts add up),
+each timed over whole PPO iterations of 2048 steps after one warm-up iteration, split into
 
 * physics: ``mujoco.mj_step`` (the 5 substeps of every control step),
-* envs: the rest of the 8 snakes' ``step`` (Python), their ``Monitor`` and ``DummyVecEnv``,
+* envs: the rest of the 8 snakes' ``step`` (Python), their ``Monitor`` and the VecEnv,
 * reward net: the batched PrefNet forward pass of :class:`LearnedRewardVecEnv`,
 * reward wrapper: the rest of :class:`LearnedRewardVecEnv` (states, infos),
 * vecnormalize: SB3's observation (and reward) normalisation,
-* policy: SB3's policy forward in the roll-out (inference, sampling, log-probabilities),
+* policy: the policy forward in the roll-out (inference, sampling, log-probabilities),
 * buffer: ``RolloutBuffer.add``,
 * logging: the learning-curve callback,
 * other roll-out: the rest of SB3's ``collect_rollouts`` loop (tensors, clipping, GAE),
 * update: PPO's 10 epochs of 32 minibatches (table A.1/A.2, fixed).
 
-Part 2, PPO's update, each run in a fresh process from the same seed, in alternating
-order, ``--rounds`` times; the SHA-256 of the trained parameters and observation
-statistics says whether a variant changes results (``same as sb3``):
+Part 2, every set-up in a fresh process from the same seed, in alternating order,
+``--rounds`` times; the SHA-256 of the trained parameters and observation statistics
+says whether a set-up changes results (``same as``: the set-ups with equal digests).
 
-* ``sb3``: SB3's own ``PPO.train`` (the pipeline before issue 12's speed-up);
-* ``torch``: :class:`~snake_trex.rl.ppo_update.LeanPPO`'s torch update, SB3's operations
-  without its per-minibatch overhead (byte-identical by design);
-* ``numpy``: LeanPPO's numpy update (``update: numpy`` in ``params.yaml``, the pipeline's
-  setting), the same algorithm in :mod:`snake_trex.rl.ppo_maths`.
-
-Part 3, two at a time: the pipeline's ``policy`` set-up alone, then two copies at once
-(as ``repro run-pipeline --jobs 2`` runs two stages), ``--rounds`` times: how much of
-the second core a second stage really adds.
+Part 3, two at a time: ``pipeline`` alone, then two copies at once (as ``repro
+run-pipeline --jobs 2`` runs two stages), ``--rounds`` times: how much a second stage
+adds, and whether the worker threads of two stages slow each other down.
 
 Usage: ``python benchmarks/ppo_profile.py [--iterations 4] [--rounds 3]``
 """
@@ -48,18 +50,19 @@ import time
 ITERATION = 2048
 
 
-CANDIDATES = ("sb3", "torch", "numpy")
+CANDIDATES = ("sb3", "update", "pipeline", "pipeline-1thread")
 
 
-def _build(kind: str, candidate: str | None = None):  # type: ignore[no-untyped-def]
-    """The demonstrator's or a policy stage's PPO; ``candidate`` overrides the update."""
+def _build(kind: str, candidate: str):  # type: ignore[no-untyped-def]
+    """The demonstrator's or a policy stage's PPO in set-up ``candidate`` (module doc)."""
     import torch
-    from stable_baselines3.common.vec_env import VecNormalize
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
     from snake_trex.config import load_params
     from snake_trex.envs.curriculum import TargetVelocityCurriculum
     from snake_trex.preference.prefnet import PrefNet
     from snake_trex.rl import ppo
+    from snake_trex.rl.learned_reward import LearnedReward
     from snake_trex.rl.policy import make_learned_reward_env
     from snake_trex.rl.ppo_config import PPOConfig
     from snake_trex.testing.ppo import sb3_ppo
@@ -67,14 +70,26 @@ def _build(kind: str, candidate: str | None = None):  # type: ignore[no-untyped-
     p = load_params("params.yaml")
     section = p.demonstrator if kind == "demonstrator" else p.policy
     config = PPOConfig.from_section(section)
-    if candidate in ("torch", "numpy"):
-        config = config.model_copy(update={"update": candidate})
-    if kind == "demonstrator":
-        venv = ppo.make_vec_env(config.n_envs, None, TargetVelocityCurriculum(), config.vec_env)
-        env = VecNormalize(venv, norm_obs=True, norm_reward=False, clip_obs=config.clip_obs)
-    else:
-        torch.manual_seed(0)
-        env = make_learned_reward_env(PrefNet(), config, target_velocity=p.rollout.target_velocity)
+    if candidate in ("sb3", "update"):
+        config = config.model_copy(
+            update={"update": "numpy", "inference": "torch", "vec_env": "dummy"}
+        )
+    elif candidate == "pipeline-1thread":
+        config = config.model_copy(update={"vec_env": "dummy"})
+    lean = ppo.LeanDummyVecEnv
+    if candidate == "sb3":  # SB3's own DummyVecEnv, with its deep copy of the infos
+        ppo.LeanDummyVecEnv = lambda fns, threads=1: DummyVecEnv(fns)  # type: ignore[misc]
+    try:
+        if kind == "demonstrator":
+            curriculum = TargetVelocityCurriculum()
+            venv = ppo.make_vec_env(config.n_envs, None, curriculum, config.vec_env)
+            env = VecNormalize(venv, norm_obs=True, norm_reward=False, clip_obs=config.clip_obs)
+        else:
+            torch.manual_seed(0)
+            reward = LearnedReward((PrefNet(),), inference=config.inference)
+            env = make_learned_reward_env(reward, config, target_velocity=p.rollout.target_velocity)
+    finally:
+        ppo.LeanDummyVecEnv = lean  # type: ignore[misc]
     with sb3_ppo() if candidate == "sb3" else contextlib.nullcontext():
         return ppo.make_ppo(env, config, seed=0), env
 
@@ -112,7 +127,12 @@ def profile(kind: str, candidate: str, iterations: int) -> dict[str, float]:
         _timed(learned, "learned_reward", t["reward net"])
         _timed(learned, "step_wait", t["reward wrapper"])
     _timed(env, "step_wait", t["vecnormalize"])
-    _timed(model.policy, "forward", t["policy"])
+    if getattr(model, "inference", "torch") == "numpy":
+        from snake_trex.rl import ppo_update
+
+        _timed(ppo_update, "_numpy_forward", t["policy"])  # looked up per roll-out
+    else:
+        _timed(model.policy, "forward", t["policy"])
     _timed(model.rollout_buffer, "add", t["buffer"])
     _timed(model, "collect_rollouts", t["roll-out"])
     _timed(model, "train", t["update"])
@@ -171,10 +191,10 @@ def main() -> None:
 
     print(f"machine: {cpu_model()}, {os.cpu_count()} cores; load average {os.getloadavg()}")
     for kind in ("demonstrator", "policy"):
-        for candidate in ("sb3", "numpy"):
+        for candidate in ("sb3", "pipeline-1thread"):
             parts = profile(kind, candidate, args.iterations)
             total = parts.pop("total")
-            print(f"\n{kind}, {candidate} update: {total:.3f} s per iteration of {ITERATION} steps")
+            print(f"\n{kind}, {candidate}: {total:.3f} s per iteration of {ITERATION} steps")
             for name, seconds in parts.items():
                 print(f"  {name:14s} {seconds:.3f} s  {seconds / total:6.1%}")
     for kind in ("demonstrator", "policy"):
@@ -191,25 +211,29 @@ def main() -> None:
                 rates[candidate].append(result["rate"])
                 digests[candidate].add(result["digest"])
         base = statistics.median(rates["sb3"])
-        print(f"\n{kind}: PPO's update ({args.rounds} rounds, median)")
-        print("| update | timesteps/s (rounds) | vs sb3 | same as sb3 |")
+        print(f"\n{kind}: set-ups ({args.rounds} rounds, median)")
+        print("| set-up | timesteps/s (rounds) | vs sb3 | same results as |")
         print("| --- | --- | --- | --- |")
         for candidate in CANDIDATES:
             med = statistics.median(rates[candidate])
-            same = digests[candidate] == digests["sb3"] and len(digests["sb3"]) == 1
+            same = [
+                c
+                for c in CANDIDATES
+                if c != candidate and len(digests[c]) == 1 and digests[c] == digests[candidate]
+            ]
             print(
                 f"| {candidate} | {med:.0f} ("
                 + ", ".join(f"{x:.0f}" for x in rates[candidate])
-                + f") | {med / base:.3f}x | {'yes' if same else 'no'} |"
+                + f") | {med / base:.3f}x | {', '.join(same) or '-'} |"
             )
     child = [sys.executable, __file__, "--iterations", str(args.iterations), "--child"]
     alone: list[float] = []
     paired: list[float] = []
     for _ in range(args.rounds):
-        done = subprocess.run([*child, "policy", "numpy"], capture_output=True, text=True)
+        done = subprocess.run([*child, "policy", "pipeline"], capture_output=True, text=True)
         alone.append(json.loads(done.stdout.strip().splitlines()[-1])["rate"])
         procs = [
-            subprocess.Popen([*child, "policy", "numpy"], stdout=subprocess.PIPE, text=True)
+            subprocess.Popen([*child, "policy", "pipeline"], stdout=subprocess.PIPE, text=True)
             for _ in range(2)
         ]
         for proc in procs:
@@ -217,7 +241,7 @@ def main() -> None:
             paired.append(json.loads(out.strip().splitlines()[-1])["rate"])
     a, b = statistics.median(alone), statistics.median(paired)
     print(
-        f"\npolicy set-up alone {a:.0f} timesteps/s (rounds "
+        f"\npolicy stage, pipeline set-up, alone {a:.0f} timesteps/s (rounds "
         + ", ".join(f"{x:.0f}" for x in alone)
         + f"); two at once {b:.0f} each (runs "
         + ", ".join(f"{x:.0f}" for x in paired)

@@ -101,6 +101,32 @@ def test_learned_reward_combines_bounds_and_costs() -> None:
     assert bounded.describe()["bound"] == [low, high]
 
 
+@pytest.mark.parametrize("normalize", [False, True])
+def test_numpy_inference_is_torchs_reward_to_rounding(normalize: bool) -> None:
+    """``inference: numpy`` computes the same r̂ (PrefNet, z-scored inputs, ensembles)."""
+    rng = np.random.default_rng(1)
+    states = rng.normal(scale=5.0, size=(32, 27)).astype(np.float32)
+    nets = _nets(3)
+    if normalize:
+        for net in nets:
+            net.set_input_normalization(rng.normal(loc=2.0, scale=3.0, size=(50, 27)))
+    for ensemble in ("single", "mean", "lower_bound"):
+        chosen = nets[:1] if ensemble == "single" else nets
+        torch_r = LearnedReward(chosen, ensemble=ensemble)
+        numpy_r = LearnedReward(chosen, ensemble=ensemble, inference="numpy")
+        got, expected = numpy_r(states, None), torch_r(states, None)
+        assert got.dtype == expected.dtype == np.float32
+        np.testing.assert_allclose(got, expected, rtol=1e-5, atol=1e-6)
+    assert LearnedReward(nets, inference="numpy").describe()["inference"] == "numpy"
+
+
+def test_numpy_inference_needs_a_prefnet() -> None:
+    with pytest.raises(ValueError, match="PrefNet"):
+        LearnedReward((torch.nn.Linear(27, 1),), inference="numpy")
+    with pytest.raises(ValueError, match="inference"):
+        LearnedReward(_nets(1), inference="jax")  # type: ignore[arg-type]
+
+
 def test_wrapper_reports_the_unnormalised_episode_learned_return() -> None:
     from snake_trex.rl.ppo import make_vec_env
 

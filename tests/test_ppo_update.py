@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 
+import numpy as np
 import pytest
 import torch
 from stable_baselines3 import PPO
@@ -16,7 +17,13 @@ from snake_trex.testing.ppo import sb3_ppo
 
 SHORT = {"episode_length": 100}
 TINY = ppo_config(
-    total_timesteps=1024, n_steps_total=512, n_envs=4, n_epochs=2, batch_size=64, update="torch"
+    total_timesteps=1024,
+    n_steps_total=512,
+    n_envs=4,
+    n_epochs=2,
+    batch_size=64,
+    update="torch",
+    inference="torch",
 )
 
 
@@ -81,3 +88,52 @@ def test_lean_ppo_refuses_what_a1_a2_do_not_have() -> None:
         LeanPPO("MlpPolicy", env, update="jax")
     with pytest.raises(ValueError, match="target_kl"):
         LeanPPO("MlpPolicy", env, target_kl=0.01)
+
+
+def test_numpy_forward_is_sb3s_forward_to_rounding() -> None:
+    """Same noise (torch's generator), same mean: actions, values, log-probs to rounding."""
+    from snake_trex.rl.ppo_update import _numpy_forward, _numpy_values, _policy_params
+
+    model = _model("torch")
+    policy = model.policy
+    views = {name: p.detach().numpy() for name, p in policy.named_parameters()}
+    params = _policy_params(policy, views, views["log_std"][:0], "inference")
+    obs = torch.as_tensor(torch.randn(16, 27, generator=torch.Generator().manual_seed(1)))
+    for deterministic in (False, True):
+        torch.manual_seed(5)
+        with torch.no_grad():
+            expected = policy(obs, deterministic=deterministic)
+        torch.manual_seed(5)
+        got = _numpy_forward(params, obs, deterministic=deterministic)
+        for e, g in zip(expected, got, strict=True):
+            assert e.shape == g.shape and e.dtype == g.dtype
+            torch.testing.assert_close(g, e, rtol=1e-5, atol=1e-5)
+    with torch.no_grad():
+        torch.testing.assert_close(_numpy_values(params, obs), policy.predict_values(obs))
+
+
+def test_numpy_inference_rolls_out_as_torch_and_leaves_the_policy_alone() -> None:
+    """The first roll-out's buffer matches torch inference's; the policy keeps its methods."""
+    buffers = {}
+    for inference in ("torch", "numpy"):
+        config = TINY.model_copy(update={"inference": inference, "total_timesteps": 512})
+        env = VecNormalize(make_vec_env(config.n_envs, SHORT), norm_reward=False)
+        model = make_ppo(env, config, seed=3)
+        model.learn(total_timesteps=config.total_timesteps)
+        assert "forward" not in vars(model.policy) and "predict_values" not in vars(model.policy)
+        buffers[inference] = model.rollout_buffer
+    ours, theirs = buffers["numpy"], buffers["torch"]
+    for field in ("actions", "values", "log_probs", "returns"):
+        np.testing.assert_allclose(getattr(ours, field), getattr(theirs, field), atol=1e-3)
+    again = make_ppo(
+        VecNormalize(make_vec_env(TINY.n_envs, SHORT), norm_reward=False),
+        TINY.model_copy(update={"inference": "numpy", "total_timesteps": 512}),
+        seed=3,
+    )
+    again.learn(total_timesteps=512)
+    assert np.array_equal(again.rollout_buffer.actions, ours.actions)  # deterministic
+
+
+def test_lean_ppo_refuses_an_unknown_inference() -> None:
+    with pytest.raises(ValueError, match="inference"):
+        LeanPPO("MlpPolicy", make_vec_env(1, SHORT), inference="jax")

@@ -94,6 +94,20 @@ def test_rollouts_shapes_and_values(demonstrator: Path) -> None:
     assert not np.array_equal(a.states, trajs[0].states)
 
 
+def test_rollout_workers_give_the_same_bytes(demonstrator: Path) -> None:
+    """Checkpoints shared out to two processes: the same trajectories, in checkpoint order."""
+    ckpts = list_checkpoints(demonstrator)[:5]
+    settings = RolloutSettings(steps=60, target_velocity=0.1, seed=1)
+    serial = rollout_checkpoints(ckpts, settings, SHORT)
+    shared = rollout_checkpoints(ckpts, settings, SHORT, workers=2)
+    for a, b in zip(serial, shared, strict=True):
+        assert a.timestep == b.timestep
+        for field in ("states", "distance", "reward", "power_reward"):
+            assert getattr(a, field).tobytes() == getattr(b, field).tobytes()
+    with pytest.raises(ValueError, match="workers"):
+        rollout_checkpoints(ckpts, settings, SHORT, workers=0)
+
+
 def test_wrapper_reward_is_prefnet_output() -> None:
     torch.manual_seed(0)
     net = PrefNet()

@@ -87,6 +87,7 @@ class RolloutParams(_Section):
     target_velocity: float = Field(ge=0, allow_inf_nan=False)
     deterministic: bool
     seed: int = Field(ge=0, lt=2**32)
+    workers: int = Field(ge=1)
 
 
 class DataParams(_Section):

@@ -18,14 +18,17 @@
 # stage B runs the best of stage A by the criterion, and the baseline, on the
 # Triplet and NaiveTriplet approaches.
 scale:
-  # Added with issue 12, when params.yaml moved PPO's update to numpy: the study ran
-  # SB3's update, and `update: torch` is byte-identical to it, so a re-run reproduces it.
+  # Added with issue 12, when params.yaml moved PPO's update and roll-out forward pass to
+  # numpy: the study ran SB3's, and `update: torch` is byte-identical to it, so a re-run
+  # reproduces it.
   demonstrator:
     update: torch
+    inference: torch
   policy:
     total_timesteps: 300000
     agents: [0, 1, 2]
     update: torch
+    inference: torch
 approaches_a: [pair]
 approaches_b: [triplet, naive_triplet]
 n_best: 1

@@ -108,7 +108,9 @@ def rollout(
     settings = _rollout_settings(p, seed)
     start = time.perf_counter()
     try:
-        trajectories = rollout_checkpoints(ckpts, settings, p.env.kwargs(), progress=progress)
+        trajectories = rollout_checkpoints(
+            ckpts, settings, p.env.kwargs(), progress=progress, workers=p.rollout.workers
+        )
     except CheckpointFileError as err:
         raise fail(str(err)) from None
     save_trajectories(out, trajectories)
@@ -155,6 +157,7 @@ def _learned_reward(p, approach: str, agent: int, reward_dir: Path, demonstratio
         ensemble=pol.reward_ensemble,
         std_weight=pol.ensemble_std_weight,
         ctrl_cost=pol.ctrl_cost,
+        inference=pol.inference,
     )
     if pol.reward_bound == "demonstrations":
         train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test)

@@ -31,6 +31,7 @@ exists.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any, ClassVar
 
@@ -150,12 +151,17 @@ class PlanarSnakeEnv(gym.Env[np.ndarray, np.ndarray]):
         self._steps = 0
         self._episode_distance = 0.0
         self._episode_power_reward = 0.0
-        # Views into MjData, fetched once: each attribute access builds a new array.
+        # Views into MjData, fetched once: each attribute access builds a new array, and
+        # the hinge and force entries are read as strided views where the model allows it
+        # (the generated one does), not gathered by index every step.
         self._qpos = self.data.qpos
         self._qvel = self.data.qvel
         self._ctrl = self.data.ctrl
         self._sensordata = self.data.sensordata
         self._mocap_pos = self.data.mocap_pos
+        self._hinge_angles = _strided(self._qpos, self._hinge_qpos)
+        self._hinge_speeds = _strided(self._qvel, self._hinge_qvel)
+        self._servo_forces = _strided(self._sensordata, self._force_adr)
 
     # -- geometry helpers -------------------------------------------------------------
     def _head_xy(self) -> tuple[float, float, float]:
@@ -193,11 +199,11 @@ class PlanarSnakeEnv(gym.Env[np.ndarray, np.ndarray]):
         heading = math.degrees(yaw - math.atan2(ty - hy, tx - hx))
         heading = (heading + 180.0) % 360.0 - 180.0
         obs = np.empty(OBS_DIM, dtype=np.float32)
-        obs[0:8] = self._qpos[self._hinge_qpos]
-        obs[8:16] = self._qvel[self._hinge_qvel]
+        obs[0:8] = self._hinge_angles()
+        obs[8:16] = self._hinge_speeds()
         obs[16] = heading
         obs[17] = self.head_velocimeter_x()
-        obs[18:26] = np.abs(self._sensordata[self._force_adr])
+        np.abs(self._servo_forces(), out=obs[18:26])
         obs[26] = self.target_velocity
         return obs
 
@@ -244,9 +250,8 @@ class PlanarSnakeEnv(gym.Env[np.ndarray, np.ndarray]):
         hx, hy, _ = self._head_xy()
         distance = before - math.hypot(tx - hx, ty - hy)
         velocity = distance / self.dt
-        forces = self._sensordata[self._force_adr]
         p_hat = rewards.normalized_power(
-            forces * self._gear, self._qvel[self._hinge_qvel], self._power_normalisation
+            self._servo_forces() * self._gear, self._hinge_speeds(), self._power_normalisation
         )
         p = self.reward_params
         r_v = rewards.velocity_reward(velocity, self.target_velocity, p["a1"], p["a2"])
@@ -307,6 +312,15 @@ class PlanarSnakeEnv(gym.Env[np.ndarray, np.ndarray]):
         if self._viewer is not None:
             self._viewer.close()
             self._viewer = None
+
+
+def _strided(array: np.ndarray, index: np.ndarray) -> Callable[[], np.ndarray]:
+    """A reader of ``array[index]``: a fixed strided view when ``index`` is evenly spaced."""
+    step = int(index[1] - index[0]) if len(index) > 1 else 1
+    if step > 0 and np.array_equal(index, index[0] + step * np.arange(len(index))):
+        view = array[int(index[0]) : int(index[-1]) + 1 : step]
+        return lambda: view
+    return lambda: array[index]
 
 
 def _check_target_velocity(value: Any, name: str) -> None:

@@ -11,6 +11,9 @@ beyond that is a set of choices the thesis leaves open (the mitigation study in
 * ``ctrl_cost``: subtract ``c * |a|²`` as T-REX's MuJoCo set-up did.
 
 The maths is in pure functions over arrays; :class:`LearnedReward` ties them to nets.
+With ``inference="numpy"`` (``policy.inference`` in ``params.yaml``) the nets' forward
+pass runs as :class:`NumpyPrefNet`, the same function in numpy float32 without torch's
+per-call overhead (equal to torch's output to float32 rounding, tested).
 """
 
 from __future__ import annotations
@@ -23,6 +26,7 @@ import numpy as np
 import torch
 
 Ensemble = Literal["single", "mean", "lower_bound"]
+Inference = Literal["torch", "numpy"]
 
 
 def combine_ensemble(outputs: np.ndarray, how: Ensemble, std_weight: float) -> np.ndarray:
@@ -62,6 +66,41 @@ def net_outputs(nets: Sequence[torch.nn.Module], states: np.ndarray) -> np.ndarr
 
 
 @dataclass(frozen=True)
+class NumpyPrefNet:
+    """A PrefNet's r̂ (section 4.3: 27 -> 256 -> ReLU -> 256 -> ReLU -> 1) in numpy float32."""
+
+    weights: tuple[np.ndarray, ...]
+    biases: tuple[np.ndarray, ...]
+    input_mean: np.ndarray | None
+    input_std: np.ndarray | None
+
+    @classmethod
+    def from_torch(cls, net: torch.nn.Module) -> NumpyPrefNet:
+        """The parameters of ``net`` (a :class:`~snake_trex.preference.prefnet.PrefNet`)."""
+        layers = list(getattr(net, "layers", ()))
+        kinds = [type(m) for m in layers]
+        if kinds != [torch.nn.Linear, torch.nn.ReLU] * (len(layers) // 2) + [torch.nn.Linear]:
+            raise ValueError("inference 'numpy': the reward net must be a PrefNet (ReLU MLP)")
+        with torch.no_grad():
+            linear = layers[::2]
+            weights = tuple(m.weight.numpy().T.copy() for m in linear)
+            biases = tuple(m.bias.numpy().copy() for m in linear)
+            normalizes = bool(getattr(net, "normalizes_inputs", False))
+            mean = net.input_mean.numpy().copy() if normalizes else None
+            std = net.input_std.numpy().copy() if normalizes else None
+        return cls(weights, biases, mean, std)
+
+    def __call__(self, states: np.ndarray) -> np.ndarray:
+        """r̂ of a batch of states (n, 27) -> (n,) float32."""
+        x = np.ascontiguousarray(states, dtype=np.float32)
+        if self.input_mean is not None:
+            x = (x - self.input_mean) / self.input_std
+        for w, b in zip(self.weights[:-1], self.biases[:-1], strict=True):
+            x = np.maximum(x @ w + b, 0.0)
+        return (x @ self.weights[-1] + self.biases[-1])[:, 0]
+
+
+@dataclass(frozen=True)
 class LearnedReward:
     """R̂ as the agent sees it: ``reward(states, actions) -> (n,)``."""
 
@@ -70,18 +109,31 @@ class LearnedReward:
     std_weight: float = 1.0
     bound: tuple[float, float] | None = None
     ctrl_cost: float = 0.0
+    inference: Inference = "torch"
 
     def __post_init__(self) -> None:
         if not self.nets:
             raise ValueError("nets: need at least one reward net")
+        if self.inference not in ("torch", "numpy"):
+            raise ValueError(f"inference: expected 'torch' or 'numpy', got {self.inference!r}")
         for net in self.nets:
             net.eval()
             for p in net.parameters():
                 p.requires_grad_(False)
+        numpy_nets = ()
+        if self.inference == "numpy":
+            numpy_nets = tuple(NumpyPrefNet.from_torch(n) for n in self.nets)
+        object.__setattr__(self, "_numpy_nets", numpy_nets)
+
+    def net_outputs(self, states: np.ndarray) -> np.ndarray:
+        """r̂ of every net for a batch of states: (k, n) float64."""
+        if self.inference == "numpy":
+            return np.stack([f(states).astype(np.float64) for f in self._numpy_nets])  # type: ignore[attr-defined]
+        return net_outputs(self.nets, states)
 
     def state_reward(self, states: np.ndarray) -> np.ndarray:
         """Combined (and bounded) r̂ of the states, without the control cost."""
-        r = combine_ensemble(net_outputs(self.nets, states), self.ensemble, self.std_weight)
+        r = combine_ensemble(self.net_outputs(states), self.ensemble, self.std_weight)
         if self.bound is not None:
             r = bound_reward(r, *self.bound)
         return r
@@ -100,6 +152,7 @@ class LearnedReward:
             "std_weight": self.std_weight,
             "bound": list(self.bound) if self.bound is not None else None,
             "ctrl_cost": self.ctrl_cost,
+            "inference": self.inference,
         }
 
 

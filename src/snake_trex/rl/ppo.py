@@ -42,12 +42,13 @@ import gymnasium as gym
 import threadpoolctl
 import torch
 from stable_baselines3.common.monitor import Monitor
-from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv
+from stable_baselines3.common.vec_env import SubprocVecEnv, VecEnv
 
 from snake_trex.envs.curriculum import CurriculumWrapper, TargetVelocityCurriculum
 from snake_trex.envs.snake import PlanarSnakeEnv
 from snake_trex.rl.ppo_config import ALLOWED_N_ENVS, PPOConfig
 from snake_trex.rl.ppo_update import LeanPPO
+from snake_trex.rl.vec_env import LeanDummyVecEnv
 
 __all__ = ["ALLOWED_N_ENVS", "MONITOR_KEYWORDS", "PPOConfig", "make_ppo", "make_vec_env"]
 
@@ -82,11 +83,15 @@ def make_vec_env(
     n_envs: int,
     env_kwargs: dict[str, Any] | None = None,
     curriculum: TargetVelocityCurriculum | None = None,
-    vec_env: Literal["dummy", "subproc"] = "dummy",
+    vec_env: Literal["dummy", "threads", "subproc"] = "dummy",
 ) -> VecEnv:
-    """``n_envs`` snakes (each in a ``Monitor``) in a Dummy- or SubprocVecEnv.
+    """``n_envs`` snakes (each in a ``Monitor``), stepped together.
 
-    Seeding is left to the algorithm (SB3 seeds copy i with ``seed + i``).
+    ``dummy``: one after the other in this process (:class:`LeanDummyVecEnv`, SB3's
+    ``DummyVecEnv`` without its per-step deep copy); ``threads``: the same with the
+    second half of the snakes' physics in a worker thread (same results, both cores
+    for a stage that runs alone); ``subproc``: SB3's ``SubprocVecEnv``. Seeding is left to
+    the algorithm (SB3 seeds copy i with ``seed + i``).
     """
     fns = [
         functools.partial(_make_snake, rank, n_envs, dict(env_kwargs or {}), curriculum)
@@ -94,11 +99,11 @@ def make_vec_env(
     ]
     if vec_env == "subproc":
         return SubprocVecEnv(fns, start_method="forkserver")
-    return DummyVecEnv(fns)
+    return LeanDummyVecEnv(fns, threads=2 if vec_env == "threads" else 1)
 
 
 def make_ppo(env: VecEnv, config: PPOConfig, seed: int) -> LeanPPO:
-    """A PPO agent with ``config``'s hyperparameters and update, on the CPU, seeded."""
+    """A PPO agent with ``config``'s hyperparameters, update and inference, on the CPU, seeded."""
     torch.set_num_threads(1)
     threadpoolctl.threadpool_limits(1, user_api="blas")  # the numpy update's matmuls
     return LeanPPO(
@@ -123,4 +128,5 @@ def make_ppo(env: VecEnv, config: PPOConfig, seed: int) -> LeanPPO:
         device="cpu",
         verbose=0,
         update=config.update,
+        inference=config.inference,
     )

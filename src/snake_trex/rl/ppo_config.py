@@ -29,8 +29,9 @@ class PPOConfig(BaseModel):
     gae_lambda: float = Field(ge=0, le=1)
     schedule: Literal["linear", "constant"]
     n_envs: int
-    vec_env: Literal["dummy", "subproc"]
+    vec_env: Literal["dummy", "threads", "subproc"]
     update: Literal["torch", "numpy"]
+    inference: Literal["torch", "numpy"]
     net_arch: tuple[int, ...] = Field(min_length=1)
     log_std_init: float = Field(allow_inf_nan=False)
     vf_coef: float = Field(ge=0, allow_inf_nan=False)

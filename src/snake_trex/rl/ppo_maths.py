@@ -1,7 +1,9 @@
 """PPO's minibatch update in numpy: the clipped surrogate's gradients, clipping, Adam.
 
 Pure functions on float32 arrays, the arithmetic of one SB3 ``PPO.train`` minibatch
-written out (tables A.1/A.2 fix the algorithm; this is another implementation of it):
+written out (tables A.1/A.2 fix the algorithm; this is another implementation of it),
+and the roll-out's forward pass (``inference: numpy``: :func:`mean_action`,
+:func:`state_value`, :func:`gaussian_log_prob`):
 
 * policy: a tanh MLP gives the mean μ(s) of a diagonal Gaussian with state-independent
   log standard deviation σ; value: a separate tanh MLP V(s) (PPO1's MlpPolicy);
@@ -13,9 +15,9 @@ written out (tables A.1/A.2 fix the algorithm; this is another implementation of
   clipped to ``max_grad_norm``, then Adam (Kingma and Ba 2015, torch's defaults).
 
 Where two branches of ``min`` are equal the gradient is split between them, as torch
-does, so the result matches autograd's. Per minibatch this is about 80 numpy calls
-instead of SB3's several hundred torch dispatches; the numbers agree with SB3's to float32
-rounding (``tests/test_ppo_maths.py``), not bit for bit.
+does, so the result matches autograd's. Per minibatch this is 78 numpy calls (and
+operators) instead of SB3's several hundred torch dispatches; the numbers agree with
+SB3's to float32 rounding (``tests/test_ppo_maths.py``), not bit for bit.
 """
 
 from __future__ import annotations
@@ -31,10 +33,13 @@ __all__ = [
     "PolicyParams",
     "adam_step",
     "clip_grad_norm",
+    "gaussian_log_prob",
+    "mean_action",
+    "state_value",
     "surrogate_gradients",
 ]
 
-_LOG_SQRT_2PI = math.log(math.sqrt(2 * math.pi))
+LOG_SQRT_2PI = math.log(math.sqrt(2 * math.pi))
 
 
 @dataclass(frozen=True)
@@ -63,6 +68,27 @@ def _hidden_forward(x: np.ndarray, layers: tuple[Layer, ...]) -> list[np.ndarray
         x = np.tanh(x @ layer.weight.T + layer.bias)
         out.append(x)
     return out
+
+
+def mean_action(params: PolicyParams, obs: np.ndarray) -> np.ndarray:
+    """The Gaussian's mean μ(s) for a batch of observations (n, d) -> (n, actions)."""
+    return _hidden_forward(obs, params.pi_hidden)[-1] @ params.mu.weight.T + params.mu.bias
+
+
+def state_value(params: PolicyParams, obs: np.ndarray) -> np.ndarray:
+    """The critic's V(s) for a batch of observations (n, d) -> (n,)."""
+    hidden = _hidden_forward(obs, params.vf_hidden)[-1]
+    return (hidden @ params.value.weight.T + params.value.bias)[:, 0]
+
+
+def gaussian_log_prob(actions: np.ndarray, mu: np.ndarray, log_std: np.ndarray) -> np.ndarray:
+    """log π(a|s) of the diagonal Gaussian, summed over the action's components (module doc).
+
+    Written as torch's ``Normal.log_prob``: -(a - μ)² / (2 σ²) - log σ - log √(2π).
+    """
+    std = np.exp(log_std)
+    diff = actions - mu
+    return (-(diff * diff) / (2 * std * std) - log_std - np.float32(LOG_SQRT_2PI)).sum(axis=1)
 
 
 def _backward(
@@ -111,7 +137,7 @@ def surrogate_gradients(
     inv_var = np.exp(-2.0 * params.log_std)
     diff = actions - mu
     sq = diff * diff * inv_var
-    log_prob = (-0.5 * sq - params.log_std - _LOG_SQRT_2PI).sum(axis=1)
+    log_prob = (-0.5 * sq - params.log_std - LOG_SQRT_2PI).sum(axis=1)
 
     if normalize_advantage and n > 1:
         advantages = (advantages - advantages.mean()) / (advantages.std(ddof=1) + 1e-8)

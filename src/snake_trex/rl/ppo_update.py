@@ -1,4 +1,4 @@
-"""PPO's update (tables A.1/A.2: 10 epochs of minibatches of 64), without SB3's overhead.
+"""PPO's update and roll-out forward pass (tables A.1/A.2), without SB3's overhead.
 
 SB3's ``PPO.train`` spends most of its time outside the arithmetic of the update: every
 minibatch copies six numpy slices into new tensors, builds a ``torch.distributions.Normal``
@@ -26,6 +26,18 @@ that rounding, amplified by training. The torch policy's parameters (used by the
 roll-out and saved with the model) are views of the flat buffer, and Adam's moments are
 kept in the torch optimizer's state, so a saved model is complete either way.
 
+The roll-out's forward pass (``inference`` in ``params.yaml``): SB3 runs the policy as a
+torch module for every vectorised step (some 30 module calls and a
+``torch.distributions.Normal`` for a batch of 8 observations, 0.26 ms). With ``numpy``,
+:meth:`LeanPPO.collect_rollouts` runs SB3's own roll-out loop but answers its policy
+calls (``forward``, ``predict_values``) with :func:`~snake_trex.rl.ppo_maths.mean_action`,
+:func:`~snake_trex.rl.ppo_maths.state_value` and
+:func:`~snake_trex.rl.ppo_maths.gaussian_log_prob` on views of the torch parameters
+(0.03 ms). The Gaussian noise is drawn from torch's global generator in the same shape
+and order as SB3's ``Normal.rsample``, so actions differ from ``torch`` inference only by
+the float32 rounding of μ(s). Evaluation and demonstrations use
+:class:`~snake_trex.rl.actor.NumpyGaussianActor` either way.
+
 Features SB3 offers beyond A.1/A.2 (value-function clipping, ``target_kl``, non-Box action
 spaces, separate feature extractors, activations other than tanh for ``numpy``) are
 refused at construction rather than silently ignored.
@@ -33,6 +45,7 @@ refused at construction rather than silently ignored.
 
 from __future__ import annotations
 
+import functools
 import math
 from typing import Any, Literal
 
@@ -44,20 +57,29 @@ from stable_baselines3.common.utils import explained_variance
 from torch.nn import functional as F
 
 from snake_trex.rl import ppo_maths
+from snake_trex.rl.ppo_maths import LOG_SQRT_2PI
 
 __all__ = ["LeanPPO"]
 
-_LOG_SQRT_2PI = math.log(math.sqrt(2 * math.pi))
 _BUFFER_FIELDS = ("observations", "actions", "values", "log_probs", "advantages", "returns")
 
 
 class LeanPPO(PPO):
-    """SB3's PPO with :meth:`train` rewritten for speed (``update``: torch or numpy)."""
+    """SB3's PPO with :meth:`train` (``update``) and the roll-out's forward pass
+    (``inference``) rewritten for speed, each in torch or numpy."""
 
-    def __init__(self, *args: Any, update: Literal["torch", "numpy"] = "torch", **kwargs: Any):
-        if update not in ("torch", "numpy"):
-            raise ValueError(f"update: expected 'torch' or 'numpy', got {update!r}")
+    def __init__(
+        self,
+        *args: Any,
+        update: Literal["torch", "numpy"] = "torch",
+        inference: Literal["torch", "numpy"] = "torch",
+        **kwargs: Any,
+    ):
+        for name, value in (("update", update), ("inference", inference)):
+            if value not in ("torch", "numpy"):
+                raise ValueError(f"{name}: expected 'torch' or 'numpy', got {value!r}")
         self.update = update
+        self.inference = inference
         self._flat: tuple[ppo_maths.PolicyParams, ppo_maths.PolicyParams, Any] | None = None
         super().__init__(*args, **kwargs)
         if not isinstance(self.action_space, spaces.Box):
@@ -67,17 +89,39 @@ class LeanPPO(PPO):
         if not self.policy.share_features_extractor:
             raise ValueError("LeanPPO: the policy must share its (flatten) feature extractor")
 
+    def collect_rollouts(
+        self, env: Any, callback: Any, rollout_buffer: Any, n_rollout_steps: int
+    ) -> bool:
+        """SB3's roll-out loop; with ``inference='numpy'`` its policy calls run in numpy."""
+        if self.inference == "torch":
+            return super().collect_rollouts(env, callback, rollout_buffer, n_rollout_steps)
+        policy = self.policy
+        # Views of the parameters' current storage (the numpy update may have moved them).
+        named = {name: p.detach().numpy() for name, p in policy.named_parameters()}
+        params = _policy_params(policy, named, np.empty(0, dtype=np.float32), "inference")
+        policy.forward = functools.partial(_numpy_forward, params)  # instance attributes
+        policy.predict_values = functools.partial(_numpy_values, params)  # shadow the methods
+        try:
+            return super().collect_rollouts(env, callback, rollout_buffer, n_rollout_steps)
+        finally:
+            del policy.forward, policy.predict_values
+
     def _excluded_save_params(self) -> list[str]:
         """The flat buffers are views of the policy (saved with it), not model data."""
         return [*super()._excluded_save_params(), "_flat"]
 
-    def _minibatch_tensors(self) -> dict[str, torch.Tensor]:
-        """The rollout buffer flattened as ``RolloutBuffer.get`` does, as tensors, once."""
+    def _flatten_buffer(self) -> Any:
+        """The rollout buffer, flattened in place as ``RolloutBuffer.get`` does (once)."""
         buf = self.rollout_buffer
         if not buf.generator_ready:
             for name in _BUFFER_FIELDS:
                 buf.__dict__[name] = buf.swap_and_flatten(buf.__dict__[name])
             buf.generator_ready = True
+        return buf
+
+    def _minibatch_tensors(self) -> dict[str, torch.Tensor]:
+        """The rollout buffer flattened as ``RolloutBuffer.get`` does, as tensors, once."""
+        buf = self._flatten_buffer()
         out = {name: torch.tensor(buf.__dict__[name]) for name in _BUFFER_FIELDS}
         out["actions"] = out["actions"].float()
         for name in ("values", "log_probs", "advantages", "returns"):
@@ -122,9 +166,9 @@ class LeanPPO(PPO):
                 latent_pi = pi_net(features)
                 mean = policy.action_net(latent_pi)
                 std = torch.ones_like(mean) * policy.log_std.exp()
-                log_prob = (
-                    -((actions - mean) ** 2) / (2 * std**2) - std.log() - _LOG_SQRT_2PI
-                ).sum(dim=1)
+                log_prob = (-((actions - mean) ** 2) / (2 * std**2) - std.log() - LOG_SQRT_2PI).sum(
+                    dim=1
+                )
                 values = policy.value_net(vf_net(features)).flatten()
 
                 if self.normalize_advantage and len(advantages) > 1:
@@ -203,29 +247,6 @@ class LeanPPO(PPO):
             p.data = torch.from_numpy(view)
             offset += sizes[name]
 
-        def hidden(prefix: str, net: torch.nn.Sequential, k: int) -> tuple[ppo_maths.Layer, ...]:
-            modules = list(net)
-            if not all(
-                isinstance(m, torch.nn.Linear if i % 2 == 0 else torch.nn.Tanh)
-                for i, m in enumerate(modules)
-            ):
-                raise ValueError("update 'numpy': the policy must be a tanh MLP (A.1/A.2)")
-            return tuple(
-                ppo_maths.Layer(views[f"{prefix}.{i}.weight"][k], views[f"{prefix}.{i}.bias"][k])
-                for i in range(0, len(modules), 2)
-            )
-
-        def params(k: int) -> ppo_maths.PolicyParams:
-            ext = policy.mlp_extractor
-            return ppo_maths.PolicyParams(
-                flat=(flat, grad)[k],
-                pi_hidden=hidden("mlp_extractor.policy_net", ext.policy_net, k),
-                mu=ppo_maths.Layer(views["action_net.weight"][k], views["action_net.bias"][k]),
-                vf_hidden=hidden("mlp_extractor.value_net", ext.value_net, k),
-                value=ppo_maths.Layer(views["value_net.weight"][k], views["value_net.bias"][k]),
-                log_std=views["log_std"][k],
-            )
-
         # Adam's moments: flat buffers whose slices are the torch optimizer's state.
         adam = ppo_maths.AdamState.zeros_like(flat)
         optimizer = policy.optimizer
@@ -245,7 +266,13 @@ class LeanPPO(PPO):
                 "exp_avg_sq": torch.from_numpy(v),
             }
             offset += size
-        self._flat = (params(0), params(1), adam)
+        values = {name: view for name, (view, _) in views.items()}
+        gradients = {name: g for name, (_, g) in views.items()}
+        self._flat = (
+            _policy_params(policy, values, flat, "update"),
+            _policy_params(policy, gradients, grad, "update"),
+            adam,
+        )
         return self._flat
 
     def _train_numpy(self) -> None:
@@ -259,11 +286,7 @@ class LeanPPO(PPO):
             raise ValueError("update 'numpy': Adam without weight decay or amsgrad only")
         lr, betas, eps = float(group["lr"]), tuple(group["betas"]), float(group["eps"])
         clip_range = float(self.clip_range(self._current_progress_remaining))  # type: ignore[operator]
-        buf = self.rollout_buffer
-        if not buf.generator_ready:
-            for name in _BUFFER_FIELDS:
-                buf.__dict__[name] = buf.swap_and_flatten(buf.__dict__[name])
-            buf.generator_ready = True
+        buf = self._flatten_buffer()
         obs_all = buf.observations.astype(np.float32, copy=False)
         act_all = buf.actions.astype(np.float32, copy=False)
         adv_all = buf.advantages.reshape(-1).astype(np.float32)
@@ -272,7 +295,7 @@ class LeanPPO(PPO):
         n = buf.buffer_size * buf.n_envs
         stats = np.zeros(4)
         n_minibatches = 0
-        kl_epoch = 0.0
+        kl_epoch = 0.0  # the last epoch's mean KL, logged as approx_kl
         for _ in range(self.n_epochs):
             indices = np.random.permutation(n)
             kl_epoch, n_epoch = 0.0, 0
@@ -314,3 +337,60 @@ class LeanPPO(PPO):
         self.logger.record("train/std", float(np.exp(theta.log_std).mean()))
         self.logger.record("train/n_updates", self._n_updates, exclude="tensorboard")
         self.logger.record("train/clip_range", clip_range)
+
+
+def _policy_params(
+    policy: Any, views: dict[str, np.ndarray], flat: np.ndarray, what: str
+) -> ppo_maths.PolicyParams:
+    """The actor-critic's layers as :class:`~snake_trex.rl.ppo_maths.PolicyParams`.
+
+    ``views`` maps the policy's parameter names to arrays of their shape (the values, or
+    the gradients, as views of ``flat``).
+    """
+
+    def hidden(prefix: str, net: torch.nn.Sequential) -> tuple[ppo_maths.Layer, ...]:
+        modules = list(net)
+        if not all(
+            isinstance(m, torch.nn.Linear if i % 2 == 0 else torch.nn.Tanh)
+            for i, m in enumerate(modules)
+        ):
+            raise ValueError(f"{what} 'numpy': the policy must be a tanh MLP (A.1/A.2)")
+        return tuple(
+            ppo_maths.Layer(views[f"{prefix}.{i}.weight"], views[f"{prefix}.{i}.bias"])
+            for i in range(0, len(modules), 2)
+        )
+
+    ext = policy.mlp_extractor
+    return ppo_maths.PolicyParams(
+        flat=flat,
+        pi_hidden=hidden("mlp_extractor.policy_net", ext.policy_net),
+        mu=ppo_maths.Layer(views["action_net.weight"], views["action_net.bias"]),
+        vf_hidden=hidden("mlp_extractor.value_net", ext.value_net),
+        value=ppo_maths.Layer(views["value_net.weight"], views["value_net.bias"]),
+        log_std=views["log_std"],
+    )
+
+
+def _numpy_forward(
+    params: ppo_maths.PolicyParams, obs: torch.Tensor, deterministic: bool = False
+) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """SB3's ``ActorCriticPolicy.forward`` (actions, values, log-probabilities) in numpy.
+
+    The noise is ``torch.empty(shape).normal_()``, what ``Normal.rsample`` draws.
+    """
+    x = obs.numpy().astype(np.float32, copy=False)
+    mu = ppo_maths.mean_action(params, x)
+    if deterministic:
+        actions = mu
+    else:
+        noise = torch.empty(mu.shape).normal_().numpy()
+        actions = mu + noise * np.exp(params.log_std)
+    log_prob = ppo_maths.gaussian_log_prob(actions, mu, params.log_std)
+    values = ppo_maths.state_value(params, x)[:, None]
+    return torch.from_numpy(actions), torch.from_numpy(values), torch.from_numpy(log_prob)
+
+
+def _numpy_values(params: ppo_maths.PolicyParams, obs: torch.Tensor) -> torch.Tensor:
+    """SB3's ``ActorCriticPolicy.predict_values`` in numpy: V(s) of shape (n, 1)."""
+    x = obs.numpy().astype(np.float32, copy=False)
+    return torch.from_numpy(ppo_maths.state_value(params, x)[:, None])

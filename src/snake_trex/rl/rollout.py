@@ -6,12 +6,17 @@ distance d, the total reward r (eq. 2.30a) and the power reward r^p (eq. 2.29a).
 
 Whether the checkpoints act deterministically (the Gaussian's mean) or sample, and the
 target velocity of the roll-outs, are parameters (docs/rl.md, "Demonstrations").
+
+The checkpoints are independent (each is rolled out from a reset with its own seed), so
+``workers`` processes may share them out; the trajectories are the same bytes for any
+number of workers (tested). The ``rollout`` stage runs alone on the pipeline's critical
+path, so ``rollout.workers: 2`` keeps both cores busy there.
 """
 
 from __future__ import annotations
 
 import logging
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -70,28 +75,53 @@ def rollout_checkpoints(
     settings: RolloutSettings,
     env_kwargs: dict | None = None,
     progress: bool = False,
+    workers: int = 1,
 ) -> list[Trajectory]:
-    """One trajectory per checkpoint; checkpoint i is rolled out with seed ``seed + i``."""
-    env = PlanarSnakeEnv(**(env_kwargs or {}))
-    trajectories: list[Trajectory] = []
-    iterator = _progress(checkpoints, "roll-outs", progress)
-    for i, ckpt in enumerate(iterator):
-        model, vec_normalize = load_checkpoint(ckpt)
-        actor = NumpyGaussianActor.from_sb3(model, vec_normalize)
-        traj = rollout(actor, env, settings, ckpt.timestep, settings.seed + i)
-        trajectories.append(traj)
-        log.debug(
-            "checkpoint %d: distance %.2f m, return %.1f",
-            ckpt.timestep,
-            traj.cumulative_distance,
-            traj.cumulative_reward,
-        )
-    return trajectories
+    """One trajectory per checkpoint; checkpoint i is rolled out with seed ``seed + i``.
+
+    ``workers`` > 1 shares the checkpoints out to that many processes (same results).
+    """
+    if workers < 1:
+        raise ValueError(f"workers: must be >= 1, got {workers}")
+    jobs = [(i, ckpt, settings, dict(env_kwargs or {})) for i, ckpt in enumerate(checkpoints)]
+    if workers == 1 or len(jobs) < 2:
+        return list(_progress(map(_rollout_job, jobs), len(jobs), progress))
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    context = multiprocessing.get_context("forkserver")
+    with ProcessPoolExecutor(min(workers, len(jobs)), mp_context=context) as pool:
+        return list(_progress(pool.map(_rollout_job, jobs), len(jobs), progress))
 
 
-def _progress(items: Sequence, description: str, enabled: bool):  # type: ignore[no-untyped-def]
+_ENV: dict[str, PlanarSnakeEnv] = {}  # one snake per process, reused (reset per checkpoint)
+
+
+def _rollout_job(job: tuple[int, Checkpoint, RolloutSettings, dict]) -> Trajectory:
+    """Roll checkpoint ``i`` out with seed ``settings.seed + i`` (in any process)."""
+    i, ckpt, settings, env_kwargs = job
+    key = repr(sorted(env_kwargs.items()))
+    if key not in _ENV:
+        import torch
+
+        torch.set_num_threads(1)
+        _ENV.clear()
+        _ENV[key] = PlanarSnakeEnv(**env_kwargs)
+    model, vec_normalize = load_checkpoint(ckpt)
+    actor = NumpyGaussianActor.from_sb3(model, vec_normalize)
+    traj = rollout(actor, _ENV[key], settings, ckpt.timestep, settings.seed + i)
+    log.debug(
+        "checkpoint %d: distance %.2f m, return %.1f",
+        ckpt.timestep,
+        traj.cumulative_distance,
+        traj.cumulative_reward,
+    )
+    return traj
+
+
+def _progress(items: Iterable, total: int, enabled: bool):  # type: ignore[no-untyped-def]
     if not enabled:
         return items
     from rich.progress import track
 
-    return track(items, description=description)
+    return track(items, total=total, description="roll-outs")

@@ -14,7 +14,7 @@ from snake_trex.rl import ppo
 def sb3_ppo() -> Iterator[None]:
     """Within the block, ``make_ppo`` builds SB3's ``PPO`` with the same arguments."""
     original = ppo.LeanPPO
-    ppo.LeanPPO = lambda *args, update, **kwargs: PPO(*args, **kwargs)  # type: ignore[assignment,misc]
+    ppo.LeanPPO = lambda *args, update, inference, **kwargs: PPO(*args, **kwargs)  # type: ignore[assignment,misc]
     try:
         yield
     finally:
