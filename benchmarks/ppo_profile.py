@@ -28,11 +28,12 @@ Part 2, every set-up in a fresh process from the same seed, in alternating order
 ``--rounds`` times; the SHA-256 of the trained parameters and observation statistics
 says whether a set-up changes results (``same as``: the set-ups with equal digests).
 
-Part 3, two at a time: ``pipeline`` alone, then two copies at once (as ``repro
-run-pipeline --jobs 2`` runs two stages), ``--rounds`` times: how much a second stage
-adds, and whether the worker threads of two stages slow each other down.
+Part 3, two at a time: a ``policy`` stage in ``pipeline`` and in ``pipeline-1thread``
+alone, then two copies at once (as ``repro run-pipeline --jobs 2`` runs two stages),
+``--rounds`` times: what the worker thread gains for a stage that runs alone, and whether
+the worker threads of two stages slow each other down.
 
-Usage: ``python benchmarks/ppo_profile.py [--iterations 4] [--rounds 3]``
+Usage: ``python benchmarks/ppo_profile.py [--iterations 4] [--rounds 3] [--parts 1,2,3]``
 """
 
 from __future__ import annotations
@@ -178,32 +179,37 @@ def one_run(kind: str, candidate: str, iterations: int) -> None:
     print(json.dumps({"rate": rate, "digest": digest.hexdigest()}))
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--iterations", type=int, default=4)
-    parser.add_argument("--rounds", type=int, default=3)
-    parser.add_argument("--child", nargs=2, metavar=("KIND", "CANDIDATE"), help=argparse.SUPPRESS)
-    args = parser.parse_args()
-    if args.child:
-        one_run(*args.child, args.iterations)
-        return
-    from snake_trex.pipeline.provenance import cpu_model
+def _rate(cmd: list[str]) -> subprocess.Popen:
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True)
 
-    print(f"machine: {cpu_model()}, {os.cpu_count()} cores; load average {os.getloadavg()}")
+
+def _read_rate(proc: subprocess.Popen) -> float:
+    out, _ = proc.communicate()
+    if proc.returncode:
+        raise SystemExit(f"child {proc.args} failed with exit {proc.returncode}")
+    return json.loads(out.strip().splitlines()[-1])["rate"]
+
+
+def part_profile(iterations: int) -> None:
+    """Part 1: where an iteration's time goes (one thread, so the parts add up)."""
     for kind in ("demonstrator", "policy"):
         for candidate in ("sb3", "pipeline-1thread"):
-            parts = profile(kind, candidate, args.iterations)
+            parts = profile(kind, candidate, iterations)
             total = parts.pop("total")
             print(f"\n{kind}, {candidate}: {total:.3f} s per iteration of {ITERATION} steps")
             for name, seconds in parts.items():
                 print(f"  {name:14s} {seconds:.3f} s  {seconds / total:6.1%}")
+
+
+def part_setups(iterations: int, rounds: int) -> None:
+    """Part 2: every set-up in a fresh process, alternating order; digests compared."""
     for kind in ("demonstrator", "policy"):
         rates: dict[str, list[float]] = {c: [] for c in CANDIDATES}
         digests: dict[str, set[str]] = {c: set() for c in CANDIDATES}
-        for r in range(args.rounds):
+        for r in range(rounds):
             order = CANDIDATES if r % 2 == 0 else CANDIDATES[::-1]
             for candidate in order:
-                cmd = [sys.executable, __file__, "--iterations", str(args.iterations)]
+                cmd = [sys.executable, __file__, "--iterations", str(iterations)]
                 done = subprocess.run(
                     [*cmd, "--child", kind, candidate], capture_output=True, text=True, check=True
                 )
@@ -211,7 +217,7 @@ def main() -> None:
                 rates[candidate].append(result["rate"])
                 digests[candidate].add(result["digest"])
         base = statistics.median(rates["sb3"])
-        print(f"\n{kind}: set-ups ({args.rounds} rounds, median)")
+        print(f"\n{kind}: set-ups ({rounds} rounds, median)")
         print("| set-up | timesteps/s (rounds) | vs sb3 | same results as |")
         print("| --- | --- | --- | --- |")
         for candidate in CANDIDATES:
@@ -226,27 +232,55 @@ def main() -> None:
                 + ", ".join(f"{x:.0f}" for x in rates[candidate])
                 + f") | {med / base:.3f}x | {', '.join(same) or '-'} |"
             )
-    child = [sys.executable, __file__, "--iterations", str(args.iterations), "--child"]
-    alone: list[float] = []
-    paired: list[float] = []
-    for _ in range(args.rounds):
-        done = subprocess.run([*child, "policy", "pipeline"], capture_output=True, text=True)
-        alone.append(json.loads(done.stdout.strip().splitlines()[-1])["rate"])
-        procs = [
-            subprocess.Popen([*child, "policy", "pipeline"], stdout=subprocess.PIPE, text=True)
-            for _ in range(2)
-        ]
-        for proc in procs:
-            out, _ = proc.communicate()
-            paired.append(json.loads(out.strip().splitlines()[-1])["rate"])
-    a, b = statistics.median(alone), statistics.median(paired)
-    print(
-        f"\npolicy stage, pipeline set-up, alone {a:.0f} timesteps/s (rounds "
-        + ", ".join(f"{x:.0f}" for x in alone)
-        + f"); two at once {b:.0f} each (runs "
-        + ", ".join(f"{x:.0f}" for x in paired)
-        + f"): {b / a:.3f}x per process, {2 * b / a:.2f}x throughput of one"
-    )
+
+
+def part_pairs(iterations: int, rounds: int) -> None:
+    """Part 3: a policy stage alone and two at once, with and without the worker thread."""
+    child = [sys.executable, __file__, "--iterations", str(iterations), "--child", "policy"]
+    setups = ("pipeline", "pipeline-1thread")
+    alone: dict[str, list[float]] = {c: [] for c in setups}
+    paired: dict[str, list[float]] = {c: [] for c in setups}
+    for r in range(rounds):
+        for setup in setups if r % 2 == 0 else setups[::-1]:
+            alone[setup].append(_read_rate(_rate([*child, setup])))
+            procs = [_rate([*child, setup]) for _ in range(2)]
+            paired[setup].extend(_read_rate(p) for p in procs)
+    print(f"\npolicy stage alone and two at once ({rounds} rounds, median timesteps/s)")
+    print("| set-up | alone (rounds) | two at once, each (runs) | two at once vs alone |")
+    print("| --- | --- | --- | --- |")
+    for setup in setups:
+        a, b = statistics.median(alone[setup]), statistics.median(paired[setup])
+        print(
+            f"| {setup} | {a:.0f} ("
+            + ", ".join(f"{x:.0f}" for x in alone[setup])
+            + f") | {b:.0f} ("
+            + ", ".join(f"{x:.0f}" for x in paired[setup])
+            + f") | {b / a:.3f}x per process, {2 * b / a:.2f}x throughput |"
+        )
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--iterations", type=int, default=4)
+    parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--parts", default="1,2,3", help="which parts to run, e.g. 3 or 1,2")
+    parser.add_argument("--child", nargs=2, metavar=("KIND", "CANDIDATE"), help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.child:
+        one_run(*args.child, args.iterations)
+        return
+    parts = {p.strip() for p in args.parts.split(",")}
+    if not parts <= {"1", "2", "3"}:
+        parser.error(f"--parts: expected some of 1,2,3, got {args.parts!r}")
+    from snake_trex.pipeline.provenance import cpu_model
+
+    print(f"machine: {cpu_model()}, {os.cpu_count()} cores; load average {os.getloadavg()}")
+    if "1" in parts:
+        part_profile(args.iterations)
+    if "2" in parts:
+        part_setups(args.iterations, args.rounds)
+    if "3" in parts:
+        part_pairs(args.iterations, args.rounds)
 
 
 if __name__ == "__main__":
