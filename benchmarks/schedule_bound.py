@@ -2,8 +2,10 @@
 
 Reads ``repro/timing.json`` (written by ``repro run-pipeline``) and DVC's stage graph and
 prints: the work by stage kind, the critical path, the lower bound max(critical path,
-work / jobs) that no schedule on ``jobs`` cores beats, how close the run came to it, the
-idle core time, and by how much the PPO stages (demonstrator, agents, controls) would
+work / jobs) that no schedule on ``jobs`` cores beats, how close the run came to it,
+the stage slots left empty (jobs x wall - work) and what ran meanwhile (from the stages'
+start and end offsets; a stage with worker threads or processes fills part of the slot
+beside it), and by how much the PPO stages (demonstrator, agents, controls) would
 have to speed up for the bound to meet ``--target-minutes``.
 
 Usage: ``python benchmarks/schedule_bound.py [--timing repro/timing.json] [--target-minutes 80]``
@@ -17,7 +19,13 @@ from collections import defaultdict
 from pathlib import Path
 
 from snake_trex.pipeline.parallel import stage_graph
-from snake_trex.pipeline.timing import critical_path, lower_bound, speedup_needed, stage_kind
+from snake_trex.pipeline.timing import (
+    critical_path,
+    empty_slots_by_company,
+    lower_bound,
+    speedup_needed,
+    stage_kind,
+)
 
 PPO_KINDS = ("demonstrate", "policy", "control")
 
@@ -39,7 +47,11 @@ def main() -> None:
     )
     print(f"wall time            {wall:8.0f} s  ({wall / 60:.1f} min)")
     print(f"work (sum of stages) {work:8.0f} s  -> work / jobs {work / jobs:.0f} s")
-    print(f"idle core time       {jobs * wall - work:8.0f} s")
+    print(f"empty stage slots    {jobs * wall - work:8.0f} s, while these ran:")
+    for company, slot_s in sorted(
+        empty_slots_by_company(timing["stages"], jobs, wall).items(), key=lambda kv: -kv[1]
+    ):
+        print(f"  {company:30s} {slot_s:6.0f} s")
     by_kind: dict[str, list[float]] = defaultdict(list)
     for stage, t in seconds.items():
         by_kind[stage_kind(stage)].append(t)
@@ -58,6 +70,9 @@ def main() -> None:
     target = args.target_minutes * 60
     ppo = [s for s in seconds if stage_kind(s) in PPO_KINDS]
     factor = speedup_needed(upstream, seconds, jobs, target, ppo)
+    if bound <= target:
+        print(f"the bound is within {args.target_minutes:.0f} min already")
+        return
     what = "out of reach" if factor is None else f"{factor:.2f}x"
     print(
         f"for a bound of {args.target_minutes:.0f} min the {len(ppo)} PPO stages "

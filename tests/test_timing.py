@@ -11,7 +11,13 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from snake_trex.pipeline.parallel import StageRun, write_timing
-from snake_trex.pipeline.timing import critical_path, lower_bound, speedup_needed, stage_kind
+from snake_trex.pipeline.timing import (
+    critical_path,
+    empty_slots_by_company,
+    lower_bound,
+    speedup_needed,
+    stage_kind,
+)
 
 # the pipeline's shape in small: one upstream stage, then independent ones, then a report
 GRAPH = {
@@ -90,3 +96,45 @@ def test_timing_json_has_offsets_and_load(tmp_path: Path) -> None:
     }
     write_timing(path, runs, 2, 4.0)  # without a start: durations only
     assert "start_s" not in json.loads(path.read_text())["stages"][0]
+
+
+def _run(stage: str, start: float, end: float) -> dict:
+    return {"stage": stage, "seconds": end - start, "start_s": start, "end_s": end}
+
+
+def test_empty_slots_are_booked_to_what_ran_meanwhile() -> None:
+    stages = [
+        _run("control@a", 0.0, 4.0),
+        _run("demonstrate", 0.0, 10.0),
+        _run("rollout", 10.0, 12.0),
+        _run("policy@a", 12.0, 20.0),
+        _run("policy@b", 12.0, 17.0),
+    ]
+    empty = empty_slots_by_company(stages, jobs=2, wall=21.0)
+    assert empty == pytest.approx(
+        {"demonstrate": 6.0, "rollout": 2.0, "policy": 3.0, "nothing": 2.0}
+    )
+
+
+@given(
+    st.lists(
+        st.tuples(st.floats(0, 100, allow_nan=False), st.floats(0.1, 50, allow_nan=False)),
+        min_size=1,
+        max_size=8,
+    ),
+    st.integers(1, 4),
+)
+def test_empty_slots_add_up_to_jobs_times_wall_minus_work(spans, jobs) -> None:
+    # a schedule never runs more than `jobs` stages at once: pack the spans into lanes
+    lanes = [0.0] * jobs
+    stages = []
+    for i, (gap, length) in enumerate(spans):
+        lane = min(range(jobs), key=lanes.__getitem__)
+        start = lanes[lane] + gap
+        stages.append(_run(f"policy@{i}", start, start + length))
+        lanes[lane] = start + length
+    wall = max(lanes) + 1.0
+    work = sum(s["seconds"] for s in stages)
+    empty = empty_slots_by_company(stages, jobs, wall)
+    assert sum(empty.values()) == pytest.approx(jobs * wall - work, rel=1e-9, abs=1e-6)
+    assert all(v > 0 for v in empty.values())

@@ -8,7 +8,10 @@ stages, by duration) and the total work divided by ``jobs``.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+import itertools
+from collections import defaultdict
+from collections.abc import Iterable, Mapping, Sequence
+from typing import Any
 
 from snake_trex.pipeline.parallel import topological_order
 
@@ -76,3 +79,25 @@ def speedup_needed(
 def stage_kind(stage: str) -> str:
     """``policy@pair-0`` -> ``policy``: the stage's name in dvc.yaml, without its matrix item."""
     return stage.split("@", 1)[0]
+
+
+def empty_slots_by_company(
+    stages: Sequence[Mapping[str, Any]], jobs: int, wall: float
+) -> dict[str, float]:
+    """Empty stage-slot seconds, keyed by the kinds of the stages that ran meanwhile.
+
+    Sweeps the ``start_s``/``end_s`` offsets of ``timing.json``: in every interval with
+    fewer than ``jobs`` stages running, ``(jobs - running) * length`` slot-seconds are
+    empty, booked to the sorted kinds of the running stages ("nothing" when none ran:
+    the scheduler's own gaps). A slot is an idle core unless a running stage keeps a
+    second core busy itself (worker threads or processes).
+    """
+    edges = sorted({0.0, wall, *(s["start_s"] for s in stages), *(s["end_s"] for s in stages)})
+    empty: dict[str, float] = defaultdict(float)
+    for lo, hi in itertools.pairwise(edges):
+        mid = (lo + hi) / 2
+        running = [s for s in stages if s["start_s"] <= mid < s["end_s"]]
+        if len(running) < jobs:
+            company = " + ".join(sorted(stage_kind(s["stage"]) for s in running)) or "nothing"
+            empty[company] += (jobs - len(running)) * (hi - lo)
+    return dict(empty)
