@@ -179,15 +179,18 @@ def one_run(kind: str, candidate: str, iterations: int) -> None:
     print(json.dumps({"rate": rate, "digest": digest.hexdigest()}))
 
 
-def _rate(cmd: list[str]) -> subprocess.Popen:
+def _start_child(iterations: int, kind: str, candidate: str) -> subprocess.Popen:
+    """This script as ``--child KIND CANDIDATE`` in a fresh process (stdout piped)."""
+    cmd = [sys.executable, __file__, "--iterations", str(iterations), "--child", kind, candidate]
     return subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True)
 
 
-def _read_rate(proc: subprocess.Popen) -> float:
+def _child_result(proc: subprocess.Popen) -> dict:
+    """The child's last stdout line: ``{"rate": timesteps/s, "digest": sha256}``."""
     out, _ = proc.communicate()
     if proc.returncode:
         raise SystemExit(f"child {proc.args} failed with exit {proc.returncode}")
-    return json.loads(out.strip().splitlines()[-1])["rate"]
+    return json.loads(out.strip().splitlines()[-1])
 
 
 def part_profile(iterations: int) -> None:
@@ -209,11 +212,7 @@ def part_setups(iterations: int, rounds: int) -> None:
         for r in range(rounds):
             order = CANDIDATES if r % 2 == 0 else CANDIDATES[::-1]
             for candidate in order:
-                cmd = [sys.executable, __file__, "--iterations", str(iterations)]
-                done = subprocess.run(
-                    [*cmd, "--child", kind, candidate], capture_output=True, text=True, check=True
-                )
-                result = json.loads(done.stdout.strip().splitlines()[-1])
+                result = _child_result(_start_child(iterations, kind, candidate))
                 rates[candidate].append(result["rate"])
                 digests[candidate].add(result["digest"])
         base = statistics.median(rates["sb3"])
@@ -236,15 +235,14 @@ def part_setups(iterations: int, rounds: int) -> None:
 
 def part_pairs(iterations: int, rounds: int) -> None:
     """Part 3: a policy stage alone and two at once, with and without the worker thread."""
-    child = [sys.executable, __file__, "--iterations", str(iterations), "--child", "policy"]
     setups = ("pipeline", "pipeline-1thread")
     alone: dict[str, list[float]] = {c: [] for c in setups}
     paired: dict[str, list[float]] = {c: [] for c in setups}
     for r in range(rounds):
         for setup in setups if r % 2 == 0 else setups[::-1]:
-            alone[setup].append(_read_rate(_rate([*child, setup])))
-            procs = [_rate([*child, setup]) for _ in range(2)]
-            paired[setup].extend(_read_rate(p) for p in procs)
+            alone[setup].append(_child_result(_start_child(iterations, "policy", setup))["rate"])
+            procs = [_start_child(iterations, "policy", setup) for _ in range(2)]
+            paired[setup].extend(_child_result(p)["rate"] for p in procs)
     print(f"\npolicy stage alone and two at once ({rounds} rounds, median timesteps/s)")
     print("| set-up | alone (rounds) | two at once, each (runs) | two at once vs alone |")
     print("| --- | --- | --- | --- |")

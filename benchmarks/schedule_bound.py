@@ -69,10 +69,10 @@ def main() -> None:
     print(f"this run: {wall / bound:.3f} x the bound")
     target = args.target_minutes * 60
     ppo = [s for s in seconds if stage_kind(s) in PPO_KINDS]
-    factor = speedup_needed(upstream, seconds, jobs, target, ppo)
     if bound <= target:
         print(f"the bound is within {args.target_minutes:.0f} min already")
         return
+    factor = speedup_needed(upstream, seconds, jobs, target, ppo)
     what = "out of reach" if factor is None else f"{factor:.2f}x"
     print(
         f"for a bound of {args.target_minutes:.0f} min the {len(ppo)} PPO stages "
