@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
 import yaml
 from typer.testing import CliRunner
 
@@ -346,3 +347,23 @@ def test_params_property_every_bad_value_names_its_key() -> None:
             raise AssertionError(f"{section}.{key} = {value!r} was accepted")
 
     check()
+
+
+@pytest.mark.parametrize(
+    ("section", "key", "value"),
+    [
+        ("env", "episode_length", "1"),  # hypothesis found both: lax mode read them as 1
+        ("demonstrator", "total_timesteps", "1"),
+        ("rollout", "target_velocity", "0.1"),
+        ("policy", "n_epochs", 10.0),
+        ("rollout", "deterministic", 0),
+        ("policy", "agents", ["0", 1]),
+    ],
+)
+def test_params_quoted_numbers_and_wrong_types_are_refused(section, key, value) -> None:
+    """Strict types: the YAML's types are the record, so "1" is no int and 0 no bool."""
+    from snake_trex.config import parse_params
+
+    data = merge_overrides(read_yaml(ROOT / "params.yaml"), {section: {key: value}})
+    with pytest.raises(ConfigError, match=rf"^p\.yaml: {section}\.{key}(\.\d+)?: "):
+        parse_params(data, "p.yaml")

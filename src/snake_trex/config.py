@@ -15,7 +15,17 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    StrictFloat,
+    StrictInt,
+    StrictStr,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
 
 from snake_trex import io
 from snake_trex.io import validation_messages
@@ -28,7 +38,9 @@ class ConfigError(ValueError):
 
 
 class _Section(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    # strict: a quoted "1" is not an int and "0.1" not a float; YAML lists still give the
+    # tuple fields (strict=False on the container, strict element types)
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
 
 
 def _check_seeds(value: tuple[int, ...]) -> tuple[int, ...]:
@@ -62,7 +74,7 @@ class CurriculumParams(_Section):
 
     warmup_episodes: int = Field(ge=0)
     warmup_velocity: float = Field(ge=0, allow_inf_nan=False)
-    cycle: tuple[float, ...] = Field(min_length=1)
+    cycle: tuple[StrictFloat, ...] = Field(min_length=1, strict=False)
 
     @field_validator("cycle")
     @classmethod
@@ -102,8 +114,8 @@ class DataParams(_Section):
 class RewardNetParams(TrainConfig):
     """Section 4.3 and table A.3: which nets to train, and how (:class:`TrainConfig`)."""
 
-    approaches: tuple[str, ...] = Field(min_length=1)
-    seeds: tuple[int, ...]
+    approaches: tuple[StrictStr, ...] = Field(min_length=1, strict=False)
+    seeds: tuple[StrictInt, ...] = Field(strict=False)
     optimizer: Literal["adam"]
 
     @field_validator("approaches")
@@ -126,14 +138,14 @@ class RewardNetParams(TrainConfig):
 class PolicyParams(PPOConfig):
     """Table A.2 and section 5.2, and the choices the thesis leaves open (docs/rl.md)."""
 
-    agents: tuple[int, ...]
+    agents: tuple[StrictInt, ...] = Field(strict=False)
     normalize_reward: bool
     min_distance: float = Field(ge=0, allow_inf_nan=False)
     reward_ensemble: Literal["single", "mean", "lower_bound"]
     ensemble_std_weight: float = Field(ge=0, allow_inf_nan=False)
     reward_bound: Literal["none", "demonstrations"]
     ctrl_cost: float = Field(ge=0, allow_inf_nan=False)
-    evaluation_seeds: tuple[int, ...] = Field(min_length=5)
+    evaluation_seeds: tuple[StrictInt, ...] = Field(min_length=5, strict=False)
     table_protocol: Literal["mean_action", "sampled"]
 
     @field_validator("agents", "evaluation_seeds")
@@ -150,7 +162,9 @@ trained on the ground-truth reward for ``policy.total_timesteps``."""
 class ControlParams(_Section):
     """The control agents of docs/rl.md, trained and evaluated by the policy stages' code."""
 
-    kinds: tuple[Literal["untrained", "untrained_log_std_0", "ground_truth"], ...]
+    kinds: tuple[Literal["untrained", "untrained_log_std_0", "ground_truth"], ...] = Field(
+        strict=False
+    )
     seed: int = Field(ge=0, lt=2**32)
 
     @field_validator("kinds")

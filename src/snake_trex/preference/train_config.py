@@ -14,7 +14,8 @@ from pydantic import BaseModel, ConfigDict, Field
 class TrainConfig(BaseModel):
     """Hyperparameters of PrefNet training (table A.3 and the choices it is silent on)."""
 
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    # strict types as snake_trex.config's sections (a quoted "1" is no int)
+    model_config = ConfigDict(frozen=True, extra="forbid", strict=True)
 
     split_ratio: float = Field(gt=0.0, lt=1.0, description="train fraction of the tuples")
     epochs: int = Field(ge=1)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, StrictInt, model_validator
 
 ALLOWED_N_ENVS = (1, 2, 4, 8)  # divide both the 2048-step batch and the 5000-step checkpoint
 
@@ -16,7 +16,8 @@ ALLOWED_N_ENVS = (1, 2, 4, 8)  # divide both the 2048-step batch and the 5000-st
 class PPOConfig(BaseModel):
     """Hyperparameters of tables A.1 / A.2 plus the set-up the thesis is silent on."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    # strict types as snake_trex.config's sections (a quoted "1" is no int)
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
 
     total_timesteps: int = Field(gt=0)
     n_steps_total: int = Field(gt=0)
@@ -32,7 +33,7 @@ class PPOConfig(BaseModel):
     vec_env: Literal["dummy", "threads", "subproc"]
     update: Literal["torch", "numpy"]
     inference: Literal["torch", "numpy"]
-    net_arch: tuple[int, ...] = Field(min_length=1)
+    net_arch: tuple[StrictInt, ...] = Field(min_length=1, strict=False)
     log_std_init: float = Field(allow_inf_nan=False)
     vf_coef: float = Field(ge=0, allow_inf_nan=False)
     max_grad_norm: float = Field(gt=0, allow_inf_nan=False)
