@@ -495,6 +495,41 @@ def test_provenance_record(tmp_path: Path) -> None:
         read_provenance(path)
 
 
+def test_git_commit_is_dirty_for_code_not_for_pipeline_outputs(tmp_path: Path) -> None:
+    # A run rewrites the committed dvc.lock and repro/ while later stages record their
+    # provenance; that is still HEAD's code. A changed source file is not.
+    import subprocess
+
+    from snake_trex.pipeline.provenance import PIPELINE_OUTPUTS, git_commit
+
+    def git(*args: str) -> str:
+        return subprocess.run(
+            ["git", "-c", "user.name=t", "-c", "user.email=t@t", *args],
+            cwd=tmp_path,
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout.strip()
+
+    git("init", "-q")
+    tracked = [tmp_path / "code.py", tmp_path / "sub" / "params.yaml"]
+    tracked += [tmp_path / out / "x.csv" for out in PIPELINE_OUTPUTS if out != "dvc.lock"]
+    tracked.append(tmp_path / "dvc.lock")
+    for path in tracked:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text("0\n")
+    git("add", ".")
+    git("commit", "-q", "-m", "init")
+    head = git("rev-parse", "HEAD")
+    assert git_commit(tmp_path / "sub") == head
+    for path in tracked[2:]:
+        path.write_text("1\n")
+    (tmp_path / "untracked.txt").write_text("new\n")
+    assert git_commit(tmp_path / "sub") == head
+    tracked[0].write_text("1\n")
+    assert git_commit(tmp_path / "sub") == f"{head}-dirty"
+
+
 def test_left_out_agent_is_reported_not_failed(regen: Path) -> None:
     # The pipeline leaves agents that moved < 1 m out (chapter 5): empty agent cells are
     # report-only, and min_of in the 1 m claim skips them.

@@ -62,3 +62,16 @@ def test_lazy_imports_inside_the_command_count() -> None:
     files = {str(f.relative_to(ROOT)) for f in required_files(COMMANDS["make-tables"])}
     assert "src/snake_trex/preference/training.py" not in files
     assert "src/snake_trex/commands/rl.py" not in files
+
+
+def test_every_output_lies_under_the_outputs_provenance_ignores() -> None:
+    # provenance.git_commit does not call HEAD dirty for changes under PIPELINE_OUTPUTS;
+    # an output elsewhere would make every later stage's record "-dirty" in a run.
+    from snake_trex.pipeline.provenance import PIPELINE_OUTPUTS
+
+    for name, stage in STAGES.items():
+        spec = stage.get("do", stage)
+        for kind in ("outs", "metrics", "plots"):
+            for out in spec.get(kind, []):
+                path = out if isinstance(out, str) else next(iter(out))
+                assert path.split("/")[0] in PIPELINE_OUTPUTS, (name, path)

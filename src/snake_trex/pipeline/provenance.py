@@ -40,8 +40,18 @@ REQUIRED_KEYS: tuple[str, ...] = (
 )
 
 
+#: What the pipeline itself writes, relative to the repository's top: ``dvc.lock`` and the
+#: directories every ``dvc.yaml`` output lies under (tests/test_dvc_deps.py checks it).
+#: A stage that runs while earlier stages' committed outputs are rewritten is still the
+#: code of HEAD, so changes here do not make the commit ``-dirty``.
+PIPELINE_OUTPUTS: tuple[str, ...] = ("dvc.lock", "data", "models", "repro")
+
+
 def git_commit(cwd: Path | str | None = None) -> str:
-    """``git rev-parse HEAD`` (plus ``-dirty`` if the work tree has changes); ``'unknown'``."""
+    """``git rev-parse HEAD``, plus ``-dirty`` if tracked files changed; else ``'unknown'``.
+
+    Changes to the pipeline's own outputs (:data:`PIPELINE_OUTPUTS`) do not count.
+    """
     try:
         head = subprocess.run(
             ["git", "rev-parse", "HEAD"],
@@ -55,9 +65,10 @@ def git_commit(cwd: Path | str | None = None) -> str:
         return "unknown"
     if not head:
         return "unknown"
+    outside_outputs = [":/", *(f":(top,exclude){path}" for path in PIPELINE_OUTPUTS)]
     try:
         status = subprocess.run(
-            ["git", "status", "--porcelain", "--untracked-files=no"],
+            ["git", "status", "--porcelain", "--untracked-files=no", "--", *outside_outputs],
             cwd=cwd,
             capture_output=True,
             text=True,
