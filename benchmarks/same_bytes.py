@@ -25,12 +25,13 @@ settings).
 from __future__ import annotations
 
 import argparse
-import hashlib
 import json
 import zipfile
 from pathlib import Path
 
 import yaml
+
+from snake_trex.pipeline.integrity import dir_entries
 
 #: Outputs that record the run, not its results.
 RUN_RECORDS = ("provenance.json", "timing.json")
@@ -45,10 +46,6 @@ RUN_RECORD_WORDS = ("created_utc", "git_commit", "wall_time_s")
 
 def _is_run_record(path: str) -> bool:
     return path.endswith(RUN_RECORDS)
-
-
-def _md5(path: Path) -> str:
-    return hashlib.md5(path.read_bytes()).hexdigest()
 
 
 def output_files(checkout: Path, cache: Path) -> dict[str, dict[str, tuple[str, Path]]]:
@@ -73,9 +70,9 @@ def output_files(checkout: Path, cache: Path) -> dict[str, dict[str, tuple[str, 
                 for entry in json.loads(blob(md5).read_text()):
                     files[f"{path}/{entry['relpath']}"] = (entry["md5"], blob(entry["md5"]))
             else:
-                for f in sorted((checkout / path).rglob("*")):
-                    if f.is_file():
-                        files[str(f.relative_to(checkout))] = (_md5(f), f)
+                for entry in dir_entries(checkout / path):
+                    rel = f"{path}/{entry['relpath']}"
+                    files[rel] = (entry["md5"], checkout / rel)
         stages[stage] = {p: v for p, v in files.items() if not _is_run_record(p)}
     return stages
 

@@ -16,16 +16,21 @@ from pathlib import Path
 import yaml
 
 
-def dvc_md5(path: Path) -> str:
-    """DVC 3's MD5 of a file or a directory (``<md5>.dir``)."""
-    if path.is_file():
-        return hashlib.md5(path.read_bytes()).hexdigest()
+def dir_entries(path: Path) -> list[dict[str, str]]:
+    """A directory's ``{"md5", "relpath"}`` entries as in DVC 3's ``.dir`` manifest."""
     entries = [
         {"md5": hashlib.md5(p.read_bytes()).hexdigest(), "relpath": p.relative_to(path).as_posix()}
         for p in sorted(path.rglob("*"))
         if p.is_file()
     ]
-    entries.sort(key=lambda e: e["relpath"])
+    return sorted(entries, key=lambda e: e["relpath"])
+
+
+def dvc_md5(path: Path) -> str:
+    """DVC 3's MD5 of a file or a directory (``<md5>.dir``)."""
+    if path.is_file():
+        return hashlib.md5(path.read_bytes()).hexdigest()
+    entries = dir_entries(path)
     return hashlib.md5(json.dumps(entries, sort_keys=True).encode()).hexdigest() + ".dir"
 
 
