@@ -10,7 +10,9 @@ export OMP_NUM_THREADS := 1
 
 SMOKE_DIR ?= /tmp/snake-trex-smoke
 
-.PHONY: repro smoke test lint lock bench clean-venv
+CALIBRATION_SMOKE_DIR ?= /tmp/snake-trex-calibration-smoke
+
+.PHONY: repro smoke calibrate calibrate-smoke test lint lock bench clean-venv
 
 $(STAMP): requirements.lock pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -28,10 +30,27 @@ repro: $(STAMP)
 ## Fails when a stage fails; the comparison's verdicts on tiny budgets are only reported.
 smoke: $(STAMP)
 	rm -rf $(SMOKE_DIR) && mkdir -p $(SMOKE_DIR)
-	git ls-files -co --exclude-standard | grep -v -e '^dvc.lock$$' -e '^repro/' \
+	git ls-files -co --exclude-standard | grep -v -e '^dvc.lock$$' -e '^repro/' -e '^calibration/' \
 		| tar -cf - -T - | tar -xf - -C $(SMOKE_DIR)
 	cd $(SMOKE_DIR) && git init -q && repro params --overlay params/smoke.yaml --out params.yaml \
 		&& repro run-pipeline --jobs 2 && dvc repro && repro compare-tables --format markdown --no-fail
+
+## The calibration pipeline (docs/calibration.md): the chain on HalfCheetah-v5 and Hopper-v5,
+## T-REX's recipe beside the thesis' set-up, two stages at a time; not part of `make repro`.
+calibrate: $(STAMP)
+	$(BIN)/repro run-pipeline --jobs 2 --root calibration --timing results/timing.json \
+		--logs results/logs
+	cd calibration && $(CURDIR)/$(BIN)/dvc repro
+
+## The calibration pipeline with tiny budgets (calibration/params/smoke.yaml) in a scratch copy.
+calibrate-smoke: $(STAMP)
+	rm -rf $(CALIBRATION_SMOKE_DIR) && mkdir -p $(CALIBRATION_SMOKE_DIR)
+	git ls-files -co --exclude-standard | grep -v -e '^calibration/dvc.lock$$' \
+		-e '^calibration/results/' | tar -cf - -T - | tar -xf - -C $(CALIBRATION_SMOKE_DIR)
+	cd $(CALIBRATION_SMOKE_DIR) && git init -q && for f in calibration/params/*_*.yaml; do \
+		repro params --base $$f --overlay calibration/params/smoke.yaml --out $$f || exit 2; done \
+		&& repro run-pipeline --jobs 2 --root calibration --timing results/timing.json \
+		--logs results/logs && cd calibration && dvc repro
 
 ## Run the whole test suite (lint included).
 test: $(STAMP)

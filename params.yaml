@@ -3,6 +3,7 @@
 # Validated once at the start of every stage (snake_trex.config); unknown keys fail.
 
 env:
+  task: snake              # the thesis' robot; a Gymnasium MuJoCo id in calibration/ (docs/calibration.md)
   episode_length: 1000     # Λ = 1000 steps per episode (4.1)
   timestep: 0.01           # silent; chosen by measurement (docs/environment.md "Physics substep")
   frame_skip: 5            # 0.01 s x 5 = 0.05 s control step, 20 Hz as the original environment
@@ -97,6 +98,8 @@ policy:                    # table A.2 and 5.2
   ensemble_std_weight: 1.0 # lower_bound = mean - w * std over the approach's nets
   reward_bound: none       # none | demonstrations (clip r̂ to the training demos' range)
   ctrl_cost: 0.0           # T-REX's MuJoCo control cost c * |a|^2; the thesis has none
+  net_normalization: none  # none (the thesis) | running_std: T-REX's per-net r̂ / running std of r̂
+  net_clip: 10.0           # T-REX's clip of each normalised r̂ (used by running_std only)
   # Evaluation (5.2): the thesis rolls each agent out once; we separate learning from noise
   evaluation_seeds: [0, 1, 2, 3, 4]  # one episode per seed and protocol
   table_protocol: mean_action  # fills tables 5.3/5.4: the policy's mean action shows what it

@@ -367,3 +367,75 @@ def test_params_quoted_numbers_and_wrong_types_are_refused(section, key, value) 
     data = merge_overrides(read_yaml(ROOT / "params.yaml"), {section: {key: value}})
     with pytest.raises(ConfigError, match=rf"^p\.yaml: {section}\.{key}(\.\d+)?: "):
         parse_params(data, "p.yaml")
+
+
+def test_unreadable_yaml_files_exit_2_naming_the_file(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from snake_trex.io import YamlError
+    from snake_trex.io import read_yaml as io_read_yaml
+
+    latin1 = tmp_path / "latin1.yaml"
+    latin1.write_bytes("env:\n  name: d\xe9mo\n".encode("latin-1"))
+    listed = tmp_path / "list.yaml"
+    listed.write_text("- a list\n")
+    cases = [
+        ("latin1.yaml: not UTF-8", ["params", "--base", str(latin1)]),
+        ("is a directory", ["params", "--base", str(tmp_path)]),
+        ("latin1.yaml: not UTF-8", ["params", "--overlay", str(latin1)]),
+        ("list.yaml: top level must be a mapping", ["params", "--overlay", str(listed)]),
+        (
+            "list.yaml: top level must be a mapping",
+            ["params", "--base", str(listed), "--overlay", str(ROOT / "params" / "smoke.yaml")],
+        ),
+        ("latin1.yaml: not UTF-8", ["rollout", "--params", str(latin1)]),
+        ("is a directory", ["rollout", "--params", str(tmp_path)]),
+    ]
+    for expected, args in cases:
+        result = runner.invoke(app, args)
+        assert result.exit_code == 2, (args, result.output)
+        assert result.output.startswith("error: ") and expected in result.output, result.output
+        assert "Traceback" not in result.output and len(result.output.splitlines()) == 1
+    (tmp_path / "dvc.lock").write_bytes(latin1.read_bytes())
+    result = runner.invoke(app, ["verify-results", "--root", str(tmp_path)])
+    assert result.exit_code == 2 and "dvc.lock: not UTF-8" in result.output
+
+    # a file the user may not read (chmod 000 does not stop root: simulate it)
+    def refuse(self: Path, *args: object, **kwargs: object) -> str:
+        raise PermissionError(13, "Permission denied", str(self))
+
+    monkeypatch.setattr(Path, "read_text", refuse)
+    with pytest.raises(YamlError, match=r"list\.yaml: cannot read \(Permission denied\)"):
+        io_read_yaml(listed)
+
+
+def test_probe_can_skip_the_agents(tmp_path: Path) -> None:
+    import numpy as np
+
+    from snake_trex.preference.prefnet import PrefNet, save_prefnet
+    from snake_trex.preference.trajectories import save_trajectories
+    from snake_trex.testing.synthetic import SyntheticConfig, make_trajectories
+
+    help_text = runner.invoke(app, ["probe", "--help"]).output
+    assert "--skip-agents" in help_text and "skip: none" not in help_text
+    smoke = read_yaml(ROOT / "params" / "smoke.yaml")
+    params = _params_with(tmp_path, merge_overrides(smoke, {"rollout": {"steps": 20}}))
+    p = load_params(params)
+    demos = tmp_path / "demos.npz"
+    n = p.data.n_train + p.data.n_test
+    config = SyntheticConfig(n_trajectories=n, length=20)
+    save_trajectories(demos, make_trajectories(config, np.random.default_rng(0)))
+    nets = tmp_path / "nets"
+    for approach in p.reward_net.approaches:
+        for seed in p.reward_net.seeds:
+            save_prefnet(nets / f"{approach}_{seed}.pt", PrefNet())
+    out = tmp_path / "probe.csv"
+    args = ["probe", "--params", str(params), "--demonstrations", str(demos)]
+    args += ["--reward-dir", str(nets), "--policy-dir", str(tmp_path / "no_agents")]
+    result = runner.invoke(app, [*args, "--out", str(out)])
+    assert result.exit_code == 2 and "no_agents" in result.output and not out.exists()
+    result = runner.invoke(app, [*args, "--skip-agents", "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    behaviours = {line.split(",")[1] for line in out.read_text().splitlines()[1:]}
+    assert {"zero_action", "gait_forward", "demo_best"} <= behaviours
+    assert not any(b.startswith("agent:") for b in behaviours)

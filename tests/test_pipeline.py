@@ -33,8 +33,9 @@ def _tracked_files() -> list[str]:
 def smoke_repo(tmp_path_factory: pytest.TempPathFactory) -> Path:
     repo = tmp_path_factory.mktemp("smoke")
     for name in _tracked_files():
-        if name == "dvc.lock" or name.startswith(("repro/", "data/", "models/")):
-            continue  # the paper-scale run's lock and results: the smoke run makes its own
+        if name == "dvc.lock" or name.startswith(("repro/", "data/", "models/", "calibration/")):
+            continue  # the paper-scale run's lock and results: the smoke run makes its own;
+            # the calibration pipeline has its own smoke test (test_calibration_pipeline.py)
         target = repo / name
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(ROOT / name, target)

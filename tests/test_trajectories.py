@@ -37,7 +37,9 @@ def _traj(timestep: int, length: int = 5, value: float = 0.0) -> Trajectory:
 
 def _arrays(trajs: list[Trajectory]) -> dict[str, np.ndarray]:
     return {
-        "format_version": np.array(1, dtype=np.int64),
+        "format_version": np.array(2, dtype=np.int64),
+        "task": np.array("snake"),
+        "terminated": np.stack([t.terminated for t in trajs]),
         "states": np.stack([t.states for t in trajs]),
         "distance": np.stack([t.distance for t in trajs]),
         "reward": np.stack([t.reward for t in trajs]),
@@ -56,7 +58,9 @@ def test_trajectory_is_validated_and_immutable() -> None:
     with pytest.raises(ValueError):
         t.states[0, 0] = 1.0  # read-only
     with pytest.raises(ValueError, match=r"states must have shape"):
-        Trajectory(np.zeros((5, 26)), np.zeros(5), np.zeros(5), np.zeros(5), 0)
+        Trajectory(np.zeros((5,)), np.zeros(5), np.zeros(5), np.zeros(5), 0)
+    with pytest.raises(ValueError, match=r"terminated must have shape \(5,\)"):
+        Trajectory(np.zeros((5, 27)), np.zeros(5), np.zeros(5), None, 0, np.zeros(4, bool))
     with pytest.raises(ValueError, match=r"reward must have shape \(5,\)"):
         Trajectory(np.zeros((5, 27)), np.zeros(5), np.zeros(4), np.zeros(5), 0)
     with pytest.raises(ValueError, match="non-finite"):
@@ -65,6 +69,33 @@ def test_trajectory_is_validated_and_immutable() -> None:
         Trajectory(np.zeros((5, 27)), np.zeros(5), np.zeros(5), np.zeros(5), -1)
     with pytest.raises(TypeError, match="integer"):
         Trajectory(np.zeros((5, 27)), np.zeros(5), np.zeros(5), np.zeros(5), 1.5)  # type: ignore[arg-type]
+
+
+def test_a_standard_task_trajectory_has_no_power_reward_and_counts_terminations() -> None:
+    t = Trajectory(np.zeros((4, 11)), np.ones(4), np.ones(4), None, 0, [0, 1, 0, 1])
+    assert t.obs_dim == 11 and t.power_reward is None and t.cumulative_power_reward is None
+    assert t.n_terminations == 2 and t.terminated.dtype == bool
+    with pytest.raises(ValueError, match="without a power reward"):
+        cumulative_power_rewards([t])
+    assert _traj(0).n_terminations == 0  # no terminated given: no step terminated
+
+
+def test_a_standard_task_round_trips_and_refuses_another_task(tmp_path: Path) -> None:
+    trajs = [
+        Trajectory(np.full((4, 11), i, np.float32), np.ones(4), np.ones(4), None, i, [0, 1, 0, 0])
+        for i in range(3)
+    ]
+    path = tmp_path / "hopper.npz"
+    save_trajectories(path, trajs, task="Hopper-v5")
+    with np.load(path) as archive:
+        assert "power_reward" not in archive.files  # absent, not faked
+    loaded = load_trajectories(path, "Hopper-v5")
+    assert [t.n_terminations for t in loaded] == [1, 1, 1] and loaded[0].power_reward is None
+    with pytest.raises(TrajectoryFileError, match=r"task 'Hopper-v5'.*'HalfCheetah-v5'"):
+        load_trajectories(path, "HalfCheetah-v5")
+    with pytest.raises(ValueError, match="every trajectory has a power reward or none"):
+        with_power = Trajectory(np.zeros((4, 11)), np.ones(4), np.ones(4), np.ones(4), 9)
+        save_trajectories(tmp_path / "mixed.npz", [trajs[0], with_power])
 
 
 def test_cumulative_quantities() -> None:
@@ -114,7 +145,7 @@ def test_save_is_atomic_and_replaces(tmp_path: Path, monkeypatch: pytest.MonkeyP
 def test_save_rejects_bad_sets(tmp_path: Path) -> None:
     with pytest.raises(ValueError, match="empty"):
         save_trajectories(tmp_path / "a.npz", [])
-    with pytest.raises(ValueError, match="same length"):
+    with pytest.raises(ValueError, match="same length and size"):
         save_trajectories(tmp_path / "a.npz", [_traj(0, 5), _traj(1, 6)])
     with pytest.raises(ValueError, match="duplicate"):
         save_trajectories(tmp_path / "a.npz", [_traj(3), _traj(3)])
@@ -165,8 +196,10 @@ def test_load_detects_a_corrupted_member(tmp_path: Path) -> None:
     [
         (lambda a: a.pop("reward"), r"missing array\(s\) \['reward'\]"),
         (lambda a: a.update(extra=np.zeros(1)), r"unexpected array\(s\) \['extra'\]"),
-        (lambda a: a.update(format_version=np.array(2)), "format_version"),
-        (lambda a: a.update(states=a["states"][..., :26]), r"states must have shape \(N, Λ, 27\)"),
+        (lambda a: a.update(format_version=np.array(1)), "format_version"),
+        (lambda a: a.update(states=a["states"][..., 0]), r"states must have shape \(N, Λ, D\)"),
+        (lambda a: a.update(task=np.array(3)), "task must be a string"),
+        (lambda a: a.update(terminated=a["terminated"][:, 1:]), "terminated must be bool"),
         (lambda a: a.update(states=a["states"].astype(np.float64)), "states must be float32"),
         (lambda a: a.update(distance=a["distance"][:, :-1]), r"distance must have shape \(2, 5\)"),
         (lambda a: a.update(reward=a["reward"].astype(np.float32)), "reward must be float64"),
@@ -243,6 +276,23 @@ def test_subtrajectories_are_slices_and_reproducible() -> None:
         assert np.array_equal(a.states[j], src.states[a.start[j] : a.start[j] + 10])
     assert np.array_equal(a.total_timestep, a.checkpoint_timestep + a.start)
     assert a.trajectory_index.tolist() == np.repeat(np.arange(4), 7).tolist()
+
+
+def test_subtrajectories_of_a_trajectory_with_terminations_stay_in_bounds() -> None:
+    """A Hopper roll-out resets after a fall and goes on: its Λ steps are cut as any."""
+    rng = np.random.default_rng(3)
+    ended = np.zeros(60, bool)
+    ended[[9, 30]] = True  # two falls, the environment reset after each
+    trajs = [
+        Trajectory(rng.standard_normal((60, 11)), np.ones(60), np.full(60, i), None, i, ended)
+        for i in range(3)
+    ]
+    pool = sample_subtrajectories(trajs, n_sub=50, sub_len=20, rng=rng)
+    assert pool.states.shape == (150, 20, 11)
+    assert np.all(pool.start <= 60 - 20 - 1)
+    assert pool.trajectory_return.tolist() == np.repeat([0.0, 60.0, 120.0], 50).tolist()
+    with pytest.raises(ValueError, match="different observation sizes"):
+        sample_subtrajectories([trajs[0], _traj(0, 60)], 2, 20, rng)
 
 
 def test_paper_scale_subtrajectory_count() -> None:

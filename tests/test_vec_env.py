@@ -17,7 +17,7 @@ SHORT = {"episode_length": 15}
 
 def _fns(n: int) -> list:
     curriculum = TargetVelocityCurriculum(warmup_episodes=1)
-    return [functools.partial(ppo._make_snake, r, n, SHORT, curriculum) for r in range(n)]
+    return [functools.partial(ppo._make_env, r, n, SHORT, curriculum) for r in range(n)]
 
 
 def _run(venv, steps: int = 40) -> list:  # type: ignore[no-untyped-def]

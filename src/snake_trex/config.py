@@ -54,19 +54,64 @@ def _check_seeds(value: tuple[int, ...]) -> tuple[int, ...]:
     return value
 
 
-class EnvParams(_Section):
-    """Section 2.4 and eqs. 2.28a-2.30a."""
+SNAKE_ENV_KEYS = ("episode_length", "timestep", "frame_skip", "a1", "a2", "b1", "r_max")
+"""The snake's keys of ``env`` (section 2.4); a standard task takes none of them."""
 
-    episode_length: int = Field(gt=0)
-    timestep: float = Field(gt=0, allow_inf_nan=False)
-    frame_skip: int = Field(gt=0)
-    a1: float = Field(gt=0, allow_inf_nan=False)
-    a2: float = Field(gt=0, allow_inf_nan=False)
-    b1: float = Field(gt=0, allow_inf_nan=False)
-    r_max: float = Field(gt=0, allow_inf_nan=False)
+
+class EnvParams(_Section):
+    """The task (:mod:`snake_trex.envs.tasks`): ``snake`` with section 2.4 and eqs.
+    2.28a-2.30a, or a Gymnasium MuJoCo id (``HalfCheetah-v5``) with no other key.
+
+    The snake's keys have no value here but "absent" (None): they are required for the
+    snake and refused for a standard task (:meth:`_keys_of_the_task`).
+    """
+
+    task: StrictStr
+    episode_length: int | None = Field(None, gt=0)
+    timestep: float | None = Field(None, gt=0, allow_inf_nan=False)
+    frame_skip: int | None = Field(None, gt=0)
+    a1: float | None = Field(None, gt=0, allow_inf_nan=False)
+    a2: float | None = Field(None, gt=0, allow_inf_nan=False)
+    b1: float | None = Field(None, gt=0, allow_inf_nan=False)
+    r_max: float | None = Field(None, gt=0, allow_inf_nan=False)
+
+    @field_validator("task")
+    @classmethod
+    def _known_task(cls, value: str) -> str:
+        from snake_trex.envs.task_ids import TaskError, check_task_id
+
+        try:
+            check_task_id(value)
+        except TaskError as err:
+            raise ValueError(str(err)) from None
+        return value
+
+    @model_validator(mode="after")
+    def _keys_of_the_task(self) -> EnvParams:
+        given = [k for k in SNAKE_ENV_KEYS if getattr(self, k) is not None]
+        if self.is_snake:
+            missing = [k for k in SNAKE_ENV_KEYS if k not in given]
+            if missing:
+                raise ValueError(f"task 'snake' needs {', '.join(missing)}")
+        elif given:
+            raise ValueError(f"{', '.join(given)}: the snake's keys; task {self.task!r} takes none")
+        return self
+
+    @property
+    def is_snake(self) -> bool:
+        from snake_trex.envs.task_ids import is_snake
+
+        return is_snake(self.task)
 
     def kwargs(self) -> dict[str, Any]:
-        return self.model_dump()
+        """``make_task_env`` keyword arguments: the task and, for the snake, its keys."""
+        return self.model_dump(exclude_none=True)
+
+    def snake_kwargs(self) -> dict[str, Any]:
+        """``PlanarSnakeEnv`` keyword arguments; ValueError for a standard task."""
+        if not self.is_snake:
+            raise ValueError(f"env.task: {self.task!r} is not the snake")
+        return {k: getattr(self, k) for k in SNAKE_ENV_KEYS}
 
 
 class CurriculumParams(_Section):
@@ -89,14 +134,14 @@ class DemonstratorParams(PPOConfig):
 
     seed: int = Field(ge=0, lt=2**32)
     checkpoint_every: int = Field(gt=0)
-    curriculum: CurriculumParams
+    curriculum: CurriculumParams | None = None  # the snake's only (Params checks)
 
 
 class RolloutParams(_Section):
     """Section 4.1 steps 2-4: one episode per checkpoint."""
 
     steps: int = Field(gt=0)
-    target_velocity: float = Field(ge=0, allow_inf_nan=False)
+    target_velocity: float | None = Field(None, ge=0, allow_inf_nan=False)  # the snake's only
     deterministic: bool
     seed: int = Field(ge=0, lt=2**32)
     workers: int = Field(ge=1)
@@ -145,6 +190,8 @@ class PolicyParams(PPOConfig):
     ensemble_std_weight: float = Field(ge=0, allow_inf_nan=False)
     reward_bound: Literal["none", "demonstrations"]
     ctrl_cost: float = Field(ge=0, allow_inf_nan=False)
+    net_normalization: Literal["none", "running_std"]
+    net_clip: float = Field(gt=0, allow_inf_nan=False)
     evaluation_seeds: tuple[StrictInt, ...] = Field(min_length=5, strict=False)
     table_protocol: Literal["mean_action", "sampled"]
 
@@ -152,6 +199,15 @@ class PolicyParams(PPOConfig):
     @classmethod
     def _distinct_non_negative(cls, value: tuple[int, ...]) -> tuple[int, ...]:
         return _check_seeds(value)
+
+    @model_validator(mode="after")
+    def _bound_in_raw_units(self) -> PolicyParams:
+        if self.net_normalization != "none" and self.reward_bound != "none":
+            raise ValueError(
+                "reward_bound: a bound in r̂'s own units cannot be combined with "
+                f"net_normalization {self.net_normalization!r}"
+            )
+        return self
 
 
 CONTROL_KINDS = ("untrained", "untrained_log_std_0", "ground_truth")
@@ -191,6 +247,19 @@ class Params(_Section):
     policy: PolicyParams
     controls: ControlParams
     evaluation: EvaluationParams
+
+    @model_validator(mode="after")
+    def _snake_only_keys(self) -> Params:
+        snake = self.env.is_snake
+        for key, value in (
+            ("demonstrator.curriculum", self.demonstrator.curriculum),
+            ("rollout.target_velocity", self.rollout.target_velocity),
+        ):
+            if snake and value is None:
+                raise ValueError(f"{key}: required for task 'snake'")
+            if not snake and value is not None:
+                raise ValueError(f"{key}: the snake's key; task {self.env.task!r} has none")
+        return self
 
     @model_validator(mode="after")
     def _enough_checkpoints(self) -> Params:

@@ -72,16 +72,29 @@ class FileProblem(ValueError):
 
 
 class YamlError(ValueError):
-    """A YAML file is missing, not YAML, or not a mapping; the message names the file."""
+    """A YAML file is missing, unreadable, not YAML, or not a mapping; the message names it."""
+
+
+def _read_text(path: Path) -> str:
+    """UTF-8 text of ``path``; :class:`YamlError` naming the file if it cannot be read."""
+    try:
+        if path.is_dir():
+            raise YamlError(f"{path}: is a directory, not a file")
+        if not path.is_file():
+            raise YamlError(f"{path}: file does not exist")
+        return path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as err:
+        raise YamlError(f"{path}: not UTF-8 text ({err.reason} at byte {err.start})") from None
+    except OSError as err:
+        raise YamlError(f"{path}: cannot read ({err.strerror or err})") from None
 
 
 def read_yaml(path: str | os.PathLike[str], mapping: bool = False) -> Any:
-    """Parse a YAML file; :class:`YamlError` naming the file if missing or malformed."""
+    """Parse a YAML file; :class:`YamlError` naming the file if unreadable or malformed."""
     path = Path(path)
-    if not path.is_file():
-        raise YamlError(f"{path}: file does not exist")
+    text = _read_text(path)
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        data = yaml.safe_load(text)
     except yaml.YAMLError as err:
         raise YamlError(f"{path}: not valid YAML ({str(err).splitlines()[0]})") from None
     if mapping and not isinstance(data, dict):

@@ -48,8 +48,9 @@ def fail(message: str) -> typer.Exit:
     return typer.Exit(2)
 
 
-def load_split_or_exit(path: Path, n_train: int, n_test: int):  # type: ignore[no-untyped-def]
-    """The train / test demonstrations of ``path`` (section 4.1), or exit 2 naming the file."""
+def load_split_or_exit(path: Path, n_train: int, n_test: int, task: str | None = None):  # type: ignore[no-untyped-def]
+    """The train / test demonstrations of ``path`` (section 4.1), or exit 2 naming the file
+    (also when they were rolled out on another ``task`` than the parameters')."""
     from snake_trex.preference.trajectories import (
         TrajectoryFileError,
         load_trajectories,
@@ -57,7 +58,7 @@ def load_split_or_exit(path: Path, n_train: int, n_test: int):  # type: ignore[n
     )
 
     try:
-        trajectories = load_trajectories(path)
+        trajectories = load_trajectories(path, task)
         return split_train_test(trajectories, n_train, n_test)
     except (TrajectoryFileError, ValueError) as err:
         raise fail(f"{path}: {err}" if str(path) not in str(err) else str(err)) from None

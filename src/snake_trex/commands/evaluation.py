@@ -22,8 +22,11 @@ def probe(
     params: Path = PARAMS_OPTION,
     demonstrations: Path = DEMOS_OPTION,
     reward_dir: Path = typer.Option(Path("models/reward"), help="Directory of reward nets."),
-    policy_dir: Path | None = typer.Option(
-        Path("models/policy"), help="Agents to probe with their own episode (skip: none)."
+    policy_dir: Path = typer.Option(
+        Path("models/policy"), help="Agents to probe with their own episode."
+    ),
+    skip_agents: bool = typer.Option(
+        False, "--skip-agents", help="Probe the fixed behaviours only; --policy-dir is not read."
     ),
     out: Path = typer.Option(Path("repro/probe/probe.csv"), help="Probe table (CSV)."),
 ) -> None:
@@ -50,7 +53,7 @@ def probe(
     from snake_trex.rl.rollout import RolloutSettings
 
     torch.set_num_threads(1)
-    train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test)
+    train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test, p.env.task)
     nets = {}
     for approach in p.reward_net.approaches:
         for seed in p.reward_net.seeds:
@@ -58,7 +61,10 @@ def probe(
                 nets[f"{approach}_{seed}"] = load_prefnet(reward_dir / f"{approach}_{seed}.pt")
             except PrefNetFileError as err:
                 raise fail(str(err)) from None
-    env = PlanarSnakeEnv(**p.env.kwargs())
+    try:
+        env = PlanarSnakeEnv(**p.env.snake_kwargs())
+    except ValueError as err:
+        raise fail(f"{params}: {err}: the probe's fixed behaviours are the snake's") from None
     r = p.rollout
     behaviours = {
         name: [t]
@@ -67,7 +73,7 @@ def probe(
         ).items()
     }
     behaviours.update(demonstration_groups(train))
-    if policy_dir is not None:
+    if not skip_agents:
         settings = RolloutSettings(r.steps, r.target_velocity, True, r.seed)
         for approach in p.reward_net.approaches:
             for agent in p.policy.agents:

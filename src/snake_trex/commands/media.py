@@ -63,12 +63,20 @@ def video(
 
     act = _policy(_actor(policy, timestep), not sampled, seed)
     env = PlanarSnakeEnv(
-        **p.env.kwargs(), render_mode="rgb_array", render_width=size, render_height=size * 3 // 4
+        **_snake_kwargs(p), render_mode="rgb_array", render_width=size, render_height=size * 3 // 4
     )
     frames = episode_frames(env, act, steps, seed, p.rollout.target_velocity, every)
     env.close()
     write_gif(out, frames, fps=20.0 / every)
     typer.echo(f"{len(frames)} frames -> {out}")
+
+
+def _snake_kwargs(p) -> dict:  # type: ignore[no-untyped-def]
+    """The snake's environment options, or exit 2 for a standard task's parameters."""
+    try:
+        return p.env.snake_kwargs()
+    except ValueError as err:
+        raise fail(f"{err}: pictures and GIFs are the snake's") from None
 
 
 def media(
@@ -93,7 +101,7 @@ def media(
     from snake_trex.report.media import episode_frames, write_gif, write_png
 
     env = PlanarSnakeEnv(
-        **p.env.kwargs(), render_mode="rgb_array", render_width=480, render_height=360
+        **_snake_kwargs(p), render_mode="rgb_array", render_width=480, render_height=360
     )
     env.reset(seed=0)
     write_png(out / "snake_model.png", env.render())
@@ -117,7 +125,7 @@ def media(
         },
     }
     env = PlanarSnakeEnv(
-        **p.env.kwargs(), render_mode="rgb_array", render_width=320, render_height=240
+        **_snake_kwargs(p), render_mode="rgb_array", render_width=320, render_height=240
     )
     written = {"snake_model.png": "the model at rest"}
     for name, (actor, seed) in shows.items():

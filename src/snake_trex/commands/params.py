@@ -17,19 +17,20 @@ def params(
     """Validate parameters; with --overlay and --out, write the merged profile (the smoke run)."""
     import yaml
 
-    from snake_trex.config import ConfigError, merge_overrides, parse_params, read_yaml
-    from snake_trex.io import atomic_write_text
+    from snake_trex.config import ConfigError, merge_overrides, parse_params
+    from snake_trex.io import YamlError, atomic_write_text, read_yaml
     from snake_trex.preference.approaches import check_names
 
+    source = str(base)
     try:
-        data = read_yaml(base)
-        source = str(base)
+        # merging needs two mappings; alone, parse_params names a base that is not one
+        data = read_yaml(base, mapping=overlay is not None)
         if overlay is not None:
-            data = merge_overrides(data, read_yaml(overlay))
+            data = merge_overrides(data, read_yaml(overlay, mapping=True))
             source = f"{base} + {overlay}"
         r = parse_params(data, source).reward_net
         check_names(r.approaches, r.loss)
-    except ConfigError as err:
+    except (ConfigError, YamlError) as err:
         raise fail(str(err)) from None
     except ValueError as err:
         raise fail(f"{source}: {err}") from None

@@ -54,7 +54,7 @@ def train_reward(
 
     check_approach(p, approach)
     torch.set_num_threads(1)
-    train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test)
+    train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test, p.env.task)
     start = time.perf_counter()
     # One generator per seed: the same seed draws the same sub-trajectory pool for every
     # approach (its first draws), so approaches differ only in tuples and labels.
@@ -96,7 +96,7 @@ def evaluate_ranking(
     from snake_trex.preference.trajectories import cumulative_rewards, timesteps
 
     torch.set_num_threads(1)
-    train, test = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test)
+    train, test = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test, p.env.task)
     ev = p.evaluation
     sizes = (("train", len(train)), ("test", len(test)))
     reference = reference_for_splits(sizes, ev.random_permutations, ev.random_seed)

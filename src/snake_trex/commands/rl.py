@@ -68,18 +68,22 @@ def demonstrate(
     """Train the PPO demonstrator on the ground-truth reward (section 4.1, table A.1)."""
     setup_logging()
     p = load_params_or_exit(params)
+    _task_obs_dim(p)  # an unmeasurable task (no x position) stops here, exit 2
     from snake_trex.envs.curriculum import TargetVelocityCurriculum
     from snake_trex.rl.demonstrator import train_demonstrator
     from snake_trex.rl.ppo_config import PPOConfig
 
     d = p.demonstrator
     ppo = PPOConfig.from_section(d)
+    curriculum = (
+        None if d.curriculum is None else TargetVelocityCurriculum(**d.curriculum.model_dump())
+    )
     result = train_demonstrator(
         out,
         ppo,
         seed=d.seed if seed is None else seed,
         checkpoint_every=d.checkpoint_every,
-        curriculum=TargetVelocityCurriculum(**d.curriculum.model_dump()),
+        curriculum=curriculum,
         env_kwargs=p.env.kwargs(),
         progress=progress,
     )
@@ -98,6 +102,7 @@ def rollout(
     """Roll every checkpoint out for one Λ-step episode (section 4.1, steps 2-4)."""
     setup_logging()
     p = load_params_or_exit(params)
+    _task_obs_dim(p)  # an unmeasurable task (no x position) stops here, exit 2
     from snake_trex.preference.trajectories import save_trajectories
     from snake_trex.rl.checkpoints import CheckpointFileError
     from snake_trex.rl.rollout import rollout_checkpoints
@@ -113,32 +118,40 @@ def rollout(
         )
     except CheckpointFileError as err:
         raise fail(str(err)) from None
-    save_trajectories(out, trajectories)
+    save_trajectories(out, trajectories, task=p.env.task)
     if summary is not None:
-        write_metrics(
-            summary,
-            {
-                "timestep": [t.timestep for t in trajectories],
-                "distance": [t.cumulative_distance for t in trajectories],
-                "return": [t.cumulative_reward for t in trajectories],
-                "power_reward": [t.cumulative_power_reward for t in trajectories],
-            },
-            params,
-            "rollout",
-            start,
-        )
+        totals = {
+            "timestep": [t.timestep for t in trajectories],
+            "distance": [t.cumulative_distance for t in trajectories],
+            "return": [t.cumulative_reward for t in trajectories],
+        }
+        if p.env.is_snake:
+            totals["power_reward"] = [t.cumulative_power_reward for t in trajectories]
+        else:  # a task whose episodes can end early: falls per roll-out (the snake has none)
+            totals["terminations"] = [t.n_terminations for t in trajectories]
+        write_metrics(summary, totals, params, "rollout", start)
     if curve is not None:
         _publish_curve(checkpoints / CURVE_NAME, curve)
     typer.echo(f"{len(trajectories)} trajectories -> {out} ({time.perf_counter() - start:.0f} s)")
 
 
-def _load_net(path: Path):  # type: ignore[no-untyped-def]
+def _load_net(path: Path, obs_dim: int | None = None):  # type: ignore[no-untyped-def]
     from snake_trex.preference.prefnet import PrefNetFileError, load_prefnet
 
     try:
-        return load_prefnet(path)
+        return load_prefnet(path, obs_dim=obs_dim)
     except PrefNetFileError as err:
         raise fail(str(err)) from None
+
+
+def _task_obs_dim(p) -> int:  # type: ignore[no-untyped-def]
+    """The observation size of the params' task (to refuse a reward net of another)."""
+    from snake_trex.envs.tasks import TaskError, task_shapes
+
+    try:
+        return task_shapes(**p.env.kwargs())[0][0]
+    except TaskError as err:
+        raise fail(f"env.task: {err}") from None
 
 
 def _learned_reward(p, approach: str, agent: int, reward_dir: Path, demonstrations: Path):  # type: ignore[no-untyped-def]
@@ -152,15 +165,18 @@ def _learned_reward(p, approach: str, agent: int, reward_dir: Path, demonstratio
     else:
         seeds = list(p.reward_net.seeds)
     paths = [reward_dir / f"{approach}_{s}.pt" for s in seeds]
+    obs_dim = _task_obs_dim(p)
     reward = LearnedReward(
-        tuple(_load_net(path) for path in paths),
+        tuple(_load_net(path, obs_dim) for path in paths),
         ensemble=pol.reward_ensemble,
         std_weight=pol.ensemble_std_weight,
         ctrl_cost=pol.ctrl_cost,
         inference=pol.inference,
+        net_normalization=pol.net_normalization,
+        net_clip=pol.net_clip,
     )
     if pol.reward_bound == "demonstrations":
-        train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test)
+        train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test, p.env.task)
         reward = support_bound(reward, [t.states for t in train])
     return reward, seeds, paths
 
@@ -230,6 +246,7 @@ def train_control(
     """A control agent through the policy stage's code: untrained, or on the true reward."""
     setup_logging()
     p = load_params_or_exit(params)
+    _task_obs_dim(p)  # an unmeasurable task (no x position) stops here, exit 2
     from snake_trex.config import CONTROL_KINDS
 
     if kind not in p.controls.kinds:
@@ -265,6 +282,7 @@ def evaluate_policy(
     start = time.perf_counter()
     setup_logging()
     p = load_params_or_exit(params)
+    _task_obs_dim(p)  # an unmeasurable task (no x position) stops here, exit 2
     from snake_trex.rl.checkpoints import CheckpointFileError
     from snake_trex.rl.policy import evaluate_agent, protocol_summary
 
@@ -288,9 +306,10 @@ def evaluate_policy(
     }
     cell = protocols[pol.table_protocol]["summary"]
     result = {
+        "task": p.env.task,
         "table_protocol": pol.table_protocol,
         "distance": cell["distance_mean"],
-        "power_reward": cell["power_reward_mean"],
+        "power_reward": cell.get("power_reward_mean"),
         "ground_truth_return": cell["ground_truth_return_mean"],
         "kept": cell["distance_mean"] >= pol.min_distance,
         "protocols": protocols,
@@ -302,8 +321,9 @@ def evaluate_policy(
     typer.echo(
         f"{policy}: "
         + "; ".join(
-            f"{k}: distance {v['distance_mean']:.3f} m, power {v['power_reward_mean']:.1f}, "
-            f"return {v['ground_truth_return_mean']:.1f}"
+            f"{k}: distance {v['distance_mean']:.3f} m, "
+            + (f"power {v['power_reward_mean']:.1f}, " if "power_reward_mean" in v else "")
+            + f"return {v['ground_truth_return_mean']:.1f}"
             for k, v in summary.items()
         )
     )

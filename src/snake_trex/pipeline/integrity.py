@@ -13,7 +13,7 @@ import hashlib
 import json
 from pathlib import Path
 
-import yaml
+from snake_trex.io import read_yaml
 
 
 def dir_entries(path: Path) -> list[dict[str, str]]:
@@ -37,10 +37,7 @@ def dvc_md5(path: Path) -> str:
 def locked_outputs(root: Path, prefix: str = "repro/") -> dict[str, str]:
     """Path -> MD5 of every output under ``prefix`` recorded in ``root/dvc.lock``."""
     lock_path = root / "dvc.lock"
-    try:
-        lock = yaml.safe_load(lock_path.read_text())
-    except (OSError, yaml.YAMLError) as err:
-        raise ValueError(f"{lock_path}: cannot read ({err})") from None
+    lock = read_yaml(lock_path)  # YamlError (a ValueError) names the file
     outputs: dict[str, str] = {}
     for name, stage in (lock or {}).get("stages", {}).items():
         for out in stage.get("outs", []):

@@ -46,16 +46,19 @@ class StageRun:
 
 
 def stage_graph(root: Path) -> dict[str, set[str]]:
-    """Stage name -> names of the stages it depends on, from DVC's own graph."""
+    """Stage name -> names of the stages it depends on, from DVC's own graph: the stages of
+    ``root/dvc.yaml`` only (a repository may hold more pipelines, e.g. calibration/)."""
     from dvc.repo import Repo
 
+    own = (Path(root) / "dvc.yaml").resolve()
     # Stage addresses are relative to the working directory: read them from the root,
     # where the stage processes run.
     with contextlib.chdir(root), Repo(".") as repo:
         graph = repo.index.graph
+        mine = [s for s in graph.nodes if Path(s.path).resolve() == own]
         return {
             stage.addressing: {up.addressing for up in graph.successors(stage)}
-            for stage in graph.nodes
+            for stage in mine
         }
 
 

@@ -44,7 +44,17 @@ REQUIRED_KEYS: tuple[str, ...] = (
 #: directories every ``dvc.yaml`` output lies under (tests/test_dvc_deps.py checks it).
 #: A stage that runs while earlier stages' committed outputs are rewritten is still the
 #: code of HEAD, so changes here do not make the commit ``-dirty``.
-PIPELINE_OUTPUTS: tuple[str, ...] = ("dvc.lock", "data", "models", "repro")
+PIPELINE_OUTPUTS: tuple[str, ...] = (
+    "dvc.lock",
+    "data",
+    "models",
+    "repro",
+    # the calibration pipeline's (calibration/dvc.yaml, docs/calibration.md)
+    "calibration/dvc.lock",
+    "calibration/data",
+    "calibration/models",
+    "calibration/results",
+)
 
 
 def git_commit(cwd: Path | str | None = None) -> str:

@@ -5,13 +5,20 @@ tuple is labelled from its members' total timesteps, and whether the monotonicit
 check (phase 3) filters the tuples.  Approaches live in a registry so later work can
 add more with :func:`register_approach` without touching these:
 
-========================  ====  ==========  =================================
-name                      k     labels      monotonicity check (phase 3)
-========================  ====  ==========  =================================
-``pair``                  2     eq. 4.1a    yes
-``triplet``               3     eq. 4.2a    yes
-``naive_triplet``         3     eq. 4.2a    no
-========================  ====  ==========  =================================
+========================  ====  ==========================  =============================
+name                      k     labels                      monotonicity check (phase 3)
+========================  ====  ==========================  =============================
+``pair``                  2     eq. 4.1a on t_i + l_k       yes
+``triplet``               3     eq. 4.2a on t_i + l_k       yes
+``naive_triplet``         3     eq. 4.2a on t_i + l_k       no
+``trex_pair``             2     eq. 4.1a on the return      no (T-REX, not the thesis)
+========================  ====  ==========================  =============================
+
+``trex_pair`` is T-REX's MuJoCo labelling (Brown et al. 2019; its code's default
+``gt_traj_no_steps`` preferences): a pair of snippets from two different trajectories,
+the one from the trajectory with the higher ground-truth return preferred.  It ranks by
+the rank of the source trajectory's return (``ranks_by="return"``) instead of by the
+total timestep; the thesis' approaches rank by timestep.
 
 Tuple sampling (phases 1-3): the k members of a tuple are drawn uniformly, with
 replacement, from the pool of sub-trajectories; a tuple whose members' total
@@ -28,6 +35,7 @@ import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from functools import partial
+from typing import Literal
 
 import numpy as np
 
@@ -38,7 +46,7 @@ from snake_trex.preference.subtrajectories import (
     SubTrajectories,
     sample_subtrajectories,
 )
-from snake_trex.preference.trajectories import OBS_DIM, Trajectory
+from snake_trex.preference.trajectories import Trajectory
 from snake_trex.registry import Registry
 
 AcceptFunction = Callable[[np.ndarray, np.ndarray], np.ndarray]
@@ -55,6 +63,8 @@ class Approach:
         label_fn: (M, k) total timesteps -> (M, k) float32 labels.
         accept: optional filter on (total timesteps, starts); None keeps every tuple.
         description: one line for help texts.
+        ranks_by: what the labels order: ``timestep`` (the thesis: ``t_i + l_k``) or
+            ``return`` (T-REX: the rank of the source trajectory's ground-truth return).
     """
 
     name: str
@@ -62,6 +72,7 @@ class Approach:
     label_fn: LabelFunction
     accept: AcceptFunction | None = None
     description: str = ""
+    ranks_by: Literal["timestep", "return"] = "timestep"
 
     def labels(self, total_timesteps: np.ndarray) -> np.ndarray:
         """Labels of (M, k) tuples of total timesteps."""
@@ -117,6 +128,16 @@ NAIVE_TRIPLET = register_approach(
         description="triplets labelled by eq. 4.2a, without the monotonicity check",
     )
 )
+TREX_PAIR = register_approach(
+    Approach(
+        name="trex_pair",
+        tuple_size=2,
+        label_fn=label_pairs,
+        accept=None,
+        description="pairs from two trajectories, the higher ground-truth return preferred (T-REX)",
+        ranks_by="return",
+    )
+)
 
 
 # --------------------------------------------------------------------------- dataset
@@ -127,7 +148,7 @@ class PreferenceDataset:
     """Labelled tuples of sub-trajectories (the "final training data set" of 4.3).
 
     Attributes:
-        states: (M, k, λ, 27) float32.
+        states: (M, k, λ, D) float32.
         labels: (M, k) float32.
         total_timesteps: (M, k) int64, ``t_i + l_k`` of every member.
         starts: (M, k) int64, ``l_k`` of every member.
@@ -143,10 +164,8 @@ class PreferenceDataset:
     approach: str = ""
 
     def __post_init__(self) -> None:
-        if self.states.ndim != 4 or self.states.shape[-1] != OBS_DIM:
-            raise ValueError(
-                f"states must have shape (M, k, λ, {OBS_DIM}), got {self.states.shape}"
-            )
+        if self.states.ndim != 4 or self.states.shape[-1] < 1:
+            raise ValueError(f"states must have shape (M, k, λ, D), got {self.states.shape}")
         if self.states.dtype != np.float32:
             raise ValueError(f"states must be float32, got {self.states.dtype}")
         m, k = self.states.shape[:2]
@@ -179,6 +198,22 @@ def _distinct_rows(values: np.ndarray) -> np.ndarray:
     return np.all(np.diff(ordered, axis=1) != 0, axis=1)
 
 
+def return_ranks(pool: SubTrajectories) -> np.ndarray:
+    """(S,) int64: rank of each member's source trajectory by ground-truth return (0 the
+    worst; equal returns share a rank), the quantity T-REX's labels order."""
+    if pool.trajectory_return is None:
+        raise ValueError("ranking by return needs the pool's trajectory returns")
+    _, ranks = np.unique(pool.trajectory_return, return_inverse=True)
+    return ranks.astype(np.int64).reshape(-1)
+
+
+def ranking_keys(pool: SubTrajectories, approach: Approach) -> np.ndarray:
+    """(S,) int64 key the approach's labels order: ``t_i + l_k`` or the return's rank."""
+    if approach.ranks_by == "return":
+        return return_ranks(pool)
+    return pool.total_timestep
+
+
 def sample_tuples(
     pool: SubTrajectories,
     approach: str | Approach,
@@ -188,8 +223,10 @@ def sample_tuples(
 ) -> np.ndarray:
     """Draw ``n_tuples`` tuples of pool indices for ``approach`` (section 4.2, phases 1-3).
 
-    Every member is uniform over the pool; tuples with repeated total timesteps or
-    rejected by the approach's acceptance test are redrawn (all rejected tuples of a
+    Every member is uniform over the pool; tuples with repeated keys (total timesteps,
+    or return ranks for an approach ranking by return: so the members come from
+    trajectories of different returns) or rejected by the approach's acceptance test
+    are redrawn (all rejected tuples of a
     round are redrawn together, in index order, which keeps the result a pure function
     of ``rng``).  Returns (n_tuples, k) int64.
 
@@ -204,7 +241,7 @@ def sample_tuples(
         raise ValueError(f"n_tuples must be >= 1, got {n_tuples}")
     if size < 1:
         raise ValueError("the sub-trajectory pool is empty")
-    totals = pool.total_timestep
+    totals = ranking_keys(pool, approach)
     members = rng.integers(0, size, size=(n_tuples, k), dtype=np.int64)
     pending = np.arange(n_tuples)
     for _ in range(max_rounds):
@@ -240,7 +277,7 @@ def dataset_from_pool(
     totals = pool.total_timestep[members]
     return PreferenceDataset(
         states=pool.states[members],
-        labels=approach.labels(totals).astype(np.float32),
+        labels=approach.labels(ranking_keys(pool, approach)[members]).astype(np.float32),
         total_timesteps=totals,
         starts=pool.start[members],
         members=members,

@@ -226,11 +226,12 @@ def save_prefnet(path: str | os.PathLike[str], net: PrefNet) -> None:
 
 
 def load_prefnet(
-    path: str | os.PathLike[str], obs_dim: int = OBS_DIM, hidden_dim: int = HIDDEN_DIM
+    path: str | os.PathLike[str], obs_dim: int | None = None, hidden_dim: int = HIDDEN_DIM
 ) -> PrefNet:
     """Load a PrefNet saved by :func:`save_prefnet` (``torch.load(weights_only=True)``).
 
-    Returns the network in eval mode.
+    ``obs_dim`` is the input size the caller's task needs (None: the file's own, so any
+    task's net loads). Returns the network in eval mode.
 
     Raises:
         PrefNetFileError: naming the file, if it is missing, corrupt or truncated, not a
@@ -252,6 +253,14 @@ def load_prefnet(
         raise PrefNetFileError(
             f"{path}: expected a state_dict of tensors, got {type(state).__name__}"
         )
+    first = state.get("layers.0.weight")
+    stored_dim = int(first.shape[1]) if first is not None and first.ndim == 2 else OBS_DIM
+    if obs_dim is not None and stored_dim != obs_dim:
+        raise PrefNetFileError(
+            f"{path}: a reward net for observations of size {stored_dim}, but the task's "
+            f"observations have size {obs_dim} (a net of another task?)"
+        )
+    obs_dim = stored_dim
     net = PrefNet(obs_dim=obs_dim, hidden_dim=hidden_dim)
     expected = net.state_dict()
     for name in _NORMALIZATION_BUFFERS:  # nets saved before input normalisation existed

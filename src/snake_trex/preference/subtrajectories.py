@@ -7,7 +7,12 @@ discrete uniform distribution ``U[a, b]`` with ``a = 0`` and ``b = Λ - λ - 1``
 so the last state of a trajectory is never part of a sub-trajectory.  Only the states
 are kept; ``t_i`` and ``l_k`` are kept alongside for labelling (section 4.2).
 
-The total timestep of a sub-trajectory is ``t_i + l_k``.
+The total timestep of a sub-trajectory is ``t_i + l_k``.  A trajectory of a task whose
+episodes can end early (Hopper) holds Λ steps over several episodes (the roll-out resets
+and goes on, :mod:`snake_trex.rl.rollout`); its sub-trajectories are cut the same way, so
+some span a reset, as T-REX's snippets of concatenated roll-outs did.  The ground-truth
+return of each sub-trajectory's source trajectory is kept too, for approaches that rank
+by return (T-REX's labels) instead of by timestep.
 """
 
 from __future__ import annotations
@@ -17,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from snake_trex.preference.trajectories import OBS_DIM, Trajectory
+from snake_trex.preference.trajectories import Trajectory
 
 N_SUB = 100
 """Sub-trajectories per training trajectory, n (section 4.1)."""
@@ -30,16 +35,19 @@ class SubTrajectories:
     """A pool of sub-trajectories (table 4.2) with their provenance.
 
     Attributes:
-        states: (S, λ, 27) float32 observations.
+        states: (S, λ, D) float32 observations.
         trajectory_index: (S,) int64 index of the source trajectory in the input list.
         checkpoint_timestep: (S,) int64 ``t_i`` of the source trajectory.
         start: (S,) int64 start ``l_k`` inside the source trajectory.
+        trajectory_return: (S,) float64 ground-truth return ``Σ r`` of the source
+            trajectory (None for a pool built without it).
     """
 
     states: np.ndarray
     trajectory_index: np.ndarray
     checkpoint_timestep: np.ndarray
     start: np.ndarray
+    trajectory_return: np.ndarray | None = None
 
     @property
     def total_timestep(self) -> np.ndarray:
@@ -81,8 +89,11 @@ def sample_subtrajectories(
         raise ValueError("pass an explicit numpy.random.Generator for reproducibility")
     if len(trajectories) == 0:
         raise ValueError("need at least one trajectory")
+    dims = {t.obs_dim for t in trajectories}
+    if len(dims) != 1:
+        raise ValueError(f"trajectories of different observation sizes {sorted(dims)}")
     offsets = np.arange(sub_len, dtype=np.int64)
-    states = np.empty((len(trajectories) * n_sub, sub_len, OBS_DIM), dtype=np.float32)
+    states = np.empty((len(trajectories) * n_sub, sub_len, dims.pop()), dtype=np.float32)
     starts = np.empty(len(trajectories) * n_sub, dtype=np.int64)
     for i, trajectory in enumerate(trajectories):
         block = slice(i * n_sub, (i + 1) * n_sub)
@@ -90,6 +101,11 @@ def sample_subtrajectories(
         states[block] = trajectory.states[starts[block, None] + offsets]
     index = np.repeat(np.arange(len(trajectories), dtype=np.int64), n_sub)
     checkpoint = np.array([t.timestep for t in trajectories], dtype=np.int64)[index]
+    returns = np.array([t.cumulative_reward for t in trajectories], dtype=np.float64)[index]
     return SubTrajectories(
-        states=states, trajectory_index=index, checkpoint_timestep=checkpoint, start=starts
+        states=states,
+        trajectory_index=index,
+        checkpoint_timestep=checkpoint,
+        start=starts,
+        trajectory_return=returns,
     )

@@ -176,7 +176,7 @@ def train_prefnet(
     val_states, val_labels = states[val_idx], labels[val_idx]
     with torch.random.fork_rng(devices=[]):
         torch.manual_seed(seed)
-        net = PrefNet()
+        net = PrefNet(obs_dim=dataset.states.shape[-1])
     if config.input_normalization == "zscore":
         net.set_input_normalization(dataset.states)
     optimizer = torch.optim.Adam(net.parameters(), lr=config.lr, weight_decay=config.weight_decay)

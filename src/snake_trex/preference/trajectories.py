@@ -1,28 +1,35 @@
 """Trajectory records (table 4.1), their file format and the train/test split (section 4.1).
 
-A trajectory ``τ_{t_i}`` is one episode of Λ steps played by the policy checkpointed at
-timestep ``t_i``.  Per step it stores the observation ``s`` (27 values, section 2.4.1),
-the travelled distance ``d`` in metres, the total reward ``r`` (eq. 2.30a) and the
-power-consumption reward ``r^p`` (eq. 2.29a).
+A trajectory ``τ_{t_i}`` is one roll-out of Λ steps played by the policy checkpointed at
+timestep ``t_i``.  Per step it stores the observation ``s`` (27 values for the snake,
+section 2.4.1; a standard task's own observation otherwise), the travelled distance
+``d`` in metres, the total reward ``r`` (eq. 2.30a for the snake, the task's own
+reward otherwise), the power-consumption reward ``r^p`` (eq. 2.29a; the snake only,
+``None`` for tasks that have none) and whether the step ended an episode by
+termination (a Hopper that fell; the roll-out then resets and goes on, so a trajectory
+always has Λ steps, as T-REX's MuJoCo roll-outs went on to a minimum length).
 
 ``timestep`` is the checkpoint's *environment timestep count* (``5000 * i`` in the
 thesis, whose policy was checkpointed every 5000th step), not the checkpoint index
 ``i``.  The total timestep of a sub-trajectory is ``t_i + l_k`` (section 4.2); with
 ``t_i`` in environment steps the checkpoint dominates the start ``l_k < Λ``.
 
-File format (one file holds a set of trajectories, all of the same length Λ): a
-compressed ``.npz`` archive with exactly these members::
+File format (one file holds a set of trajectories of one task, all of the same length
+Λ and observation size D): a compressed ``.npz`` archive with exactly these members::
 
-    format_version  ()         int64    == 1
-    states          (N, Λ, 27) float32
+    format_version  ()         int64    == 2
+    task            ()         str      "snake" or a Gymnasium id
+    states          (N, Λ, D)  float32
     distance        (N, Λ)     float64
     reward          (N, Λ)     float64
-    power_reward    (N, Λ)     float64
+    power_reward    (N, Λ)     float64  (only for a task with a power reward: the snake)
+    terminated      (N, Λ)     bool
     timestep        (N,)       int64    unique, non-negative
 
 Trajectories are written sorted by timestep and :func:`load_trajectories` returns
 them sorted by timestep.  Loading never unpickles (``allow_pickle=False``); any
-problem raises :class:`TrajectoryFileError` naming the file and the problem.
+problem, a file of another task included, raises :class:`TrajectoryFileError` naming
+the file and the problem.
 """
 
 from __future__ import annotations
@@ -38,13 +45,18 @@ import numpy as np
 from snake_trex.io import atomic_write
 
 OBS_DIM = 27
-"""Dimension of one observation ``s`` (26 degrees of freedom + target velocity, 2.4.1)."""
+"""Dimension of the snake's observation ``s`` (26 degrees of freedom + target velocity, 2.4.1)."""
 
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
 """Version of the ``.npz`` trajectory file format written by :func:`save_trajectories`."""
 
+DEFAULT_TASK = "snake"
+"""The task of trajectories saved without one (the thesis' snake)."""
+
 _FLOAT_FIELDS = ("distance", "reward", "power_reward")
-_KEYS = frozenset({"format_version", "states", "timestep", *_FLOAT_FIELDS})
+_REQUIRED_FLOATS = ("distance", "reward")
+_KEYS = frozenset({"format_version", "task", "states", "timestep", "terminated", *_REQUIRED_FLOATS})
+_OPTIONAL_KEYS = frozenset({"power_reward"})
 
 
 class TrajectoryFileError(ValueError):
@@ -62,11 +74,14 @@ class Trajectory:
     """One trajectory ``τ_{t_i}`` of table 4.1.
 
     Attributes:
-        states: observations per step, shape (Λ, 27), float32.
+        states: observations per step, shape (Λ, D), float32 (D = 27 for the snake).
         distance: distance travelled per step in metres, shape (Λ,), float64.
         reward: total ground-truth reward per step (eq. 2.30a), shape (Λ,), float64.
-        power_reward: power-consumption reward per step (eq. 2.29a), shape (Λ,), float64.
+        power_reward: power-consumption reward per step (eq. 2.29a), shape (Λ,), float64,
+            or None for a task without one.
         timestep: environment timestep ``t_i`` of the checkpoint that produced it.
+        terminated: (Λ,) bool, True where a step ended an episode by termination (the
+            roll-out reset the environment after it); None means no step did.
 
     The arrays are copied on construction and made read-only, so a trajectory is
     immutable.  Values must be finite.
@@ -75,25 +90,32 @@ class Trajectory:
     states: np.ndarray
     distance: np.ndarray
     reward: np.ndarray
-    power_reward: np.ndarray
+    power_reward: np.ndarray | None
     timestep: int
+    terminated: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         states = _frozen_array(self.states, np.float32)
-        if states.ndim != 2 or states.shape[1] != OBS_DIM or states.shape[0] < 1:
-            raise ValueError(
-                f"states must have shape (Λ, {OBS_DIM}) with Λ >= 1, got {states.shape}"
-            )
+        if states.ndim != 2 or states.shape[1] < 1 or states.shape[0] < 1:
+            raise ValueError(f"states must have shape (Λ, D) with Λ, D >= 1, got {states.shape}")
         length = states.shape[0]
         object.__setattr__(self, "states", states)
-        for name in _FLOAT_FIELDS:
+        present = [n for n in _FLOAT_FIELDS if getattr(self, n) is not None]
+        if "distance" not in present or "reward" not in present:
+            raise ValueError("distance and reward are required")
+        for name in present:
             array = _frozen_array(getattr(self, name), np.float64)
             if array.shape != (length,):
                 raise ValueError(f"{name} must have shape ({length},), got {array.shape}")
             object.__setattr__(self, name, array)
-        for name in ("states", *_FLOAT_FIELDS):
+        for name in ("states", *present):
             if not np.all(np.isfinite(getattr(self, name))):
                 raise ValueError(f"{name} contains non-finite values")
+        terminated = np.zeros(length, dtype=bool) if self.terminated is None else self.terminated
+        terminated = _frozen_array(terminated, bool)
+        if terminated.shape != (length,):
+            raise ValueError(f"terminated must have shape ({length},), got {terminated.shape}")
+        object.__setattr__(self, "terminated", terminated)
         if isinstance(self.timestep, bool) or not isinstance(self.timestep, int | np.integer):
             raise TypeError(f"timestep must be an integer, got {self.timestep!r}")
         if self.timestep < 0:
@@ -116,9 +138,20 @@ class Trajectory:
         return float(self.distance.sum())
 
     @property
-    def cumulative_power_reward(self) -> float:
-        """Cumulative power-consumption reward ``g^{r^p} = Σ r^p`` (section 5.2)."""
-        return float(self.power_reward.sum())
+    def obs_dim(self) -> int:
+        """Observation size D."""
+        return int(self.states.shape[1])
+
+    @property
+    def cumulative_power_reward(self) -> float | None:
+        """Cumulative power-consumption reward ``g^{r^p} = Σ r^p`` (section 5.2); None for a
+        task without a power reward."""
+        return None if self.power_reward is None else float(self.power_reward.sum())
+
+    @property
+    def n_terminations(self) -> int:
+        """Episodes that ended by termination inside the roll-out (falls of a Hopper)."""
+        return int(np.count_nonzero(self.terminated))
 
 
 def cumulative_rewards(trajectories: Sequence[Trajectory]) -> np.ndarray:
@@ -133,7 +166,10 @@ def cumulative_distances(trajectories: Sequence[Trajectory]) -> np.ndarray:
 
 def cumulative_power_rewards(trajectories: Sequence[Trajectory]) -> np.ndarray:
     """Cumulative power rewards ``Σ r^p`` of each trajectory, shape (N,), float64."""
-    return np.array([t.cumulative_power_reward for t in trajectories], dtype=np.float64)
+    values = [t.cumulative_power_reward for t in trajectories]
+    if any(v is None for v in values):
+        raise ValueError("power rewards: a trajectory of a task without a power reward")
+    return np.array(values, dtype=np.float64)
 
 
 def timesteps(trajectories: Sequence[Trajectory]) -> np.ndarray:
@@ -173,26 +209,36 @@ def split_train_test(
 # --------------------------------------------------------------------------- I/O
 
 
-def save_trajectories(path: str | os.PathLike[str], trajectories: Sequence[Trajectory]) -> None:
-    """Write ``trajectories`` to ``path`` in the ``.npz`` format described above.
+def save_trajectories(
+    path: str | os.PathLike[str], trajectories: Sequence[Trajectory], task: str = DEFAULT_TASK
+) -> None:
+    """Write ``trajectories`` of ``task`` to ``path`` in the ``.npz`` format described above.
 
     Atomic: the archive is written to a temporary file in the same directory and then
     moved over ``path`` with ``os.replace``, so readers never see a half-written file.
-    Raises ValueError if the set is empty, the lengths differ or timesteps repeat.
+    Raises ValueError if the set is empty, the lengths or observation sizes differ, some
+    but not all have a power reward, or timesteps repeat.
     """
     path = Path(path)
     if len(trajectories) == 0:
         raise ValueError("cannot save an empty set of trajectories")
     ordered = sort_by_timestep(trajectories)
-    lengths = {t.length for t in ordered}
-    if len(lengths) != 1:
-        raise ValueError(f"all trajectories in one file must have the same length, got {lengths}")
+    shapes = {t.states.shape for t in ordered}
+    if len(shapes) != 1:
+        raise ValueError(
+            f"all trajectories in one file must have the same length and size, got {shapes}"
+        )
+    with_power = {t.power_reward is not None for t in ordered}
+    if len(with_power) != 1:
+        raise ValueError("either every trajectory has a power reward or none has")
     arrays = {
         "format_version": np.array(FORMAT_VERSION, dtype=np.int64),
+        "task": np.array(task),
         "states": np.stack([t.states for t in ordered]).astype(np.float32, copy=False),
+        "terminated": np.stack([t.terminated for t in ordered]).astype(bool),
         "timestep": timesteps(ordered),
     }
-    for name in _FLOAT_FIELDS:
+    for name in _FLOAT_FIELDS if with_power == {True} else _REQUIRED_FLOATS:
         arrays[name] = np.stack([getattr(t, name) for t in ordered]).astype(np.float64)
     atomic_write(path, lambda handle: np.savez_compressed(handle, **arrays))
 
@@ -209,10 +255,10 @@ def _read_archive(path: Path) -> dict[str, np.ndarray]:
             missing = sorted(_KEYS - names)
             if missing:
                 raise TrajectoryFileError(f"{path}: missing array(s) {missing}")
-            unexpected = sorted(names - _KEYS)
+            unexpected = sorted(names - _KEYS - _OPTIONAL_KEYS)
             if unexpected:
                 raise TrajectoryFileError(f"{path}: unexpected array(s) {unexpected}")
-            return {name: archive[name] for name in sorted(_KEYS)}
+            return {name: archive[name] for name in sorted(names)}
     except TrajectoryFileError:
         raise
     except (zipfile.BadZipFile, EOFError, OSError, ValueError, KeyError) as exc:
@@ -231,13 +277,14 @@ def _check(path: Path, condition: bool, problem: str) -> None:
         raise TrajectoryFileError(f"{path}: {problem}")
 
 
-def load_trajectories(path: str | os.PathLike[str]) -> list[Trajectory]:
+def load_trajectories(path: str | os.PathLike[str], task: str | None = None) -> list[Trajectory]:
     """Load and validate a trajectory file written by :func:`save_trajectories`.
 
-    Checks the member names, the format version, every shape and dtype (no silent
-    casting: ``states`` must be float32, the per-step values float64 and ``timestep``
-    an integer type), finiteness and unique non-negative timesteps.  Returns the
-    trajectories sorted by timestep.
+    Checks the member names, the format version, the task (if ``task`` is given, the
+    file must hold trajectories of that task), every shape and dtype (no silent
+    casting: ``states`` must be float32, the per-step values float64, ``terminated``
+    bool and ``timestep`` an integer type), finiteness and unique non-negative
+    timesteps.  Returns the trajectories sorted by timestep.
 
     Raises:
         TrajectoryFileError: naming the file and the problem.
@@ -250,11 +297,23 @@ def load_trajectories(path: str | os.PathLike[str]) -> list[Trajectory]:
         version.shape == () and version.dtype.kind in "iu" and int(version) == FORMAT_VERSION,
         f"format_version must be the integer {FORMAT_VERSION}, got {version!r}",
     )
+    stored_task = data["task"]
+    _check(
+        path,
+        stored_task.shape == () and stored_task.dtype.kind == "U",
+        f"task must be a string, got {stored_task!r}",
+    )
+    if task is not None:
+        _check(
+            path,
+            str(stored_task) == task,
+            f"trajectories of task {str(stored_task)!r}, but the parameters are for {task!r}",
+        )
     states = data["states"]
     _check(
         path,
-        states.ndim == 3 and states.shape[2] == OBS_DIM,
-        f"states must have shape (N, Λ, {OBS_DIM}), got {states.shape}",
+        states.ndim == 3 and states.shape[2] >= 1,
+        f"states must have shape (N, Λ, D), got {states.shape}",
     )
     n, length, _ = states.shape
     _check(
@@ -263,7 +322,8 @@ def load_trajectories(path: str | os.PathLike[str]) -> list[Trajectory]:
         f"states must hold N >= 1 trajectories of Λ >= 1 steps, got {states.shape}",
     )
     _check(path, states.dtype == np.float32, f"states must be float32, got {states.dtype}")
-    for name in _FLOAT_FIELDS:
+    floats = [name for name in _FLOAT_FIELDS if name in data]
+    for name in floats:
         array = data[name]
         _check(
             path,
@@ -271,21 +331,30 @@ def load_trajectories(path: str | os.PathLike[str]) -> list[Trajectory]:
             f"{name} must have shape {(n, length)}, got {array.shape}",
         )
         _check(path, array.dtype == np.float64, f"{name} must be float64, got {array.dtype}")
+    terminated = data["terminated"]
+    _check(
+        path,
+        terminated.shape == (n, length) and terminated.dtype == np.bool_,
+        f"terminated must be bool of shape {(n, length)}, got {terminated.dtype} "
+        f"{terminated.shape}",
+    )
     ts = data["timestep"]
     _check(path, ts.shape == (n,), f"timestep must have shape ({n},), got {ts.shape}")
     _check(path, ts.dtype.kind in "iu", f"timestep must be an integer array, got {ts.dtype}")
     _check(path, bool(np.all(ts >= 0)), "timestep contains negative values")
     _check(path, np.unique(ts).size == n, "timestep contains duplicate values")
-    for name in ("states", *_FLOAT_FIELDS):
+    for name in ("states", *floats):
         _check(path, bool(np.all(np.isfinite(data[name]))), f"{name} contains non-finite values")
     order = np.argsort(ts, kind="stable")
+    power = data.get("power_reward")
     return [
         Trajectory(
             states=states[i],
             distance=data["distance"][i],
             reward=data["reward"][i],
-            power_reward=data["power_reward"][i],
+            power_reward=None if power is None else power[i],
             timestep=int(ts[i]),
+            terminated=terminated[i],
         )
         for i in order
     ]

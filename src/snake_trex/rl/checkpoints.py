@@ -59,18 +59,37 @@ def list_checkpoints(directory: Path) -> list[Checkpoint]:
     return sorted(found, key=lambda c: c.timestep)
 
 
-def load_checkpoint(ckpt: Checkpoint, venv: VecEnv | None = None) -> tuple[PPO, VecNormalize]:
+def load_checkpoint(
+    ckpt: Checkpoint, venv: VecEnv | None = None, env_kwargs: dict | None = None
+) -> tuple[PPO, VecNormalize]:
     """Load a checkpoint's policy and its frozen observation normalisation around ``venv``.
 
-    ``venv`` defaults to a single ground-truth snake; the statistics are not updated
-    (``training=False``), as for evaluation.
+    ``venv`` defaults to one ground-truth environment of ``env_kwargs`` (its ``task``;
+    the snake by default). A checkpoint whose observation or action shapes are not the
+    environment's (one of another task) raises :class:`CheckpointFileError`; the
+    statistics are not updated (``training=False``), as for evaluation.
     """
     from snake_trex.rl.ppo import make_vec_env
 
     for path in (ckpt.model_path, ckpt.vecnormalize_path):
         if not path.is_file():
             raise CheckpointFileError(f"{path}: checkpoint file is missing")
-    base = venv if venv is not None else make_vec_env(1)
+    try:
+        model = PPO.load(ckpt.model_path, device="cpu")
+    except Exception as err:
+        raise CheckpointFileError(
+            f"{ckpt.model_path}: not a readable SB3 PPO model ({type(err).__name__})"
+        ) from None
+    base = venv if venv is not None else make_vec_env(1, env_kwargs)
+    for kind in ("observation", "action"):
+        have = tuple(getattr(model, f"{kind}_space").shape)
+        need = tuple(getattr(base, f"{kind}_space").shape)
+        if have != need:
+            task = (env_kwargs or {}).get("task", "snake")
+            raise CheckpointFileError(
+                f"{ckpt.model_path}: a policy for {kind}s of shape {have}, but {task}'s are "
+                f"{need} (a checkpoint of another task?)"
+            )
     try:
         vec_normalize = VecNormalize.load(str(ckpt.vecnormalize_path), base)
     except Exception as err:  # pickle, EOF, attribute and shape errors alike
@@ -79,12 +98,6 @@ def load_checkpoint(ckpt: Checkpoint, venv: VecEnv | None = None) -> tuple[PPO, 
         ) from None
     vec_normalize.training = False
     vec_normalize.norm_reward = False
-    try:
-        model = PPO.load(ckpt.model_path, device="cpu")
-    except Exception as err:
-        raise CheckpointFileError(
-            f"{ckpt.model_path}: not a readable SB3 PPO model ({type(err).__name__})"
-        ) from None
     return model, vec_normalize
 
 

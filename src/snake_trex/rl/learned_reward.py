@@ -8,7 +8,15 @@ beyond that is a set of choices the thesis leaves open (the mitigation study in
   nets, or ``lower_bound`` = mean - k * std over the nets (pessimism where they disagree);
 * ``bound``: clip r̂ to ``[low, high]``, the per-state range the training demonstrations
   span, so states outside that support cannot earn more than the best demonstrated one;
-* ``ctrl_cost``: subtract ``c * |a|²`` as T-REX's MuJoCo set-up did.
+* ``ctrl_cost``: subtract ``c * |a|²`` as T-REX's MuJoCo set-up did;
+* ``net_normalization``: ``none``, or ``running_std``, T-REX's MuJoCo wrapper
+  (``VecTFPreferenceRewardNormalized`` in its code): each net's r̂ is divided by a
+  running std of *that net's own r̂* (updated with every batch the agent sees, before it
+  is used), clipped to ``+-net_clip`` (10 there), and only then combined. This is not
+  SB3's ``VecNormalize`` reward normalisation (a running std of the discounted return,
+  ``policy.normalize_reward``), which T-REX's agents had on top of it as well. T-REX's
+  code returns the last net's normalised r̂ instead of the mean it sums (a slip in the
+  line ``rews = r_hat / len(self.models)``); we combine as ``ensemble`` says.
 
 The maths is in pure functions over arrays; :class:`LearnedReward` ties them to nets.
 With ``inference="numpy"`` (``policy.inference`` in ``params.yaml``) the nets' forward
@@ -27,6 +35,7 @@ import torch
 
 Ensemble = Literal["single", "mean", "lower_bound"]
 Inference = Literal["torch", "numpy"]
+NetNormalization = Literal["none", "running_std"]
 
 
 def combine_ensemble(outputs: np.ndarray, how: Ensemble, std_weight: float) -> np.ndarray:
@@ -54,8 +63,47 @@ def bound_reward(reward: np.ndarray, low: float, high: float) -> np.ndarray:
 
 
 def control_cost(actions: np.ndarray, coefficient: float) -> np.ndarray:
-    """T-REX's MuJoCo control cost ``c * Σ_j a_j²`` per row of ``actions`` (n, 8)."""
+    """T-REX's MuJoCo control cost ``c * Σ_j a_j²`` per row of ``actions`` (n, action size)."""
     return coefficient * np.square(np.asarray(actions, dtype=np.float64)).sum(axis=-1)
+
+
+@dataclass
+class RunningVariance:
+    """Running mean and variance of a stream of batches (Chan et al.'s parallel update, as
+    the RunningMeanStd of OpenAI baselines and SB3 with its initial count of 1e-4)."""
+
+    mean: float = 0.0
+    var: float = 1.0
+    count: float = 1e-4
+
+    def update(self, batch: np.ndarray) -> None:
+        batch = np.asarray(batch, dtype=np.float64).reshape(-1)
+        if batch.size == 0:
+            return
+        b_mean, b_var, b_count = float(batch.mean()), float(batch.var()), batch.size
+        delta = b_mean - self.mean
+        total = self.count + b_count
+        m2 = self.var * self.count + b_var * b_count + delta**2 * self.count * b_count / total
+        self.mean = self.mean + delta * b_count / total
+        self.var = m2 / total
+        self.count = total
+
+
+def normalize_by_running_std(
+    outputs: np.ndarray, stats: Sequence[RunningVariance], clip: float, epsilon: float = 1e-8
+) -> np.ndarray:
+    """T-REX's per-net normalisation: update each net's running variance with its row of
+    ``outputs`` (k, n), then divide the row by the running std and clip to ``+-clip``."""
+    outputs = np.asarray(outputs, dtype=np.float64)
+    if outputs.ndim != 2 or outputs.shape[0] != len(stats):
+        raise ValueError(f"outputs: expected shape ({len(stats)}, n), got {outputs.shape}")
+    if not clip > 0:
+        raise ValueError(f"clip: must be positive, got {clip}")
+    result = np.empty_like(outputs)
+    for i, rms in enumerate(stats):
+        rms.update(outputs[i])
+        result[i] = np.clip(outputs[i] / np.sqrt(rms.var + epsilon), -clip, clip)
+    return result
 
 
 @torch.no_grad()
@@ -91,7 +139,7 @@ class NumpyPrefNet:
         return cls(weights, biases, mean, std)
 
     def __call__(self, states: np.ndarray) -> np.ndarray:
-        """r̂ of a batch of states (n, 27) -> (n,) float32."""
+        """r̂ of a batch of states (n, D) -> (n,) float32."""
         x = np.ascontiguousarray(states, dtype=np.float32)
         if self.input_mean is not None:
             x = (x - self.input_mean) / self.input_std
@@ -110,12 +158,20 @@ class LearnedReward:
     bound: tuple[float, float] | None = None
     ctrl_cost: float = 0.0
     inference: Inference = "torch"
+    net_normalization: NetNormalization = "none"
+    net_clip: float = 10.0
 
     def __post_init__(self) -> None:
         if not self.nets:
             raise ValueError("nets: need at least one reward net")
         if self.inference not in ("torch", "numpy"):
             raise ValueError(f"inference: expected 'torch' or 'numpy', got {self.inference!r}")
+        if self.net_normalization not in ("none", "running_std"):
+            raise ValueError(f"net_normalization: unknown {self.net_normalization!r}")
+        if self.net_normalization != "none" and self.bound is not None:
+            raise ValueError("net_normalization: a bound in r̂'s units cannot be combined with it")
+        stats = tuple(RunningVariance() for _ in self.nets)
+        object.__setattr__(self, "_stats", stats)
         for net in self.nets:
             net.eval()
             for p in net.parameters():
@@ -139,7 +195,20 @@ class LearnedReward:
         return r
 
     def __call__(self, states: np.ndarray, actions: np.ndarray | None) -> np.ndarray:
-        r = self.state_reward(states)
+        """The agent's reward of a batch of states reached by ``actions``: (n,) float32.
+
+        With ``net_normalization="running_std"`` every call updates the nets' running
+        statistics (the agent's stream of states, as in T-REX's wrapper).
+        """
+        if self.net_normalization == "running_std":
+            outputs = normalize_by_running_std(
+                self.net_outputs(states),
+                self._stats,  # type: ignore[attr-defined]
+                self.net_clip,
+            )
+            r = combine_ensemble(outputs, self.ensemble, self.std_weight)
+        else:
+            r = self.state_reward(states)
         if self.ctrl_cost and actions is not None:
             r = r - control_cost(actions, self.ctrl_cost)
         return r.astype(np.float32)
@@ -153,6 +222,8 @@ class LearnedReward:
             "bound": list(self.bound) if self.bound is not None else None,
             "ctrl_cost": self.ctrl_cost,
             "inference": self.inference,
+            "net_normalization": self.net_normalization,
+            "net_clip": self.net_clip,
         }
 
 

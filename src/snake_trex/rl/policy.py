@@ -26,11 +26,12 @@ from collections.abc import Sequence
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
+import gymnasium as gym
 import numpy as np
 import torch
 from stable_baselines3.common.vec_env import VecNormalize
 
-from snake_trex.envs.snake import PlanarSnakeEnv
+from snake_trex.envs.tasks import make_task_env
 from snake_trex.preference.trajectories import Trajectory
 from snake_trex.rl.actor import NumpyGaussianActor
 from snake_trex.rl.checkpoints import Checkpoint, load_checkpoint, save_checkpoint
@@ -48,17 +49,20 @@ MIN_DISTANCE = 1.0  # section 5: nets whose policy moved the snake < 1 m are dro
 def make_learned_reward_env(
     reward: torch.nn.Module | LearnedReward | None,
     config: PPOConfig,
-    target_velocity: float,
+    target_velocity: float | None,
     normalize_reward: bool = True,
     env_kwargs: dict | None = None,
 ) -> VecNormalize:
-    """Snakes at a fixed target velocity, reward replaced by R̂, observations normalised.
+    """Environments of ``env_kwargs["task"]`` (snakes at a fixed target velocity; a
+    standard task has none: None), reward replaced by R̂, observations normalised.
 
     ``reward=None`` keeps the ground-truth reward (the control agent). ``normalize_reward``
     divides the reward by a running std of the discounted return and clips to +-10, as
     T-REX did (SB3 ``VecNormalize``'s reward normalisation).
     """
-    kwargs = {**(env_kwargs or {}), "target_velocity": target_velocity}
+    kwargs = dict(env_kwargs or {})
+    if target_velocity is not None:
+        kwargs["target_velocity"] = target_velocity
     venv = make_vec_env(config.n_envs, kwargs, None, config.vec_env)
     if reward is not None:
         venv = LearnedRewardVecEnv(venv, reward)
@@ -77,7 +81,7 @@ def train_policy(
     config: PPOConfig,
     seed: int,
     out_dir: Path,
-    target_velocity: float,
+    target_velocity: float | None,
     normalize_reward: bool = True,
     env_kwargs: dict | None = None,
     progress: bool = False,
@@ -114,15 +118,22 @@ PROTOCOLS = ("mean_action", "sampled")
 
 @dataclass(frozen=True)
 class EpisodeResult:
-    """One evaluation episode of Λ steps (section 5.2) and where the snake ended up."""
+    """One evaluation episode of Λ steps (section 5.2) and where the snake ended up.
+
+    For a standard task ``distance`` and ``dx`` are the torso's x displacement summed
+    over the steps (over every episode of a roll-out that reset, see
+    :mod:`snake_trex.rl.rollout`), ``terminations`` counts the falls, and the snake's
+    ``power_reward``, ``dy`` and ``final_yaw`` are None.
+    """
 
     seed: int
     distance: float
-    power_reward: float
+    power_reward: float | None
     ground_truth_return: float
     dx: float
-    dy: float
-    final_yaw: float
+    dy: float | None
+    final_yaw: float | None
+    terminations: int = 0
 
     def to_dict(self) -> dict[str, float]:
         return asdict(self)
@@ -130,20 +141,22 @@ class EpisodeResult:
 
 def summarize_episode(traj: Trajectory, start: tuple, end: tuple, seed: int) -> EpisodeResult:
     """ĝ^d, ĝ^{r_p}, the true return and the displacement of one episode."""
+    planar = not math.isnan(end[1])  # the snake's pose has y and a heading
     return EpisodeResult(
         seed=seed,
         distance=traj.cumulative_distance,
         power_reward=traj.cumulative_power_reward,
         ground_truth_return=traj.cumulative_reward,
-        dx=end[0] - start[0],
-        dy=end[1] - start[1],
-        final_yaw=math.remainder(end[2], 2 * math.pi),
+        dx=end[0] - start[0] if planar else traj.cumulative_distance,
+        dy=end[1] - start[1] if planar else None,
+        final_yaw=math.remainder(end[2], 2 * math.pi) if planar else None,
+        terminations=traj.n_terminations,
     )
 
 
 def evaluation_episode(
     actor: NumpyGaussianActor,
-    env: PlanarSnakeEnv,
+    env: gym.Env,
     settings: RolloutSettings,
     timestep: int,
     seed: int,
@@ -164,9 +177,9 @@ def evaluate_agent(
     """Each protocol of :data:`PROTOCOLS` over ``seeds``: one episode per seed."""
     if not seeds:
         raise ValueError("seeds: need at least one evaluation seed")
-    model, vec_normalize = load_checkpoint(ckpt)
+    model, vec_normalize = load_checkpoint(ckpt, env_kwargs=env_kwargs)
     actor = NumpyGaussianActor.from_sb3(model, vec_normalize)
-    env = PlanarSnakeEnv(**(env_kwargs or {}))
+    env = make_task_env(**(env_kwargs or {}))
     results: dict[str, list[EpisodeResult]] = {}
     for protocol in PROTOCOLS:
         proto = replace(settings, deterministic=protocol == "mean_action")
@@ -181,8 +194,12 @@ def protocol_summary(
 ) -> dict[str, float]:
     """Mean and population std over episodes of every measured quantity."""
     out: dict[str, float] = {}
-    for key in ("distance", "power_reward", "ground_truth_return", "dx", "dy", "final_yaw"):
-        values = np.array([getattr(e, key) for e in episodes], dtype=float)
+    keys = ("distance", "power_reward", "ground_truth_return", "dx", "dy", "final_yaw")
+    for key in (*keys, "terminations"):
+        raw = [getattr(e, key) for e in episodes]
+        if any(v is None for v in raw):
+            continue  # a quantity the task does not have (module docstring of EpisodeResult)
+        values = np.array(raw, dtype=float)
         out[f"{key}_mean"] = float(values.mean())
         out[f"{key}_std"] = float(values.std())
     out["n_moved_min_distance"] = int(sum(e.distance >= min_distance for e in episodes))

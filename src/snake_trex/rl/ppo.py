@@ -45,15 +45,15 @@ from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import SubprocVecEnv, VecEnv
 
 from snake_trex.envs.curriculum import CurriculumWrapper, TargetVelocityCurriculum
-from snake_trex.envs.snake import PlanarSnakeEnv
+from snake_trex.envs.tasks import SNAKE, make_task_env, monitor_keywords
 from snake_trex.rl.ppo_config import ALLOWED_N_ENVS, PPOConfig
 from snake_trex.rl.ppo_update import LeanPPO
 from snake_trex.rl.vec_env import LeanDummyVecEnv
 
 __all__ = ["ALLOWED_N_ENVS", "MONITOR_KEYWORDS", "PPOConfig", "make_ppo", "make_vec_env"]
 
-MONITOR_KEYWORDS = ("episode_distance", "episode_power_reward", "target_velocity")
-"""Info keys of an episode's last step that ``Monitor`` copies into its episode record."""
+MONITOR_KEYWORDS = monitor_keywords(SNAKE)
+"""Info keys of the snake's last step that ``Monitor`` copies into its episode record."""
 
 
 def _schedule(value: float, kind: str) -> float | Callable[[float], float]:
@@ -67,16 +67,19 @@ def _linear(value: float, progress_remaining: float) -> float:
     return value * progress_remaining
 
 
-def _make_snake(
+def _make_env(
     rank: int,
     n_envs: int,
     env_kwargs: dict[str, Any],
     curriculum: TargetVelocityCurriculum | None,
 ) -> gym.Env:
-    env: gym.Env = PlanarSnakeEnv(**env_kwargs)
+    """One environment of ``env_kwargs["task"]`` (default: the snake), in a ``Monitor``."""
+    kwargs = dict(env_kwargs)
+    task = kwargs.pop("task", SNAKE)
+    env: gym.Env = make_task_env(task, **kwargs)
     if curriculum is not None:
         env = CurriculumWrapper(env, curriculum, rank=rank, n_envs=n_envs)
-    return Monitor(env, info_keywords=MONITOR_KEYWORDS)
+    return Monitor(env, info_keywords=monitor_keywords(task))
 
 
 def make_vec_env(
@@ -85,7 +88,8 @@ def make_vec_env(
     curriculum: TargetVelocityCurriculum | None = None,
     vec_env: Literal["dummy", "threads", "subproc"] = "dummy",
 ) -> VecEnv:
-    """``n_envs`` snakes (each in a ``Monitor``), stepped together.
+    """``n_envs`` environments of ``env_kwargs["task"]`` (the snake by default), each in a
+    ``Monitor``, stepped together (a curriculum is the snake's only).
 
     ``dummy``: one after the other in this process (:class:`LeanDummyVecEnv`, SB3's
     ``DummyVecEnv`` without its per-step deep copy); ``threads``: the same with the
@@ -94,7 +98,7 @@ def make_vec_env(
     the algorithm (SB3 seeds copy i with ``seed + i``).
     """
     fns = [
-        functools.partial(_make_snake, rank, n_envs, dict(env_kwargs or {}), curriculum)
+        functools.partial(_make_env, rank, n_envs, dict(env_kwargs or {}), curriculum)
         for rank in range(n_envs)
     ]
     if vec_env == "subproc":

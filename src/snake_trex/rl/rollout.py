@@ -2,10 +2,18 @@
 
 Per step the roll-out stores the observation *reached* by the step (the state the
 step's reward belongs to; the learned-reward wrapper scores the same state), the
-distance d, the total reward r (eq. 2.30a) and the power reward r^p (eq. 2.29a).
+distance d, the total reward r (eq. 2.30a) and the power reward r^p (eq. 2.29a; the
+snake only).
 
 Whether the checkpoints act deterministically (the Gaussian's mean) or sample, and the
-target velocity of the roll-outs, are parameters (docs/rl.md, "Demonstrations").
+target velocity of the roll-outs (the snake's; None for a standard task), are
+parameters (docs/rl.md, "Demonstrations").
+
+An episode that ends before Λ steps (a Hopper that falls: ``terminated``, or a task's
+own time limit shorter than Λ) is followed by a reset, and the roll-out goes on until
+it has Λ steps, as T-REX's MuJoCo roll-outs went on to a minimum length; the step that
+terminated is marked in the trajectory's ``terminated``, and the reached state stored
+for it is the terminal one.
 
 The checkpoints are independent (each is rolled out from a reset with its own seed), so
 ``workers`` processes may share them out; the trajectories are the same bytes for any
@@ -19,9 +27,11 @@ import logging
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
+import gymnasium as gym
 import numpy as np
 
-from snake_trex.envs.snake import EPISODE_LENGTH, PlanarSnakeEnv
+from snake_trex.envs.snake import EPISODE_LENGTH
+from snake_trex.envs.tasks import make_task_env
 from snake_trex.preference.trajectories import Trajectory
 from snake_trex.rl.actor import NumpyGaussianActor
 from snake_trex.rl.checkpoints import Checkpoint, load_checkpoint
@@ -31,43 +41,60 @@ log = logging.getLogger(__name__)
 
 @dataclass(frozen=True)
 class RolloutSettings:
-    """How a policy is rolled out: Λ steps at a fixed target velocity, sampled or not."""
+    """How a policy is rolled out: Λ steps (at a fixed target velocity for the snake; None
+    for a task without one), sampled or not."""
 
     steps: int = EPISODE_LENGTH
-    target_velocity: float = 0.1
+    target_velocity: float | None = 0.1
     deterministic: bool = False
     seed: int = 0
 
     def __post_init__(self) -> None:
         if self.steps <= 0:
             raise ValueError(f"steps: must be positive, got {self.steps}")
-        if not self.target_velocity >= 0:
+        if self.target_velocity is not None and not self.target_velocity >= 0:
             raise ValueError(f"target_velocity: must be >= 0, got {self.target_velocity}")
 
 
 def rollout(
     actor: NumpyGaussianActor,
-    env: PlanarSnakeEnv,
+    env: gym.Env,
     settings: RolloutSettings,
     timestep: int,
     seed: int,
 ) -> Trajectory:
-    """One episode of ``actor`` in ``env``; ``seed`` seeds the reset and the sampling."""
+    """Λ steps of ``actor`` in ``env`` from a reset seeded with ``seed`` (which also seeds
+    the sampling); an episode that ends early is followed by a reset (module docstring).
+
+    For the snake (an env with ``episode_length``) the episode is made Λ steps long.
+    """
     rng = None if settings.deterministic else np.random.default_rng(seed)
-    env.episode_length = settings.steps
-    obs, _ = env.reset(seed=seed, options={"target_velocity": settings.target_velocity})
+    if hasattr(env, "episode_length"):
+        env.episode_length = settings.steps
+    options = None
+    if settings.target_velocity is not None:
+        options = {"target_velocity": settings.target_velocity}
+    obs, _ = env.reset(seed=seed, options=options)
     n = settings.steps
     states = np.empty((n, obs.shape[0]), dtype=np.float32)
     distance = np.empty(n)
     reward = np.empty(n)
-    power = np.empty(n)
+    power: np.ndarray | None = np.empty(n)
+    terminated = np.zeros(n, dtype=bool)
     for k in range(n):
-        obs, r, _, _, info = env.step(actor.act(obs.astype(np.float64), rng))
+        obs, r, ended, truncated, info = env.step(actor.act(obs.astype(np.float64), rng))
         states[k] = obs
         distance[k] = info["distance"]
         reward[k] = r
-        power[k] = info["reward_power"]
-    return Trajectory(states, distance, reward, power, timestep)
+        if power is not None:
+            if "reward_power" in info:
+                power[k] = info["reward_power"]
+            else:
+                power = None  # a task without a power reward
+        terminated[k] = ended
+        if (ended or truncated) and k < n - 1:
+            obs, _ = env.reset(options=options)
+    return Trajectory(states, distance, reward, power, timestep, terminated)
 
 
 def rollout_checkpoints(
@@ -94,7 +121,7 @@ def rollout_checkpoints(
         return list(_progress(pool.map(_rollout_job, jobs), len(jobs), progress))
 
 
-_ENV: dict[str, PlanarSnakeEnv] = {}  # one snake per process, reused (reset per checkpoint)
+_ENV: dict[str, gym.Env] = {}  # one environment per process, reused (reset per checkpoint)
 
 
 def _rollout_job(job: tuple[int, Checkpoint, RolloutSettings, dict]) -> Trajectory:
@@ -106,8 +133,8 @@ def _rollout_job(job: tuple[int, Checkpoint, RolloutSettings, dict]) -> Trajecto
 
         torch.set_num_threads(1)
         _ENV.clear()
-        _ENV[key] = PlanarSnakeEnv(**env_kwargs)
-    model, vec_normalize = load_checkpoint(ckpt)
+        _ENV[key] = make_task_env(**env_kwargs)
+    model, vec_normalize = load_checkpoint(ckpt, env_kwargs=env_kwargs)
     actor = NumpyGaussianActor.from_sb3(model, vec_normalize)
     traj = rollout(actor, _ENV[key], settings, ckpt.timestep, settings.seed + i)
     log.debug(

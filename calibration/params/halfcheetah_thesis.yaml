@@ -1,0 +1,98 @@
+# Calibration pipeline (docs/calibration.md): HalfCheetah-v5, setting (b), the thesis' set-up
+# on T-REX's benchmark. The same demonstrations as halfcheetah_trex.yaml: the sections env,
+# demonstrator, rollout, controls and evaluation are the same in both files (tested), and
+# the settings differ only in the pieces docs/calibration.md lists.
+# Validated by the same code as ../../params.yaml (snake_trex.config).
+
+env:
+  task: HalfCheetah-v5     # Gymnasium's task, its own reward and 1000-step time limit
+
+demonstrator:              # the thesis' PPO (table A.1) on the task's true reward
+  total_timesteps: 500000  # 100 checkpoints; the training ones (first 60, <= 300 k steps)
+                           # stay far below PPO's level on the task (docs/calibration.md)
+  n_steps_total: 2048
+  clip_range: 0.2
+  ent_coef: 0.0
+  n_epochs: 10
+  learning_rate: 0.0003
+  batch_size: 64
+  gamma: 0.99
+  gae_lambda: 0.95
+  schedule: linear
+  n_envs: 8
+  vec_env: threads
+  update: numpy
+  inference: numpy
+  net_arch: [64, 64]
+  log_std_init: 0.0        # std 1.0: PPO1/PPO2's and SB3's default (the snake's -1 is the snake's)
+  vf_coef: 0.5
+  max_grad_norm: 0.5
+  clip_obs: 5.0
+  seed: 0
+  checkpoint_every: 5000   # as the thesis (4.1)
+
+rollout:
+  steps: 1000              # one episode of the task's 1000 steps (Hopper: resets after a fall)
+  deterministic: false     # sampled actions, as T-REX's --stochastic demonstrations
+  seed: 0
+  workers: 2
+
+data:
+  n_train: 60              # checkpoints 5 k .. 300 k train, 305 k .. 500 k test (extrapolation)
+  n_test: 40
+  n_sub: 334               # 60 x 334 sub-trajectories -> 10,020 pairs, T-REX's |D| = 10,000
+  sub_len: 50              # λ = 50 (4.1)
+
+reward_net:                # table A.3
+  approaches: [pair, naive_triplet]
+  seeds: [0, 1, 2]
+  split_ratio: 0.9
+  epochs: 15
+  lr: 0.00005
+  optimizer: adam
+  batch_size: 64
+  loss: thesis_bce
+  keep: best_val_loss
+  matmul_precision: medium
+  input_normalization: none
+  weight_decay: 0.0
+
+policy:                    # table A.2; the wrapper as the snake pipeline has it
+  total_timesteps: 1000000
+  n_steps_total: 2048
+  clip_range: 0.2
+  ent_coef: 0.0
+  n_epochs: 10
+  learning_rate: 0.0003
+  batch_size: 64
+  gamma: 0.99
+  gae_lambda: 0.95
+  schedule: linear
+  n_envs: 8
+  vec_env: threads
+  update: numpy
+  inference: numpy
+  net_arch: [64, 64]
+  log_std_init: 0.0
+  vf_coef: 0.5
+  max_grad_norm: 0.5
+  clip_obs: 5.0
+  agents: [0, 1, 2]        # 3 agents per approach (time budget, docs/calibration.md)
+  normalize_reward: true
+  min_distance: 1.0
+  reward_ensemble: single  # one net per agent (the thesis)
+  ensemble_std_weight: 1.0
+  reward_bound: none
+  ctrl_cost: 0.0
+  net_normalization: none
+  net_clip: 10.0
+  evaluation_seeds: [0, 1, 2, 3, 4]
+  table_protocol: mean_action
+
+controls:
+  kinds: [untrained, ground_truth]
+  seed: 0
+
+evaluation:
+  random_permutations: 10000
+  random_seed: 0
