@@ -91,6 +91,8 @@ stages:
       - src/snake_trex/commands/_common.py
       - src/snake_trex/commands/reward.py
       - src/snake_trex/config.py
+      - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/task_ids.py
       - src/snake_trex/io.py
       - src/snake_trex/pipeline/__init__.py
       - src/snake_trex/pipeline/provenance.py
@@ -118,6 +120,8 @@ stages:
       - src/snake_trex/commands/_common.py
       - src/snake_trex/commands/reward.py
       - src/snake_trex/config.py
+      - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
       - src/snake_trex/pipeline/__init__.py
@@ -317,6 +321,8 @@ stages:
       - src/snake_trex/commands/_common.py
       - src/snake_trex/commands/report.py
       - src/snake_trex/config.py
+      - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
       - src/snake_trex/pipeline/__init__.py
@@ -349,6 +355,8 @@ stages:
       - src/snake_trex/commands/_common.py
       - src/snake_trex/commands/report.py
       - src/snake_trex/config.py
+      - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
       - src/snake_trex/pipeline/__init__.py
@@ -387,6 +395,8 @@ stages:
       - src/snake_trex/commands/_common.py
       - src/snake_trex/commands/compare.py
       - src/snake_trex/config.py
+      - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
       - src/snake_trex/pipeline/__init__.py
@@ -447,6 +457,8 @@ stages:
       - src/snake_trex/commands/_common.py
       - src/snake_trex/commands/evaluation.py
       - src/snake_trex/config.py
+      - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
       - src/snake_trex/pipeline/__init__.py
@@ -482,6 +494,8 @@ stages:
       - src/snake_trex/commands/_common.py
       - src/snake_trex/commands/report.py
       - src/snake_trex/config.py
+      - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
       - src/snake_trex/pipeline/__init__.py

@@ -598,6 +598,7 @@ stages:
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/report/__init__.py
     - ../src/snake_trex/report/calibration.py
+    - ../src/snake_trex/report/calibration_files.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/curves.py
     - ../src/snake_trex/rl/ppo_config.py
@@ -1205,6 +1206,7 @@ stages:
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/report/__init__.py
     - ../src/snake_trex/report/calibration.py
+    - ../src/snake_trex/report/calibration_files.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/curves.py
     - ../src/snake_trex/rl/ppo_config.py

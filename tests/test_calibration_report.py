@@ -20,8 +20,8 @@ from snake_trex.report.calibration import (
     demonstration_summary,
     goal_verdict,
     learned_return_end,
-    load_task,
 )
+from snake_trex.report.calibration_files import load_task
 from snake_trex.rl.curves import format_curve
 
 runner = CliRunner()

@@ -177,7 +177,7 @@ def test_rl_commands_reject_missing_and_corrupt_nets_and_agents(tmp_path: Path) 
     result = runner.invoke(
         app, ["evaluate-policy", "--params", params, "--policy", str(agent), "--out", str(out)]
     )
-    assert result.exit_code == 2 and "vecnormalize.pkl" in result.output
+    assert result.exit_code == 2 and "ckpt_00000000.zip" in result.output  # read first
     assert "Traceback" not in result.output and not out.exists()
     demos = tmp_path / "demos.npz"
     result = runner.invoke(
@@ -242,11 +242,12 @@ def test_validation_models_carry_no_values_of_their_own() -> None:
     from snake_trex import config
 
     models = [v for v in vars(config).values() if isinstance(v, type) and issubclass(v, BaseModel)]
+    # None is "absent" (a key only the snake has, refused for a standard task), no value
     with_defaults = {
         f"{m.__name__}.{name}"
         for m in models
         for name, field in m.model_fields.items()
-        if not field.is_required() and name != "eval_batch_size"
+        if not field.is_required() and name != "eval_batch_size" and field.default is not None
     }
     assert with_defaults == set(), with_defaults
 

@@ -14,17 +14,32 @@ from snake_trex.cli import app
 from snake_trex.pipeline.deps import required_files, stage_commands, uncovered
 
 STAGES = yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"]
+CALIBRATION = ROOT / "calibration"  # the calibration pipeline, its paths relative to it
+CALIBRATION_STAGES = yaml.safe_load((CALIBRATION / "dvc.yaml").read_text())["stages"]
 COMMANDS = {c.name: c.callback for c in app.registered_commands}
+ALL_STAGES = [(ROOT, name, spec) for name, spec in STAGES.items()] + [
+    (CALIBRATION, name, spec) for name, spec in CALIBRATION_STAGES.items()
+]
 
 
-@pytest.mark.parametrize("stage", sorted(STAGES))
-def test_stage_deps_cover_the_code_it_reaches(stage: str) -> None:
-    spec = STAGES[stage]
+@pytest.mark.parametrize(
+    ("root", "stage", "spec"),
+    ALL_STAGES,
+    ids=[f"{root.name}:{stage}" for root, stage, _ in ALL_STAGES],
+)
+def test_stage_deps_cover_the_code_it_reaches(root, stage: str, spec: dict) -> None:  # type: ignore[no-untyped-def]
     for name in stage_commands(spec["cmd"]):
         files = required_files(COMMANDS[name])
         assert files, name
-        missing = uncovered(files, spec.get("deps", []), ROOT)
+        missing = uncovered(files, spec.get("deps", []), root)
         assert not missing, f"stage {stage} ({name}) reaches files not in its deps: {missing}"
+
+
+def test_an_incomplete_calibration_stage_is_caught() -> None:
+    spec = CALIBRATION_STAGES["policy_trex_hopper"]
+    deps = [d for d in spec["deps"] if d != "../src/snake_trex/rl/learned_reward.py"]
+    missing = uncovered(required_files(COMMANDS["train-policy"]), deps, CALIBRATION)
+    assert missing == ["../src/snake_trex/rl/learned_reward.py"]
 
 
 def _without(stage: str, dep: str) -> list[str]:
@@ -69,9 +84,13 @@ def test_every_output_lies_under_the_outputs_provenance_ignores() -> None:
     # an output elsewhere would make every later stage's record "-dirty" in a run.
     from snake_trex.pipeline.provenance import PIPELINE_OUTPUTS
 
-    for name, stage in STAGES.items():
+    for root, name, stage in ALL_STAGES:
         spec = stage.get("do", stage)
         for kind in ("outs", "metrics", "plots"):
             for out in spec.get(kind, []):
                 path = out if isinstance(out, str) else next(iter(out))
-                assert path.split("/")[0] in PIPELINE_OUTPUTS, (name, path)
+                top = str((root / path).relative_to(ROOT)).split("/")
+                assert top[0] in PIPELINE_OUTPUTS or "/".join(top[:2]) in PIPELINE_OUTPUTS, (
+                    name,
+                    path,
+                )

@@ -78,6 +78,9 @@ def test_a_standard_task_trajectory_has_no_power_reward_and_counts_terminations(
     with pytest.raises(ValueError, match="without a power reward"):
         cumulative_power_rewards([t])
     assert _traj(0).n_terminations == 0  # no terminated given: no step terminated
+    # return and distance are the first episode's (up to the first termination)
+    assert t.episode_length == 2 and t.cumulative_reward == 2.0 and t.cumulative_distance == 2.0
+    assert _traj(0).episode_length == 5 and _traj(0).cumulative_reward == 10.0
 
 
 def test_a_standard_task_round_trips_and_refuses_another_task(tmp_path: Path) -> None:
@@ -290,7 +293,8 @@ def test_subtrajectories_of_a_trajectory_with_terminations_stay_in_bounds() -> N
     pool = sample_subtrajectories(trajs, n_sub=50, sub_len=20, rng=rng)
     assert pool.states.shape == (150, 20, 11)
     assert np.all(pool.start <= 60 - 20 - 1)
-    assert pool.trajectory_return.tolist() == np.repeat([0.0, 60.0, 120.0], 50).tolist()
+    # the first episode (10 steps to the first fall) is what the return measures
+    assert pool.trajectory_return.tolist() == np.repeat([0.0, 10.0, 20.0], 50).tolist()
     with pytest.raises(ValueError, match="different observation sizes"):
         sample_subtrajectories([trajs[0], _traj(0, 60)], 2, 20, rng)
 

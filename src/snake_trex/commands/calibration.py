@@ -25,7 +25,8 @@ def calibration_report(
     """
     p = load_params_or_exit(params)
     from snake_trex.io import FileProblem, atomic_write, atomic_write_text
-    from snake_trex.report.calibration import build_report, load_task, summary_json
+    from snake_trex.report.calibration import build_report, summary_json
+    from snake_trex.report.calibration_files import load_task
 
     try:
         inputs = load_task(results, task)

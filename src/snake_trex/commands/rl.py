@@ -127,7 +127,8 @@ def rollout(
         }
         if p.env.is_snake:
             totals["power_reward"] = [t.cumulative_power_reward for t in trajectories]
-        else:  # a task whose episodes can end early: falls per roll-out (the snake has none)
+        else:  # a task whose episodes can end early (the snake's never do)
+            totals["episode_steps"] = [t.episode_length for t in trajectories]
             totals["terminations"] = [t.n_terminations for t in trajectories]
         write_metrics(summary, totals, params, "rollout", start)
     if curve is not None:

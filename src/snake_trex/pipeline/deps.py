@@ -15,6 +15,7 @@ from __future__ import annotations
 import ast
 import importlib.util
 import inspect
+import os
 import textwrap
 from collections.abc import Callable, Iterable
 from pathlib import Path
@@ -125,12 +126,13 @@ def module_files(modules: Iterable[str]) -> set[Path]:
 
 
 def uncovered(files: Iterable[Path], deps: Iterable[str], root: Path) -> list[str]:
-    """Files (relative to ``root``) not equal to or inside any of the ``deps`` paths."""
+    """Files (relative to ``root``, the dvc.yaml's directory: ``../src/...`` for a pipeline in
+    a subdirectory) not equal to or inside any of the ``deps`` paths."""
     dep_paths = [(root / d).resolve() for d in deps]
     missing = []
     for f in sorted(files):
         if not any(f == d or d in f.parents for d in dep_paths):
-            missing.append(str(f.relative_to(root)))
+            missing.append(os.path.relpath(f, root.resolve()))
     return missing
 
 

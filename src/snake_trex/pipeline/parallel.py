@@ -57,8 +57,7 @@ def stage_graph(root: Path) -> dict[str, set[str]]:
         graph = repo.index.graph
         mine = [s for s in graph.nodes if Path(s.path).resolve() == own]
         return {
-            stage.addressing: {up.addressing for up in graph.successors(stage)}
-            for stage in mine
+            stage.addressing: {up.addressing for up in graph.successors(stage)} for stage in mine
         }
 
 

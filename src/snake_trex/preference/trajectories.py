@@ -9,6 +9,11 @@ reward otherwise), the power-consumption reward ``r^p`` (eq. 2.29a; the snake on
 termination (a Hopper that fell; the roll-out then resets and goes on, so a trajectory
 always has Λ steps, as T-REX's MuJoCo roll-outs went on to a minimum length).
 
+The measures of a trajectory (its return ``Σ r``, distance and power reward) are those
+of its first episode, the episode as the task defines it; the steps after a reset only
+add states (for sub-trajectories).  For the snake and HalfCheetah, whose episodes never
+terminate early, that is all Λ steps.
+
 ``timestep`` is the checkpoint's *environment timestep count* (``5000 * i`` in the
 thesis, whose policy was checkpointed every 5000th step), not the checkpoint index
 ``i``.  The total timestep of a sub-trajectory is ``t_i + l_k`` (section 4.2); with
@@ -128,14 +133,23 @@ class Trajectory:
         return int(self.states.shape[0])
 
     @property
+    def episode_length(self) -> int:
+        """Steps of the roll-out's first episode: up to and including its first terminated
+        step, else all Λ (the snake's and HalfCheetah's episodes never terminate)."""
+        ends = np.flatnonzero(self.terminated)
+        return int(ends[0]) + 1 if ends.size else self.length
+
+    @property
     def cumulative_reward(self) -> float:
-        """Undiscounted ground-truth return ``g = Σ r`` (section 5.3)."""
-        return float(self.reward.sum())
+        """Undiscounted ground-truth return ``g = Σ r`` (section 5.3) of the first episode
+        (:attr:`episode_length` steps: all Λ unless the task terminated early), the return
+        of the episode as the task defines it; the steps after a reset only give states."""
+        return float(self.reward[: self.episode_length].sum())
 
     @property
     def cumulative_distance(self) -> float:
-        """Cumulative distance ``g^d = Σ d`` in metres (section 5.2)."""
-        return float(self.distance.sum())
+        """Cumulative distance ``g^d = Σ d`` in metres (section 5.2) of the first episode."""
+        return float(self.distance[: self.episode_length].sum())
 
     @property
     def obs_dim(self) -> int:
@@ -144,9 +158,11 @@ class Trajectory:
 
     @property
     def cumulative_power_reward(self) -> float | None:
-        """Cumulative power-consumption reward ``g^{r^p} = Σ r^p`` (section 5.2); None for a
-        task without a power reward."""
-        return None if self.power_reward is None else float(self.power_reward.sum())
+        """Cumulative power-consumption reward ``g^{r^p} = Σ r^p`` (section 5.2) of the first
+        episode; None for a task without a power reward."""
+        if self.power_reward is None:
+            return None
+        return float(self.power_reward[: self.episode_length].sum())
 
     @property
     def n_terminations(self) -> int:

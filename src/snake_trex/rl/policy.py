@@ -120,10 +120,11 @@ PROTOCOLS = ("mean_action", "sampled")
 class EpisodeResult:
     """One evaluation episode of Λ steps (section 5.2) and where the snake ended up.
 
-    For a standard task ``distance`` and ``dx`` are the torso's x displacement summed
-    over the steps (over every episode of a roll-out that reset, see
-    :mod:`snake_trex.rl.rollout`), ``terminations`` counts the falls, and the snake's
-    ``power_reward``, ``dy`` and ``final_yaw`` are None.
+    The measures are those of the roll-out's first episode (:mod:`snake_trex.rl.rollout`
+    goes on after an early termination): ``steps`` is its length (Λ unless the task
+    terminated, e.g. a Hopper fell), ``terminations`` counts the falls within Λ steps.
+    For a standard task ``distance`` and ``dx`` are the torso's x displacement over the
+    episode, and the snake's ``power_reward``, ``dy`` and ``final_yaw`` are None.
     """
 
     seed: int
@@ -133,6 +134,7 @@ class EpisodeResult:
     dx: float
     dy: float | None
     final_yaw: float | None
+    steps: int = 0
     terminations: int = 0
 
     def to_dict(self) -> dict[str, float]:
@@ -150,6 +152,7 @@ def summarize_episode(traj: Trajectory, start: tuple, end: tuple, seed: int) -> 
         dx=end[0] - start[0] if planar else traj.cumulative_distance,
         dy=end[1] - start[1] if planar else None,
         final_yaw=math.remainder(end[2], 2 * math.pi) if planar else None,
+        steps=traj.episode_length,
         terminations=traj.n_terminations,
     )
 
@@ -195,7 +198,7 @@ def protocol_summary(
     """Mean and population std over episodes of every measured quantity."""
     out: dict[str, float] = {}
     keys = ("distance", "power_reward", "ground_truth_return", "dx", "dy", "final_yaw")
-    for key in (*keys, "terminations"):
+    for key in (*keys, "steps", "terminations"):
         raw = [getattr(e, key) for e in episodes]
         if any(v is None for v in raw):
             continue  # a quantity the task does not have (module docstring of EpisodeResult)

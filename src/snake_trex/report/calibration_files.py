@@ -1,0 +1,153 @@
+"""The calibration report's I/O: reading the metric files (:mod:`~snake_trex.report.calibration`).
+
+Every problem raises :class:`~snake_trex.io.FileProblem` naming the file: a missing
+directory or file, malformed JSON, a metrics file of an unexpected shape.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+from snake_trex.io import FileProblem
+from snake_trex.report.calibration import (
+    PROTOCOLS,
+    SUMMARY_KEYS,
+    AgentMetrics,
+    ControlMetrics,
+    TaskInputs,
+    setting_key,
+)
+
+
+def read_json_file(path: Path) -> Any:
+    """Parsed JSON of ``path``; :class:`FileProblem` if missing or not JSON."""
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise FileProblem(path, "file is missing") from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise FileProblem(path, f"not readable JSON ({err})") from None
+
+
+def _number(value: Any, path: Path, key: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+        raise FileProblem(path, f"{key}: expected a finite number, got {value!r}")
+    return float(value)
+
+
+def _numbers(data: Mapping[str, Any], key: str, path: Path) -> list[float]:
+    values = data.get(key)
+    if not isinstance(values, list):
+        raise FileProblem(path, f"{key}: expected a list of numbers")
+    return [_number(v, path, f"{key}[{i}]") for i, v in enumerate(values)]
+
+
+def _mapping(value: Any, path: Path, key: str) -> Mapping[str, Any]:
+    if not isinstance(value, dict):
+        raise FileProblem(path, f"{key}: expected an object, got {type(value).__name__}")
+    return value
+
+
+def _protocol_summaries(data: Any, path: Path) -> dict[str, dict[str, float]]:
+    """The ``mean_action`` and ``sampled`` summaries of an evaluate-policy file."""
+    protocols = _mapping(_mapping(data, path, "<root>").get("protocols"), path, "protocols")
+    out = {}
+    for name in PROTOCOLS:
+        where = f"protocols.{name}.summary"
+        proto = _mapping(protocols.get(name), path, f"protocols.{name}")
+        summary = _mapping(proto.get("summary"), path, where)
+        out[name] = {k: _number(summary.get(k), path, f"{where}.{k}") for k in SUMMARY_KEYS}
+    return out
+
+
+def load_demonstrations(path: Path) -> tuple[list[float], list[float]]:
+    """Timesteps and true returns of a ``rollout --summary`` file."""
+    data = _mapping(read_json_file(path), path, "<root>")
+    timesteps = _numbers(data, "timestep", path)
+    returns = _numbers(data, "return", path)
+    if len(timesteps) != len(returns):
+        raise FileProblem(path, f"{len(timesteps)} timesteps but {len(returns)} returns")
+    return timesteps, returns
+
+
+def load_agent(path: Path, setting: str) -> AgentMetrics:
+    """One agent's evaluate-policy file; its name must be ``<approach>_<agent>.json``."""
+    data = read_json_file(path)
+    summaries = _protocol_summaries(data, path)
+    approach, agent = data.get("approach"), data.get("agent")
+    if not isinstance(approach, str) or not approach:
+        raise FileProblem(path, f"approach: expected a name, got {approach!r}")
+    if isinstance(agent, bool) or not isinstance(agent, int):
+        raise FileProblem(path, f"agent: expected an integer, got {agent!r}")
+    if path.stem != f"{approach}_{agent}":
+        raise FileProblem(path, f"holds agent {approach}_{agent}, not {path.stem}")
+    return AgentMetrics(setting, approach, agent, summaries["mean_action"], summaries["sampled"])
+
+
+def load_control(path: Path) -> ControlMetrics:
+    """One control's evaluate-policy file; its name must be ``<kind>.json``."""
+    data = read_json_file(path)
+    summaries = _protocol_summaries(data, path)
+    kind = data.get("control")
+    if kind != path.stem:
+        raise FileProblem(path, f"control: expected {path.stem!r}, got {kind!r}")
+    return ControlMetrics(kind, summaries["mean_action"], summaries["sampled"])
+
+
+def load_learned_return(path: Path) -> list[float]:
+    """The ``learned_return`` column of a learning curve (:mod:`snake_trex.rl.curves`)."""
+    from snake_trex.rl.curves import read_curve
+
+    if not path.is_file():
+        raise FileProblem(path, "file is missing")
+    try:
+        return [float(v) for v in read_curve(path)["learned_return"]]
+    except ValueError as err:
+        message = str(err)
+        prefix = f"{path}: "
+        raise FileProblem(
+            path, message[len(prefix) :] if message.startswith(prefix) else message
+        ) from None
+
+
+def _directory(path: Path) -> Path:
+    if not path.is_dir():
+        raise FileProblem(path, "directory is missing")
+    return path
+
+
+def load_task(results: Path, task: str) -> TaskInputs:
+    """Read ``<results>/<task>/``: demonstrations, every setting's agents and curves, controls.
+
+    Settings are the directories of ``metrics/`` other than ``control``; each must hold
+    at least one agent, and each agent its curve in ``curves/<setting>/``.
+    """
+    root = _directory(results / task)
+    metrics = _directory(root / "metrics")
+    timesteps, returns = load_demonstrations(metrics / "demonstrations.json")
+    settings = sorted(
+        (p.name for p in metrics.iterdir() if p.is_dir() and p.name != "control"),
+        key=setting_key,
+    )
+    if not settings:
+        raise FileProblem(metrics, "no setting directories (e.g. trex/, thesis/)")
+    agents: list[AgentMetrics] = []
+    learned: dict[tuple[str, str, int], list[float]] = {}
+    for setting in settings:
+        files = sorted((metrics / setting).glob("*.json"))
+        if not files:
+            raise FileProblem(metrics / setting, "no agent metrics (<approach>_<agent>.json)")
+        for path in files:
+            a = load_agent(path, setting)
+            agents.append(a)
+            curve = root / "curves" / setting / f"{path.stem}.tsv"
+            learned[(setting, a.approach, a.agent)] = load_learned_return(curve)
+    control_dir = _directory(metrics / "control")
+    controls = {c.kind: c for c in map(load_control, sorted(control_dir.glob("*.json")))}
+    if "untrained" not in controls:
+        raise FileProblem(control_dir / "untrained.json", "file is missing")
+    return TaskInputs(timesteps, returns, agents, learned, controls)
