@@ -2,8 +2,9 @@
 # Gymnasium's HalfCheetah-v5 and Hopper-v5, where T-REX is known to beat its
 # demonstrations, with T-REX's recipe (trex) beside the thesis' set-up (thesis) on the
 # same demonstrations. Run with `make calibrate`, not by `make repro`.
-# Paths are relative to this directory (calibration/). Source deps: every file a
-# stage's `repro` command can reach (tests/test_dvc_deps.py checks this file too).
+# Written by calibration/generate.py: edit that, not this file. Paths are relative to
+# this directory. Source deps: every file a stage's `repro` command can reach
+# (tests/test_dvc_deps.py checks this file too, and that the generator writes it so).
 # Large artifacts (data/, models/) are DVC-cached; results/ is committed to git.
 stages:
   demonstrate_halfcheetah:
@@ -284,7 +285,7 @@ stages:
         y: ground_truth_return
   reward_net_thesis_halfcheetah:
     matrix:
-      approach:
+      approach: &id002
       - pair
       - naive_triplet
       seed:
@@ -368,10 +369,8 @@ stages:
     - results/halfcheetah/ranking/thesis.json:
         cache: false
   policy_thesis_halfcheetah:
-    matrix: &id002
-      approach:
-      - pair
-      - naive_triplet
+    matrix: &id003
+      approach: *id002
       agent:
       - 0
       - 1
@@ -423,7 +422,7 @@ stages:
     outs:
     - models/halfcheetah/thesis/policy/${item.approach}_${item.agent}
   evaluate_thesis_halfcheetah:
-    matrix: *id002
+    matrix: *id003
     cmd: repro evaluate-policy --params params/halfcheetah_thesis.yaml --policy models/halfcheetah/thesis/policy/${item.approach}_${item.agent}
       --out results/halfcheetah/metrics/thesis/${item.approach}_${item.agent}.json --curve results/halfcheetah/curves/thesis/${item.approach}_${item.agent}.tsv
     deps:
@@ -470,6 +469,758 @@ stages:
         cache: false
     plots:
     - results/halfcheetah/curves/thesis/${item.approach}_${item.agent}.tsv:
+        cache: false
+        x: timestep
+        y: ground_truth_return
+  reward_net_switch_labels_halfcheetah:
+    matrix:
+      approach: &id004
+      - trex_pair
+      seed:
+      - 0
+      - 1
+      - 2
+    cmd: repro train-reward --params params/halfcheetah_switch_labels.yaml --approach ${item.approach}
+      --seed ${item.seed} --demonstrations data/halfcheetah/demonstrations.npz --out models/halfcheetah/switch_labels/reward/${item.approach}_${item.seed}.pt
+      --metrics results/halfcheetah/reward/switch_labels/${item.approach}_${item.seed}.json --no-progress
+    deps:
+    - data/halfcheetah/demonstrations.npz
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/halfcheetah_switch_labels.yaml:
+      - data
+      - reward_net
+    outs:
+    - models/halfcheetah/switch_labels/reward/${item.approach}_${item.seed}.pt
+    metrics:
+    - results/halfcheetah/reward/switch_labels/${item.approach}_${item.seed}.json:
+        cache: false
+  ranking_switch_labels_halfcheetah:
+    cmd: repro evaluate-ranking --params params/halfcheetah_switch_labels.yaml --demonstrations data/halfcheetah/demonstrations.npz
+      --reward-dir models/halfcheetah/switch_labels/reward --out results/halfcheetah/ranking/switch_labels.json
+    deps:
+    - data/halfcheetah/demonstrations.npz
+    - models/halfcheetah/switch_labels/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/metrics.py
+    - ../src/snake_trex/evaluation/ranking.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/halfcheetah_switch_labels.yaml:
+      - data
+      - reward_net
+      - evaluation
+    metrics:
+    - results/halfcheetah/ranking/switch_labels.json:
+        cache: false
+  policy_switch_labels_halfcheetah:
+    matrix: &id005
+      approach: *id004
+      agent:
+      - 0
+      - 1
+      - 2
+    cmd: repro train-policy --params params/halfcheetah_switch_labels.yaml --approach ${item.approach}
+      --agent ${item.agent} --reward-dir models/halfcheetah/switch_labels/reward --demonstrations data/halfcheetah/demonstrations.npz
+      --out models/halfcheetah/switch_labels/policy --no-progress
+    deps:
+    - models/halfcheetah/switch_labels/reward/${item.approach}_${item.agent}.pt
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/halfcheetah_switch_labels.yaml:
+      - env
+      - rollout
+      - reward_net
+      - policy
+    outs:
+    - models/halfcheetah/switch_labels/policy/${item.approach}_${item.agent}
+  evaluate_switch_labels_halfcheetah:
+    matrix: *id005
+    cmd: repro evaluate-policy --params params/halfcheetah_switch_labels.yaml --policy models/halfcheetah/switch_labels/policy/${item.approach}_${item.agent}
+      --out results/halfcheetah/metrics/switch_labels/${item.approach}_${item.agent}.json --curve results/halfcheetah/curves/switch_labels/${item.approach}_${item.agent}.tsv
+    deps:
+    - models/halfcheetah/switch_labels/policy/${item.approach}_${item.agent}
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/halfcheetah_switch_labels.yaml:
+      - env
+      - rollout
+      - policy
+    metrics:
+    - results/halfcheetah/metrics/switch_labels/${item.approach}_${item.agent}.json:
+        cache: false
+    plots:
+    - results/halfcheetah/curves/switch_labels/${item.approach}_${item.agent}.tsv:
+        cache: false
+        x: timestep
+        y: ground_truth_return
+  reward_net_switch_loss_halfcheetah:
+    matrix:
+      approach: &id006
+      - pair
+      seed:
+      - 0
+      - 1
+      - 2
+    cmd: repro train-reward --params params/halfcheetah_switch_loss.yaml --approach ${item.approach} --seed
+      ${item.seed} --demonstrations data/halfcheetah/demonstrations.npz --out models/halfcheetah/switch_loss/reward/${item.approach}_${item.seed}.pt
+      --metrics results/halfcheetah/reward/switch_loss/${item.approach}_${item.seed}.json --no-progress
+    deps:
+    - data/halfcheetah/demonstrations.npz
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/halfcheetah_switch_loss.yaml:
+      - data
+      - reward_net
+    outs:
+    - models/halfcheetah/switch_loss/reward/${item.approach}_${item.seed}.pt
+    metrics:
+    - results/halfcheetah/reward/switch_loss/${item.approach}_${item.seed}.json:
+        cache: false
+  ranking_switch_loss_halfcheetah:
+    cmd: repro evaluate-ranking --params params/halfcheetah_switch_loss.yaml --demonstrations data/halfcheetah/demonstrations.npz
+      --reward-dir models/halfcheetah/switch_loss/reward --out results/halfcheetah/ranking/switch_loss.json
+    deps:
+    - data/halfcheetah/demonstrations.npz
+    - models/halfcheetah/switch_loss/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/metrics.py
+    - ../src/snake_trex/evaluation/ranking.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/halfcheetah_switch_loss.yaml:
+      - data
+      - reward_net
+      - evaluation
+    metrics:
+    - results/halfcheetah/ranking/switch_loss.json:
+        cache: false
+  policy_switch_loss_halfcheetah:
+    matrix: &id007
+      approach: *id006
+      agent:
+      - 0
+      - 1
+      - 2
+    cmd: repro train-policy --params params/halfcheetah_switch_loss.yaml --approach ${item.approach} --agent
+      ${item.agent} --reward-dir models/halfcheetah/switch_loss/reward --demonstrations data/halfcheetah/demonstrations.npz
+      --out models/halfcheetah/switch_loss/policy --no-progress
+    deps:
+    - models/halfcheetah/switch_loss/reward/${item.approach}_${item.agent}.pt
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/halfcheetah_switch_loss.yaml:
+      - env
+      - rollout
+      - reward_net
+      - policy
+    outs:
+    - models/halfcheetah/switch_loss/policy/${item.approach}_${item.agent}
+  evaluate_switch_loss_halfcheetah:
+    matrix: *id007
+    cmd: repro evaluate-policy --params params/halfcheetah_switch_loss.yaml --policy models/halfcheetah/switch_loss/policy/${item.approach}_${item.agent}
+      --out results/halfcheetah/metrics/switch_loss/${item.approach}_${item.agent}.json --curve results/halfcheetah/curves/switch_loss/${item.approach}_${item.agent}.tsv
+    deps:
+    - models/halfcheetah/switch_loss/policy/${item.approach}_${item.agent}
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/halfcheetah_switch_loss.yaml:
+      - env
+      - rollout
+      - policy
+    metrics:
+    - results/halfcheetah/metrics/switch_loss/${item.approach}_${item.agent}.json:
+        cache: false
+    plots:
+    - results/halfcheetah/curves/switch_loss/${item.approach}_${item.agent}.tsv:
+        cache: false
+        x: timestep
+        y: ground_truth_return
+  reward_net_switch_training_halfcheetah:
+    matrix:
+      approach: &id008
+      - pair
+      seed:
+      - 0
+      - 1
+      - 2
+    cmd: repro train-reward --params params/halfcheetah_switch_training.yaml --approach ${item.approach}
+      --seed ${item.seed} --demonstrations data/halfcheetah/demonstrations.npz --out models/halfcheetah/switch_training/reward/${item.approach}_${item.seed}.pt
+      --metrics results/halfcheetah/reward/switch_training/${item.approach}_${item.seed}.json --no-progress
+    deps:
+    - data/halfcheetah/demonstrations.npz
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/halfcheetah_switch_training.yaml:
+      - data
+      - reward_net
+    outs:
+    - models/halfcheetah/switch_training/reward/${item.approach}_${item.seed}.pt
+    metrics:
+    - results/halfcheetah/reward/switch_training/${item.approach}_${item.seed}.json:
+        cache: false
+  ranking_switch_training_halfcheetah:
+    cmd: repro evaluate-ranking --params params/halfcheetah_switch_training.yaml --demonstrations data/halfcheetah/demonstrations.npz
+      --reward-dir models/halfcheetah/switch_training/reward --out results/halfcheetah/ranking/switch_training.json
+    deps:
+    - data/halfcheetah/demonstrations.npz
+    - models/halfcheetah/switch_training/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/metrics.py
+    - ../src/snake_trex/evaluation/ranking.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/halfcheetah_switch_training.yaml:
+      - data
+      - reward_net
+      - evaluation
+    metrics:
+    - results/halfcheetah/ranking/switch_training.json:
+        cache: false
+  policy_switch_training_halfcheetah:
+    matrix: &id009
+      approach: *id008
+      agent:
+      - 0
+      - 1
+      - 2
+    cmd: repro train-policy --params params/halfcheetah_switch_training.yaml --approach ${item.approach}
+      --agent ${item.agent} --reward-dir models/halfcheetah/switch_training/reward --demonstrations data/halfcheetah/demonstrations.npz
+      --out models/halfcheetah/switch_training/policy --no-progress
+    deps:
+    - models/halfcheetah/switch_training/reward/${item.approach}_${item.agent}.pt
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/halfcheetah_switch_training.yaml:
+      - env
+      - rollout
+      - reward_net
+      - policy
+    outs:
+    - models/halfcheetah/switch_training/policy/${item.approach}_${item.agent}
+  evaluate_switch_training_halfcheetah:
+    matrix: *id009
+    cmd: repro evaluate-policy --params params/halfcheetah_switch_training.yaml --policy models/halfcheetah/switch_training/policy/${item.approach}_${item.agent}
+      --out results/halfcheetah/metrics/switch_training/${item.approach}_${item.agent}.json --curve results/halfcheetah/curves/switch_training/${item.approach}_${item.agent}.tsv
+    deps:
+    - models/halfcheetah/switch_training/policy/${item.approach}_${item.agent}
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/halfcheetah_switch_training.yaml:
+      - env
+      - rollout
+      - policy
+    metrics:
+    - results/halfcheetah/metrics/switch_training/${item.approach}_${item.agent}.json:
+        cache: false
+    plots:
+    - results/halfcheetah/curves/switch_training/${item.approach}_${item.agent}.tsv:
+        cache: false
+        x: timestep
+        y: ground_truth_return
+  reward_net_switch_wrapper_halfcheetah:
+    matrix:
+      approach: &id010
+      - pair
+      seed:
+      - 0
+      - 1
+      - 2
+    cmd: repro train-reward --params params/halfcheetah_switch_wrapper.yaml --approach ${item.approach}
+      --seed ${item.seed} --demonstrations data/halfcheetah/demonstrations.npz --out models/halfcheetah/switch_wrapper/reward/${item.approach}_${item.seed}.pt
+      --metrics results/halfcheetah/reward/switch_wrapper/${item.approach}_${item.seed}.json --no-progress
+    deps:
+    - data/halfcheetah/demonstrations.npz
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/halfcheetah_switch_wrapper.yaml:
+      - data
+      - reward_net
+    outs:
+    - models/halfcheetah/switch_wrapper/reward/${item.approach}_${item.seed}.pt
+    metrics:
+    - results/halfcheetah/reward/switch_wrapper/${item.approach}_${item.seed}.json:
+        cache: false
+  ranking_switch_wrapper_halfcheetah:
+    cmd: repro evaluate-ranking --params params/halfcheetah_switch_wrapper.yaml --demonstrations data/halfcheetah/demonstrations.npz
+      --reward-dir models/halfcheetah/switch_wrapper/reward --out results/halfcheetah/ranking/switch_wrapper.json
+    deps:
+    - data/halfcheetah/demonstrations.npz
+    - models/halfcheetah/switch_wrapper/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/metrics.py
+    - ../src/snake_trex/evaluation/ranking.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/halfcheetah_switch_wrapper.yaml:
+      - data
+      - reward_net
+      - evaluation
+    metrics:
+    - results/halfcheetah/ranking/switch_wrapper.json:
+        cache: false
+  policy_switch_wrapper_halfcheetah:
+    matrix: &id011
+      approach: *id010
+      agent:
+      - 0
+      - 1
+      - 2
+    cmd: repro train-policy --params params/halfcheetah_switch_wrapper.yaml --approach ${item.approach}
+      --agent ${item.agent} --reward-dir models/halfcheetah/switch_wrapper/reward --demonstrations data/halfcheetah/demonstrations.npz
+      --out models/halfcheetah/switch_wrapper/policy --no-progress
+    deps:
+    - models/halfcheetah/switch_wrapper/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/halfcheetah_switch_wrapper.yaml:
+      - env
+      - rollout
+      - reward_net
+      - policy
+    outs:
+    - models/halfcheetah/switch_wrapper/policy/${item.approach}_${item.agent}
+  evaluate_switch_wrapper_halfcheetah:
+    matrix: *id011
+    cmd: repro evaluate-policy --params params/halfcheetah_switch_wrapper.yaml --policy models/halfcheetah/switch_wrapper/policy/${item.approach}_${item.agent}
+      --out results/halfcheetah/metrics/switch_wrapper/${item.approach}_${item.agent}.json --curve results/halfcheetah/curves/switch_wrapper/${item.approach}_${item.agent}.tsv
+    deps:
+    - models/halfcheetah/switch_wrapper/policy/${item.approach}_${item.agent}
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/halfcheetah_switch_wrapper.yaml:
+      - env
+      - rollout
+      - policy
+    metrics:
+    - results/halfcheetah/metrics/switch_wrapper/${item.approach}_${item.agent}.json:
+        cache: false
+    plots:
+    - results/halfcheetah/curves/switch_wrapper/${item.approach}_${item.agent}.tsv:
         cache: false
         x: timestep
         y: ground_truth_return
@@ -582,6 +1333,7 @@ stages:
     deps:
     - results/halfcheetah/metrics
     - results/halfcheetah/curves
+    - results/halfcheetah/ranking
     - ../src/snake_trex/__init__.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
@@ -784,7 +1536,7 @@ stages:
     - results/hopper/ranking/trex.json:
         cache: false
   policy_trex_hopper:
-    matrix: &id003
+    matrix: &id012
       approach:
       - trex_pair
       agent:
@@ -840,7 +1592,7 @@ stages:
     outs:
     - models/hopper/trex/policy/${item.approach}_${item.agent}
   evaluate_trex_hopper:
-    matrix: *id003
+    matrix: *id012
     cmd: repro evaluate-policy --params params/hopper_trex.yaml --policy models/hopper/trex/policy/${item.approach}_${item.agent}
       --out results/hopper/metrics/trex/${item.approach}_${item.agent}.json --curve results/hopper/curves/trex/${item.approach}_${item.agent}.tsv
     deps:
@@ -892,7 +1644,7 @@ stages:
         y: ground_truth_return
   reward_net_thesis_hopper:
     matrix:
-      approach:
+      approach: &id013
       - pair
       - naive_triplet
       seed:
@@ -976,10 +1728,8 @@ stages:
     - results/hopper/ranking/thesis.json:
         cache: false
   policy_thesis_hopper:
-    matrix: &id004
-      approach:
-      - pair
-      - naive_triplet
+    matrix: &id014
+      approach: *id013
       agent:
       - 0
       - 1
@@ -1031,7 +1781,7 @@ stages:
     outs:
     - models/hopper/thesis/policy/${item.approach}_${item.agent}
   evaluate_thesis_hopper:
-    matrix: *id004
+    matrix: *id014
     cmd: repro evaluate-policy --params params/hopper_thesis.yaml --policy models/hopper/thesis/policy/${item.approach}_${item.agent}
       --out results/hopper/metrics/thesis/${item.approach}_${item.agent}.json --curve results/hopper/curves/thesis/${item.approach}_${item.agent}.tsv
     deps:
@@ -1190,6 +1940,7 @@ stages:
     deps:
     - results/hopper/metrics
     - results/hopper/curves
+    - results/hopper/ranking
     - ../src/snake_trex/__init__.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
@@ -1222,4 +1973,31 @@ stages:
         cache: false
     metrics:
     - results/hopper/summary.json:
+        cache: false
+  results:
+    cmd: repro calibration-page --section results/halfcheetah/section.md --section results/hopper/section.md
+      --out results/results.md
+    deps:
+    - results/halfcheetah/section.md
+    - results/hopper/section.md
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/calibration.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/report/__init__.py
+    - ../src/snake_trex/report/calibration.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    outs:
+    - results/results.md:
         cache: false

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import subprocess
 from pathlib import Path
 
 from hypothesis import settings
@@ -12,6 +13,19 @@ use_offscreen_gl()  # before anything imports MuJoCo: offscreen rendering via EG
 
 ROOT = Path(__file__).resolve().parents[1]
 """The repository root (params.yaml, dvc.yaml, paper_tables/)."""
+
+
+def tracked_files() -> list[str]:
+    """The files a clone has (tracked, and untracked but not ignored), relative to ROOT."""
+    out = subprocess.run(
+        ["git", "ls-files", "-co", "--exclude-standard"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    return [line for line in out.stdout.splitlines() if (ROOT / line).is_file()]
+
 
 # Examples run numpy / torch code whose first call can be slow: no per-example deadline.
 settings.register_profile("snake-trex", deadline=None)

@@ -18,26 +18,15 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, tracked_files
 
 TARGETS = ("evaluate_trex_hopper@trex_pair-0", "evaluate_thesis_hopper@pair-0")
-
-
-def _tracked_files() -> list[str]:
-    out = subprocess.run(
-        ["git", "ls-files", "-co", "--exclude-standard"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        check=True,
-    )
-    return [line for line in out.stdout.splitlines() if (ROOT / line).is_file()]
 
 
 @pytest.fixture(scope="module")
 def calibration_smoke(tmp_path_factory: pytest.TempPathFactory) -> Path:
     repo = tmp_path_factory.mktemp("calibration")
-    for name in _tracked_files():
+    for name in tracked_files():
         if name.startswith(("calibration/results/", "repro/", "data/", "models/")) or name in (
             "dvc.lock",
             "calibration/dvc.lock",

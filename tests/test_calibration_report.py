@@ -321,3 +321,43 @@ def test_bad_params_exit_2_and_write_nothing(tmp_path: Path) -> None:
     assert result.exit_code == 2
     assert result.output.startswith("error: ") and len(result.output.strip().splitlines()) == 1
     assert not out.exists()
+
+
+def test_ranking_rows_measure_extrapolation_above_the_best_training_demonstration() -> None:
+    from snake_trex.report.calibration import ranking_rows
+
+    nets = [
+        {"spearman_train": 0.9, "spearman_test": 0.5, "predicted_returns": [1, 2, 3, 4, 5, 2]},
+        {"spearman_train": 0.7, "spearman_test": -0.5, "predicted_returns": [4, 3, 2, 1, 0, 0]},
+    ]
+    (row,) = ranking_rows({"trex": {"trex_pair": nets}}, n_train=4)
+    assert (row.n_nets, row.spearman_train, row.spearman_test) == (2, 0.8, 0.0)
+    # net 0: one of its two test demonstrations (5) above its best training one (4); net 1: none
+    assert row.test_above_train == 0.25
+
+
+def test_the_report_renders_the_ranking_files(tmp_path: Path, params: Path) -> None:
+    results = make_results(tmp_path)
+    record = {"spearman_train": 1.0, "spearman_test": 0.5, "predicted_returns": [0.0] * 6}
+    _write(results / TASK / "ranking" / "trex.json", {"nets": {"pair": {"0": record}}})
+    out = tmp_path / "out"
+    assert _run(results, params, out).exit_code == 0
+    assert "| trex | pair | 1 | 1.00 | 0.50 | 0.00 |" in (out / "section.md").read_text()
+    _write(results / TASK / "ranking" / "trex.json", {"nets": {"pair": {"0": {"x": 1}}}})
+    result = _run(results, params, tmp_path / "out2")
+    assert result.exit_code == 2 and "trex.json" in result.output
+    assert not (tmp_path / "out2").exists()
+
+
+def test_the_page_holds_every_section_and_bad_sections_exit_2(tmp_path: Path) -> None:
+    a, b = tmp_path / "a.md", tmp_path / "b.md"
+    a.write_text("## halfcheetah\n")
+    b.write_bytes(b"\xff\xfe")
+    out = tmp_path / "results.md"
+    result = runner.invoke(app, ["calibration-page", "--section", str(a), "--out", str(out)])
+    assert result.exit_code == 0 and out.read_text().endswith("\n## halfcheetah\n")
+    assert out.read_text().startswith("# Calibration results")
+    args = ["calibration-page", "--section", str(a), "--section", str(b), "--out", str(out)]
+    result = runner.invoke(app, [*args[:-1], str(tmp_path / "new.md")])
+    assert result.exit_code == 2 and "b.md" in result.output
+    assert not (tmp_path / "new.md").exists()

@@ -94,3 +94,15 @@ def test_every_output_lies_under_the_outputs_provenance_ignores() -> None:
                     name,
                     path,
                 )
+
+
+def test_the_calibration_files_are_what_their_generator_writes() -> None:
+    import subprocess
+    import sys
+
+    check = subprocess.run(
+        [sys.executable, str(CALIBRATION / "generate.py"), "--check"],
+        capture_output=True,
+        text=True,
+    )
+    assert check.returncode == 0, check.stdout + check.stderr

@@ -12,27 +12,16 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, tracked_files
 from snake_trex.report.tables import TABLE_SPECS
 
 REGENERATED = [n for n in TABLE_SPECS if n not in ("table_A_1", "table_A_2", "table_A_3")]
 
 
-def _tracked_files() -> list[str]:
-    out = subprocess.run(
-        ["git", "ls-files", "-co", "--exclude-standard"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        check=True,
-    )
-    return [line for line in out.stdout.splitlines() if (ROOT / line).is_file()]
-
-
 @pytest.fixture(scope="module")
 def smoke_repo(tmp_path_factory: pytest.TempPathFactory) -> Path:
     repo = tmp_path_factory.mktemp("smoke")
-    for name in _tracked_files():
+    for name in tracked_files():
         if name == "dvc.lock" or name.startswith(("repro/", "data/", "models/", "calibration/")):
             continue  # the paper-scale run's lock and results: the smoke run makes its own;
             # the calibration pipeline has its own smoke test (test_calibration_pipeline.py)

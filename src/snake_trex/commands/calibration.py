@@ -54,5 +54,24 @@ def calibration_report(
     )
 
 
+def calibration_page(
+    sections: list[Path] = typer.Option(..., "--section", help="A task's section.md (repeat)."),
+    out: Path = typer.Option(..., help="The results page to write."),
+) -> None:
+    """The calibration results page: every task's section under one header."""
+    from snake_trex.io import atomic_write_text
+    from snake_trex.report.calibration import render_page
+
+    texts = []
+    for path in sections:
+        try:
+            texts.append(path.read_text(encoding="utf-8"))
+        except (OSError, UnicodeDecodeError) as err:
+            raise fail(f"{path}: cannot read the section ({type(err).__name__})") from None
+    atomic_write_text(out, render_page(texts))
+    typer.echo(f"{len(texts)} sections -> {out}")
+
+
 def register(app: typer.Typer) -> None:
     app.command("calibration-report")(calibration_report)
+    app.command("calibration-page")(calibration_page)

@@ -159,14 +159,32 @@ class GoalVerdict:
 
 
 @dataclass(frozen=True)
+class RankingRow:
+    """How one setting's nets of one approach rank the demonstrations (means over nets)."""
+
+    setting: str
+    approach: str
+    n_nets: int
+    spearman_train: float
+    spearman_test: float
+    test_above_train: float
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+@dataclass(frozen=True)
 class TaskInputs:
-    """Everything one task's report reads, as loaded by :func:`load_task`."""
+    """Everything one task's report reads, as loaded by ``load_task``
+    (:mod:`snake_trex.report.calibration_files`)."""
 
     timesteps: Sequence[float]
     returns: Sequence[float]
     agents: Sequence[AgentMetrics]
     learned_returns: Mapping[tuple[str, str, int], Sequence[float]]
     controls: Mapping[str, ControlMetrics]
+    rankings: Mapping[str, Mapping[str, Sequence[Mapping[str, Any]]]] = field(default_factory=dict)
+    """setting -> approach -> one ``evaluate-ranking`` record per net."""
 
 
 @dataclass(frozen=True)
@@ -180,6 +198,7 @@ class CalibrationReport:
     csv_text: str
     section: str
     figure_png: bytes
+    ranking: tuple[RankingRow, ...] = ()
 
 
 # ------------------------------------------------------------------ pure functions
@@ -403,6 +422,54 @@ def render_figure(
     return buffer.getvalue()
 
 
+def ranking_rows(
+    rankings: Mapping[str, Mapping[str, Sequence[Mapping[str, Any]]]], n_train: int
+) -> list[RankingRow]:
+    """Per setting and approach: Spearman of ĝ with the true return on the training and
+    the extrapolation demonstrations, and the fraction of extrapolation demonstrations
+    whose ĝ exceeds the best training demonstration's (does R̂ extrapolate upwards?)."""
+    rows = []
+    for setting in sorted(rankings, key=setting_key):
+        for approach in sorted(rankings[setting]):
+            nets = rankings[setting][approach]
+            above = []
+            for net in nets:
+                g = list(net["predicted_returns"])
+                above.append(_mean([float(x > max(g[:n_train])) for x in g[n_train:]]))
+            rows.append(
+                RankingRow(
+                    setting=setting,
+                    approach=approach,
+                    n_nets=len(nets),
+                    spearman_train=_mean([float(n["spearman_train"]) for n in nets]),
+                    spearman_test=_mean([float(n["spearman_test"]) for n in nets]),
+                    test_above_train=_mean(above),
+                )
+            )
+    return rows
+
+
+def render_ranking(rows: Sequence[RankingRow]) -> list[str]:
+    """The ranking block of a task's section (Markdown lines)."""
+    if not rows:
+        return []
+    lines = [
+        "",
+        "Reward nets (means over nets): Spearman of ĝ with the true return on the training "
+        "and on the extrapolation demonstrations, and the fraction of extrapolation "
+        "demonstrations that ĝ scores above the best training one.",
+        "",
+        "| setting | approach | nets | Spearman train | Spearman test | test above best train |",
+        "|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r.setting} | {r.approach} | {r.n_nets} | {_fmt(r.spearman_train)} | "
+            f"{_fmt(r.spearman_test)} | {_fmt(r.test_above_train)} |"
+        )
+    return lines
+
+
 def build_report(task: str, inputs: TaskInputs, n_train: int) -> CalibrationReport:
     """Rows, verdicts, summary, CSV, section and figure of one task (ValueError if the
     inputs do not fit: too few demonstrations, no untrained control)."""
@@ -421,17 +488,40 @@ def build_report(task: str, inputs: TaskInputs, n_train: int) -> CalibrationRepo
         "goal_passed": verdicts[GOAL_SETTING].passed,
         "verdicts": {s: v.to_dict() for s, v in verdicts.items()},
     }
+    ranking = ranking_rows(inputs.rankings, n_train)
+    if ranking:
+        summary["ranking"] = [r.to_dict() for r in ranking]
+    section = render_section(task, rows, demos, inputs.controls, verdicts)
+    if ranking:
+        section = section + "\n".join(render_ranking(ranking)) + "\n"
     return CalibrationReport(
         rows=tuple(rows),
         demonstrations=demos,
         verdicts=verdicts,
         summary=summary,
         csv_text=format_csv(rows),
-        section=render_section(task, rows, demos, inputs.controls, verdicts),
+        section=section,
         figure_png=render_figure(task, rows, demos, inputs.controls),
+        ranking=tuple(ranking),
     )
 
 
 def summary_json(report: CalibrationReport) -> str:
     """``summary.json``'s text (sorted keys, so the same inputs give the same bytes)."""
     return json.dumps(report.summary, indent=2, sort_keys=True, allow_nan=False) + "\n"
+
+
+PAGE_HEADER = """# Calibration results
+
+The calibration pipeline (`calibration/dvc.yaml`, docs/calibration.md): the thesis' chain
+on Gymnasium tasks where T-REX is known to beat its demonstrations, T-REX's recipe
+(`trex`) beside the thesis' set-up (`thesis`) on the same demonstrations. Generated by the
+stage `results` from each task's `section.md`; every number comes from the pipeline's
+files under `calibration/results/`. True returns and x distances are means over the
+evaluation seeds; the goal is stated for the mean action.
+"""
+
+
+def render_page(sections: Sequence[str]) -> str:
+    """The calibration results page: the header and every task's section, in order."""
+    return PAGE_HEADER + "".join("\n" + section for section in sections)

@@ -150,4 +150,24 @@ def load_task(results: Path, task: str) -> TaskInputs:
     controls = {c.kind: c for c in map(load_control, sorted(control_dir.glob("*.json")))}
     if "untrained" not in controls:
         raise FileProblem(control_dir / "untrained.json", "file is missing")
-    return TaskInputs(timesteps, returns, agents, learned, controls)
+    rankings = {p.stem: load_ranking(p) for p in sorted((root / "ranking").glob("*.json"))}
+    return TaskInputs(timesteps, returns, agents, learned, controls, rankings)
+
+
+def load_ranking(path: Path) -> dict[str, list[Mapping[str, Any]]]:
+    """``evaluate-ranking``'s file: approach -> one record per net (seeds in order)."""
+    data = _mapping(read_json_file(path), path, "<root>")
+    nets = _mapping(data.get("nets"), path, "nets")
+    out: dict[str, list[Mapping[str, Any]]] = {}
+    for approach, seeds in sorted(nets.items()):
+        records = _mapping(seeds, path, f"nets.{approach}")
+        out[approach] = []
+        for seed in sorted(records, key=lambda s: (len(s), s)):
+            record = _mapping(records[seed], path, f"nets.{approach}.{seed}")
+            for key in ("spearman_train", "spearman_test"):
+                _number(record.get(key), path, f"nets.{approach}.{seed}.{key}")
+            g = record.get("predicted_returns")
+            if not isinstance(g, list) or not all(isinstance(x, int | float) for x in g):
+                raise FileProblem(path, f"nets.{approach}.{seed}.predicted_returns: not numbers")
+            out[approach].append(record)
+    return out
