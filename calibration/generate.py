@@ -17,13 +17,11 @@ from pathlib import Path
 
 import yaml
 
-from snake_trex.cli import app
 from snake_trex.config import merge_overrides, parse_params, read_yaml
-from snake_trex.pipeline.deps import required_files
+from snake_trex.pipeline.deps import command_deps
 
 ROOT = Path(__file__).resolve().parents[1]
 HERE = ROOT / "calibration"
-CMDS = {c.name: c.callback for c in app.registered_commands}
 
 TASKS = ("halfcheetah", "hopper")
 SWITCHES: dict[str, tuple[str, ...]] = {
@@ -35,8 +33,7 @@ SWITCHES: dict[str, tuple[str, ...]] = {
 
 
 def deps(cmd: str) -> list[str]:
-    files = sorted(str(f.relative_to(ROOT)) for f in required_files(CMDS[cmd]))
-    return ["../" + f for f in files]
+    return command_deps(cmd, HERE)
 
 
 def switch_params(task: str, switch: str) -> tuple[Path, str]:

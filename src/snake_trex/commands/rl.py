@@ -242,6 +242,9 @@ def train_control(
     params: Path = PARAMS_OPTION,
     kind: str = typer.Option(..., help="untrained, untrained_log_std_0 or ground_truth."),
     out: Path = typer.Option(Path("models/control"), help="Directory for the control agent."),
+    seed: int | None = typer.Option(
+        None, min=0, max=2**32 - 1, help="PPO seed (default: controls.seed); a study's agent."
+    ),
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
     """A control agent through the policy stage's code: untrained, or on the true reward."""
@@ -261,10 +264,11 @@ def train_control(
     )
     agent_dir = out / kind
     steps = p.policy.total_timesteps if kind == "ground_truth" else 0
-    ckpt = _train(p, None, ppo, p.controls.seed, agent_dir, progress, steps)
+    seed = p.controls.seed if seed is None else seed
+    ckpt = _train(p, None, ppo, seed, agent_dir, progress, steps)
     write_json(
         agent_dir / "agent.json",
-        {"control": kind, "agent": p.controls.seed, "log_std_init": ppo.log_std_init},
+        {"control": kind, "agent": seed, "log_std_init": ppo.log_std_init},
     )
     typer.echo(f"control {kind} -> {ckpt.model_path}")
 

@@ -160,3 +160,13 @@ def stage_commands(cmd: str | list[str]) -> list[str]:
             raise ValueError(f"cmd: expected 'repro <command> ...', got {line!r}")
         names.append(words[1])
     return names
+
+
+def command_deps(name: str, pipeline_dir: Path) -> list[str]:
+    """The deps of a stage running ``repro <name>``: :func:`required_files`, relative to the
+    directory of its dvc.yaml (what the pipeline generators write)."""
+    from snake_trex.cli import app
+
+    callbacks = {c.name: c.callback for c in app.registered_commands}
+    files = required_files(callbacks[name])  # type: ignore[arg-type]
+    return sorted(os.path.relpath(f, pipeline_dir.resolve()) for f in files)

@@ -1,0 +1,141 @@
+"""Study commands (issue 20, studies/paper_scale/): one experiment's declared criterion, and
+the study table over every DVC experiment."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+from pathlib import Path
+
+import typer
+
+from snake_trex.commands._common import (
+    PARAMS_OPTION,
+    fail,
+    load_params_or_exit,
+    read_json,
+    write_json,
+)
+
+SUMMARY_NAME = "summary.json"
+
+
+def _evaluation(metrics: Path, name: str) -> dict:
+    payload = read_json(metrics / f"{name}.json")
+    if not isinstance(payload, dict) or "protocols" not in payload:
+        raise fail(f"{metrics / name}.json: not an evaluate-policy result (no 'protocols')")
+    return payload
+
+
+def _curve(curves: Path, name: str) -> dict:
+    from snake_trex.rl.curves import read_curve
+
+    path = curves / f"{name}.tsv"
+    try:
+        return read_curve(path)
+    except ValueError as err:
+        raise fail(str(err)) from None
+
+
+def study_summary(
+    params: Path = PARAMS_OPTION,
+    metrics: Path = typer.Option(..., help="Directory holding policy/ and control/ results."),
+    curves: Path = typer.Option(..., help="Directory holding policy/ and control/ curves."),
+    out: Path = typer.Option(..., help="The experiment's summary JSON (a DVC metric)."),
+) -> None:
+    """The declared criterion over one experiment's agents, with its controls beside them.
+
+    Agents: every approach of ``reward_net.approaches`` and agent of ``policy.agents``;
+    controls: ``ground_truth_<a>`` and ``untrained_<a>`` for the same PPO seeds.
+    """
+    p = load_params_or_exit(params)
+    from snake_trex.report.study import agent_row, experiment_summary, pooled_stat
+
+    seeds = list(p.policy.agents)
+    agents = {}
+    for approach in p.reward_net.approaches:
+        for a in seeds:
+            name = f"{approach}_{a}"
+            agents[name] = agent_row(
+                _evaluation(metrics / "policy", name), _curve(curves / "policy", name)
+            )
+    truth = {}
+    for a in seeds:
+        name = f"ground_truth_{a}"
+        truth[name] = agent_row(
+            _evaluation(metrics / "control", name), _curve(curves / "control", name)
+        )
+    untrained = pooled_stat(_evaluation(metrics / "control", f"untrained_{a}") for a in seeds)
+    summary = experiment_summary(agents, truth, untrained, p.policy.min_distance)
+    write_json(out, summary)
+    typer.echo(
+        f"{summary['walking']} of {summary['n_agents']} agents walk; ground truth "
+        f"{summary['gt_walking']} of {summary['gt_n_agents']} -> {out}"
+    )
+
+
+def study_table(
+    study: Path = typer.Option(..., help="The study's declaration (study.yaml)."),
+    exp_json: Path = typer.Option(..., help="Output of `dvc exp show --json` for the study."),
+    out_dir: Path = typer.Option(..., help="Directory for study.csv, agents.csv, study.md."),
+) -> None:
+    """The study table: every declared variant in the declared order, the losers included.
+
+    Everything is read and checked first; on bad input the command exits 2 naming the
+    file and writes nothing.
+    """
+    from snake_trex.io import YamlError, atomic_write_text, read_yaml
+    from snake_trex.report.study import (
+        STUDY_COLUMNS,
+        agent_rows,
+        experiment_records,
+        markdown_table,
+        study_rows,
+    )
+
+    try:
+        declaration = read_yaml(study, mapping=True)
+    except YamlError as err:
+        raise fail(str(err)) from None
+    variants = declaration.get("variants")
+    if not isinstance(variants, dict) or not variants:
+        raise fail(f"{study}: 'variants' must be a non-empty mapping")
+    shown = read_json(exp_json)
+    if not isinstance(shown, list):
+        raise fail(f"{exp_json}: not the output of `dvc exp show --json` (a list)")
+    base = study.parent.name
+    records = experiment_records(shown, f"{base}/params.yaml", f"{base}/metrics/{SUMMARY_NAME}")
+    rows = study_rows(variants, records)
+    agents = agent_rows(records, variants)
+    columns = ["rank", *STUDY_COLUMNS]
+    texts = {
+        "study.csv": _csv(rows, columns),
+        "agents.csv": _csv(agents, _columns(agents)),
+        "study.md": markdown_table(rows, columns),
+        "experiments.json": json.dumps(records, indent=2, sort_keys=True) + "\n",
+    }
+    for name, text in texts.items():
+        atomic_write_text(out_dir / name, text)
+    done = sum(r["status"] == "done" for r in rows)
+    typer.echo(f"{done} of {len(rows)} variants have results -> {out_dir}")
+
+
+def _columns(rows: list[dict]) -> list[str]:
+    seen: dict[str, None] = {}
+    for r in rows:
+        seen.update(dict.fromkeys(r))
+    return list(seen)
+
+
+def _csv(rows: list[dict], columns: list[str]) -> str:
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=columns, extrasaction="ignore", lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    return buffer.getvalue()
+
+
+def register(app: typer.Typer) -> None:
+    app.command("study-summary")(study_summary)
+    app.command("study-table")(study_table)

@@ -1,0 +1,225 @@
+"""The paper-scale study of the learned-reward RL (issue 20, ``studies/paper_scale/``).
+
+Each variant is one DVC experiment of the study pipeline. Its ``summary`` stage applies
+the criterion declared in ``studies/paper_scale/study.yaml`` before any run
+(:func:`experiment_summary`); the study table gathers every experiment's summary from
+``dvc exp show --json`` (:func:`experiment_records`, :func:`study_rows`).
+
+An agent *walks* when, with its mean action (mean over ``policy.evaluation_seeds``), it
+moves at least ``policy.min_distance`` and its ground-truth return exceeds the untrained
+control's mean by more than ``K_STD`` of that control's std (its evaluation episodes
+over the same PPO seeds, pooled).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Mapping, Sequence
+from typing import Any
+
+import numpy as np
+
+from snake_trex.evaluation.controls import K_STD, Stat
+
+PROTOCOL = "mean_action"
+"""The protocol the criterion reads; the sampled one is reported beside it."""
+
+
+def tail_mean(values: np.ndarray) -> float:
+    """Mean of the last tenth (at least one) of a learning curve's finite values."""
+    values = np.asarray(values, dtype=float)
+    values = values[np.isfinite(values)]
+    if values.size == 0:
+        return math.nan
+    return float(values[-max(1, values.size // 10) :].mean())
+
+
+def agent_row(metrics: Mapping[str, Any], curve: Mapping[str, np.ndarray] | None) -> dict:
+    """One agent's evaluation (``evaluate-policy``'s JSON) and the end of its curve."""
+    mean = metrics["protocols"]["mean_action"]["summary"]
+    sampled = metrics["protocols"]["sampled"]["summary"]
+    learned = np.asarray(curve["learned_return"], float) if curve else np.array([math.nan])
+    return {
+        "distance_mean_action": mean["distance_mean"],
+        "true_return_mean_action": mean["ground_truth_return_mean"],
+        "power_reward_mean_action": mean["power_reward_mean"],
+        "distance_sampled": sampled["distance_mean"],
+        "true_return_sampled": sampled["ground_truth_return_mean"],
+        "learned_return_end": tail_mean(learned),
+        "true_return_end": tail_mean(curve["ground_truth_return"]) if curve else math.nan,
+    }
+
+
+def pooled_stat(evaluations: Iterable[Mapping[str, Any]], protocol: str = PROTOCOL) -> Stat:
+    """Mean and population std of the true return over every episode of ``evaluations``."""
+    returns = [
+        e["ground_truth_return"] for m in evaluations for e in m["protocols"][protocol]["episodes"]
+    ]
+    if not returns:
+        raise ValueError("no evaluation episodes")
+    return Stat(float(np.mean(returns)), float(np.std(returns)))
+
+
+def walks(row: Mapping[str, float], untrained: Stat, min_distance: float, k: float = K_STD) -> bool:
+    """The declared per-agent criterion (module docstring)."""
+    return bool(
+        row["distance_mean_action"] >= min_distance
+        and row["true_return_mean_action"] > untrained.mean + k * untrained.std
+    )
+
+
+def _mean(rows: Sequence[Mapping[str, float]], key: str) -> float:
+    return float(np.mean([r[key] for r in rows])) if rows else math.nan
+
+
+def experiment_summary(
+    agents: Mapping[str, Mapping[str, float]],
+    ground_truth: Mapping[str, Mapping[str, float]],
+    untrained: Stat,
+    min_distance: float,
+    k: float = K_STD,
+) -> dict:
+    """The criterion over one experiment's agents, with its yardstick beside them.
+
+    ``agents`` / ``ground_truth``: :func:`agent_row` by name; the yardstick passes when a
+    majority of the ground-truth agents walk.
+    """
+    if not agents or not ground_truth:
+        raise ValueError("an experiment needs agents and ground-truth controls")
+    learned = list(agents.values())
+    truth = list(ground_truth.values())
+    gt_walking = sum(walks(r, untrained, min_distance, k) for r in truth)
+    return {
+        "walking": sum(walks(r, untrained, min_distance, k) for r in learned),
+        "n_agents": len(learned),
+        "mean_true_return": _mean(learned, "true_return_mean_action"),
+        "mean_distance": _mean(learned, "distance_mean_action"),
+        "mean_distance_sampled": _mean(learned, "distance_sampled"),
+        "mean_true_return_sampled": _mean(learned, "true_return_sampled"),
+        "mean_power_reward": _mean(learned, "power_reward_mean_action"),
+        "mean_learned_return_end": _mean(learned, "learned_return_end"),
+        "gt_walking": gt_walking,
+        "gt_n_agents": len(truth),
+        "gt_mean_true_return": _mean(truth, "true_return_mean_action"),
+        "gt_mean_distance": _mean(truth, "distance_mean_action"),
+        "yardstick_passes": 2 * gt_walking > len(truth),
+        "untrained_true_return_mean": untrained.mean,
+        "untrained_true_return_std": untrained.std,
+        "true_return_threshold": untrained.mean + k * untrained.std,
+        "min_distance": min_distance,
+        "agents": {name: dict(row) for name, row in agents.items()},
+        "ground_truth": {name: dict(row) for name, row in ground_truth.items()},
+    }
+
+
+def _data(entry: Mapping[str, Any]) -> Mapping[str, Any]:
+    return entry.get("data") or {}
+
+
+def _file_data(files: Mapping[str, Any] | None, suffix: str) -> Mapping[str, Any] | None:
+    for path, content in (files or {}).items():
+        if path.replace("\\", "/").endswith(suffix):
+            return (content or {}).get("data")
+    return None
+
+
+def experiment_records(
+    exp_show: Sequence[Mapping[str, Any]], params_suffix: str, summary_suffix: str
+) -> dict[str, dict]:
+    """Every named experiment of ``dvc exp show --json``: its params and summary metrics.
+
+    Experiments without a summary (queued, failed, running) are kept with ``summary``
+    None, so the table can name them instead of dropping them.
+    """
+    out: dict[str, dict] = {}
+    for base in exp_show:
+        for exp in base.get("experiments") or []:
+            for rev in exp.get("revs") or []:
+                name = rev.get("name")
+                data = _data(rev)
+                if not name:
+                    continue
+                out[name] = {
+                    "params": _file_data(data.get("params"), params_suffix),
+                    "summary": _file_data(data.get("metrics"), summary_suffix),
+                    "status": data.get("status") or rev.get("status") or "",
+                }
+    return out
+
+
+STUDY_COLUMNS = (
+    "variant",
+    "within_thesis",
+    "status",
+    "walking",
+    "n_agents",
+    "mean_distance",
+    "mean_true_return",
+    "mean_distance_sampled",
+    "mean_true_return_sampled",
+    "mean_power_reward",
+    "mean_learned_return_end",
+    "gt_walking",
+    "gt_mean_distance",
+    "gt_mean_true_return",
+    "true_return_threshold",
+    "yardstick_passes",
+)
+
+
+def study_rows(
+    variants: Mapping[str, Mapping[str, Any]],
+    records: Mapping[str, Mapping[str, Any]],
+) -> list[dict]:
+    """One row per declared variant, in the declared order, run or not.
+
+    Ranked by the criterion: walking agents, then mean true return (mean action); a
+    variant without a summary gets its status (``not run`` when DVC has no experiment).
+    """
+    rows = []
+    for name, spec in variants.items():
+        rec = records.get(name)
+        summary = rec["summary"] if rec else None
+        row: dict[str, Any] = {
+            "variant": name,
+            "within_thesis": bool(spec.get("within_thesis", False)),
+        }
+        if summary is None:
+            row["status"] = (rec["status"] or "no result") if rec else "not run"
+        else:
+            row["status"] = "done"
+            row.update({c: summary.get(c) for c in STUDY_COLUMNS if c in summary})
+        rows.append(row)
+    done = [r for r in rows if r["status"] == "done"]
+    done.sort(key=lambda r: (-r["walking"], -r["mean_true_return"]))
+    for rank, r in enumerate(done, 1):
+        r["rank"] = rank
+    return rows
+
+
+def agent_rows(records: Mapping[str, Mapping[str, Any]], variants: Iterable[str]) -> list[dict]:
+    """Every agent and ground-truth control of every finished declared variant."""
+    out = []
+    for name in variants:
+        summary = (records.get(name) or {}).get("summary")
+        if not summary:
+            continue
+        for kind in ("agents", "ground_truth"):
+            for agent, row in (summary.get(kind) or {}).items():
+                out.append({"variant": name, "kind": kind, "agent": agent, **row})
+    return out
+
+
+def _fmt(value: object) -> str:
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, float):
+        return "" if math.isnan(value) else f"{value:.2f}"
+    return "" if value is None else str(value)
+
+
+def markdown_table(rows: Sequence[Mapping[str, Any]], columns: Sequence[str]) -> str:
+    """A GitHub table of ``rows`` (missing cells empty)."""
+    lines = ["| " + " | ".join(columns) + " |", "|" + " --- |" * len(columns)]
+    lines += ["| " + " | ".join(_fmt(r.get(c)) for c in columns) + " |" for r in rows]
+    return "\n".join(lines) + "\n"
