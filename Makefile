@@ -12,7 +12,7 @@ SMOKE_DIR ?= /tmp/snake-trex-smoke
 
 CALIBRATION_SMOKE_DIR ?= /tmp/snake-trex-calibration-smoke
 
-.PHONY: repro smoke calibrate calibrate-smoke test lint lock bench clean-venv
+.PHONY: repro smoke calibrate calibrate-smoke study study-table test lint lock bench clean-venv
 
 $(STAMP): requirements.lock pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -51,6 +51,22 @@ calibrate-smoke: $(STAMP)
 		repro params --base $$f --overlay calibration/params/smoke.yaml --out $$f || exit 2; done \
 		&& repro run-pipeline --jobs 2 --root calibration --timing results/timing.json \
 		--logs results/logs && cd calibration && dvc repro
+
+## Study 2 (docs/rl.md "Study 2"): queue every declared variant of
+## studies/paper_scale/study.yaml as a DVC experiment and run them two at a time in the
+## background (`dvc queue status`, `dvc exp show`). Commit first: the queue runs the
+## checkout's code, so do not edit src/ while it runs (or queue from a clone).
+study: $(STAMP)
+	$(BIN)/python studies/paper_scale/queue_variants.py
+	$(BIN)/dvc queue start --jobs 2
+
+## The study table from the finished experiments (every declared variant, the losers and
+## the not-yet-run included) into studies/paper_scale/results/.
+STUDY_SHOW := $(or $(TMPDIR),/tmp)/snake-trex-exp-show.json
+study-table: $(STAMP)
+	$(BIN)/dvc exp show --json > $(STUDY_SHOW)
+	$(BIN)/repro study-table --study studies/paper_scale/study.yaml --exp-json $(STUDY_SHOW) \
+		--out-dir studies/paper_scale/results
 
 ## Run the whole test suite (lint included).
 test: $(STAMP)

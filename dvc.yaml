@@ -68,10 +68,11 @@ stages:
       - rollout
     outs:
       - data/demonstrations.npz
-      - repro/curves/demonstrator.tsv:
-          cache: false
     metrics:
       - repro/metrics/demonstrations.json:
+          cache: false
+    plots:  # a plot, not an uncached out: DVC's run-cache keeps only such stages
+      - repro/curves/demonstrator.tsv:
           cache: false
 
   reward_net:

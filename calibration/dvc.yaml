@@ -85,10 +85,11 @@ stages:
       - rollout
     outs:
     - data/halfcheetah/demonstrations.npz
-    - results/halfcheetah/curves/demonstrator.tsv:
-        cache: false
     metrics:
     - results/halfcheetah/metrics/demonstrations.json:
+        cache: false
+    plots:
+    - results/halfcheetah/curves/demonstrator.tsv:
         cache: false
   reward_net_trex_halfcheetah:
     matrix:
@@ -1444,10 +1445,11 @@ stages:
       - rollout
     outs:
     - data/hopper/demonstrations.npz
-    - results/hopper/curves/demonstrator.tsv:
-        cache: false
     metrics:
     - results/hopper/metrics/demonstrations.json:
+        cache: false
+    plots:
+    - results/hopper/curves/demonstrator.tsv:
         cache: false
   reward_net_trex_hopper:
     matrix:

@@ -69,11 +69,10 @@ def stages() -> dict:
             f"--curve results/{t}/curves/demonstrator.tsv --no-progress",
             "deps": [f"data/{t}/checkpoints", *deps("rollout")],
             "params": [{th: ["env", "rollout"]}],
-            "outs": [
-                f"data/{t}/demonstrations.npz",
-                {f"results/{t}/curves/demonstrator.tsv": {"cache": False}},
-            ],
+            # a plot, not an uncached out, so that DVC's run-cache keeps the stage
+            "outs": [f"data/{t}/demonstrations.npz"],
             "metrics": [{f"results/{t}/metrics/demonstrations.json": {"cache": False}}],
+            "plots": [{f"results/{t}/curves/demonstrator.tsv": {"cache": False}}],
         }
         settings = [
             ("trex", tx, {"approach": ["trex_pair"], "seed": [0, 1, 2, 3, 4]}),

@@ -16,10 +16,14 @@ from snake_trex.pipeline.deps import required_files, stage_commands, uncovered
 STAGES = yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"]
 CALIBRATION = ROOT / "calibration"  # the calibration pipeline, its paths relative to it
 CALIBRATION_STAGES = yaml.safe_load((CALIBRATION / "dvc.yaml").read_text())["stages"]
+STUDY = ROOT / "studies" / "paper_scale"  # study 2 (issue 20), its paths relative to it
+STUDY_STAGES = yaml.safe_load((STUDY / "dvc.yaml").read_text())["stages"]
 COMMANDS = {c.name: c.callback for c in app.registered_commands}
-ALL_STAGES = [(ROOT, name, spec) for name, spec in STAGES.items()] + [
-    (CALIBRATION, name, spec) for name, spec in CALIBRATION_STAGES.items()
-]
+ALL_STAGES = (
+    [(ROOT, name, spec) for name, spec in STAGES.items()]
+    + [(CALIBRATION, name, spec) for name, spec in CALIBRATION_STAGES.items()]
+    + [(STUDY, name, spec) for name, spec in STUDY_STAGES.items()]
+)
 
 
 @pytest.mark.parametrize(
@@ -84,7 +88,12 @@ def test_every_output_lies_under_the_outputs_provenance_ignores() -> None:
     # an output elsewhere would make every later stage's record "-dirty" in a run.
     from snake_trex.pipeline.provenance import PIPELINE_OUTPUTS
 
+    # Study 2 is not in the list: it runs as DVC experiments, whose workspace differs from
+    # HEAD by design (a variant's -S params), so their records say "-dirty" and the
+    # experiment's params (dvc exp show) say what differs.
     for root, name, stage in ALL_STAGES:
+        if root == STUDY:
+            continue
         spec = stage.get("do", stage)
         for kind in ("outs", "metrics", "plots"):
             for out in spec.get(kind, []):
@@ -96,12 +105,13 @@ def test_every_output_lies_under_the_outputs_provenance_ignores() -> None:
                 )
 
 
-def test_the_calibration_files_are_what_their_generator_writes() -> None:
+@pytest.mark.parametrize("pipeline", [CALIBRATION, STUDY], ids=["calibration", "study"])
+def test_generated_pipelines_are_what_their_generator_writes(pipeline) -> None:  # type: ignore[no-untyped-def]
     import subprocess
     import sys
 
     check = subprocess.run(
-        [sys.executable, str(CALIBRATION / "generate.py"), "--check"],
+        [sys.executable, str(pipeline / "generate.py"), "--check"],
         capture_output=True,
         text=True,
     )

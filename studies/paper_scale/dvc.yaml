@@ -79,10 +79,11 @@ stages:
     - rollout
     outs:
     - data/demonstrations.npz
-    - curves/demonstrator.tsv:
-        cache: false
     metrics:
     - metrics/demonstrations.json:
+        cache: false
+    plots:
+    - curves/demonstrator.tsv:
         cache: false
   reward_net:
     matrix:

@@ -65,8 +65,11 @@ def stages() -> dict:
             "--summary metrics/demonstrations.json --curve curves/demonstrator.tsv --no-progress",
             "deps": ["data/checkpoints", *deps("rollout")],
             "params": ["env", "rollout"],
-            "outs": ["data/demonstrations.npz", {"curves/demonstrator.tsv": {"cache": False}}],
+            # the curve as a plot, not an uncached out: DVC keeps no run-cache entry for a
+            # stage with an uncached plain out, and would roll out again for every variant
+            "outs": ["data/demonstrations.npz"],
             "metrics": [{"metrics/demonstrations.json": {"cache": False}}],
+            "plots": [{"curves/demonstrator.tsv": {"cache": False}}],
         },
         "reward_net": {
             "matrix": {"approach": "${reward_net.approaches}", "seed": "${reward_net.seeds}"},

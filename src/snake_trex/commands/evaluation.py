@@ -115,6 +115,9 @@ def audit_controls(
     control: Path = typer.Option(Path("repro/metrics/control"), help="Controls' evaluations."),
     paper_dir: Path = typer.Option(Path("paper_tables"), help="The thesis' tables as printed."),
     out: Path = typer.Option(Path("repro/controls.md"), help="Report (Markdown)."),
+    protocols: Path | None = typer.Option(
+        None, help="Study 2's protocols.csv: which protocol and std the printed rows fit."
+    ),
 ) -> None:
     """Set the printed and regenerated agent results beside the untrained controls."""
     setup_logging()
@@ -153,8 +156,49 @@ def audit_controls(
         except (OSError, KeyError, ValueError) as err:
             raise fail(f"{path}: cannot read the printed Mean row ({err})") from None
     text = render_controls(control_rows(printed, means, controls), controls)
+    if protocols is not None:
+        text += "\n" + _protocol_section(protocols, paper_dir / "table_5_3.csv", columns)
     atomic_write_text(out, text)
     typer.echo(f"controls audit -> {out}")
+
+
+def _protocol_section(protocols: Path, table: Path, columns: dict[str, str]) -> str:
+    """Study 2's settings beside table 5.3's Mean and Std rows (issue 20, item 5)."""
+    import csv
+
+    from snake_trex.evaluation.controls import ProtocolSetting, Stat, render_protocols
+
+    try:
+        rows = {r["Row"]: r for r in csv.DictReader(table.open())}
+        printed = {
+            columns[c]: Stat(float(v), float(rows["Std"][c]))
+            for c, v in rows["Mean"].items()
+            if c in columns and v
+        }
+    except (OSError, KeyError, ValueError) as err:
+        raise fail(f"{table}: cannot read the printed Mean and Std rows ({err})") from None
+    try:
+        with protocols.open(encoding="utf-8") as handle:
+            settings = [
+                ProtocolSetting(
+                    r["variant"],
+                    float(r["initial_std"]),
+                    r["kind"],
+                    r["protocol"],
+                    int(r["n"]),
+                    Stat(float(r["distance_mean"]), float(r["distance_std"])),
+                    Stat(float(r["power_reward_mean"]), float(r["power_reward_std"])),
+                )
+                for r in csv.DictReader(handle)
+                if r["variant"] in ("baseline", "std1")
+            ]
+    except (OSError, UnicodeDecodeError, KeyError, ValueError, TypeError) as err:
+        raise fail(
+            f"{protocols}: not study 2's protocols.csv ({type(err).__name__}: {err})"
+        ) from None
+    if not settings:
+        raise fail(f"{protocols}: no rows of the baseline or std1 variants")
+    return render_protocols(settings, printed, str(protocols))
 
 
 def register(app: typer.Typer) -> None:

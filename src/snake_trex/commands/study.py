@@ -78,7 +78,9 @@ def study_summary(
 def study_table(
     study: Path = typer.Option(..., help="The study's declaration (study.yaml)."),
     exp_json: Path = typer.Option(..., help="Output of `dvc exp show --json` for the study."),
-    out_dir: Path = typer.Option(..., help="Directory for study.csv, agents.csv, study.md."),
+    out_dir: Path = typer.Option(
+        ..., help="Directory for study.md, study.csv, agents.csv, protocols.csv."
+    ),
 ) -> None:
     """The study table: every declared variant in the declared order, the losers included.
 
@@ -87,10 +89,12 @@ def study_table(
     """
     from snake_trex.io import YamlError, atomic_write_text, read_yaml
     from snake_trex.report.study import (
+        PROTOCOL_COLUMNS,
         STUDY_COLUMNS,
         agent_rows,
         experiment_records,
         markdown_table,
+        protocol_rows,
         study_rows,
     )
 
@@ -112,6 +116,7 @@ def study_table(
     texts = {
         "study.csv": _csv(rows, columns),
         "agents.csv": _csv(agents, _columns(agents)),
+        "protocols.csv": _csv(protocol_rows(records, variants), list(PROTOCOL_COLUMNS)),
         "study.md": markdown_table(rows, columns),
         "experiments.json": json.dumps(records, indent=2, sort_keys=True) + "\n",
     }

@@ -119,3 +119,63 @@ def render_controls(
         "",
     ]
     return "\n".join(lines[:5] + summary + lines[5:]) + "\n"
+
+
+@dataclass(frozen=True)
+class ProtocolSetting:
+    """One evaluation setting of study 2: a variant's agents of one kind under one protocol
+    (issue 20, item 5); ``distance`` / ``power_reward``: mean and std over the agents."""
+
+    variant: str
+    initial_std: float
+    kind: str  # learned_reward, ground_truth or untrained
+    protocol: str
+    n: int
+    distance: Stat
+    power_reward: Stat
+
+
+def consistent(printed: Stat, ours: Stat, k: float = K_STD) -> bool:
+    """A printed agent mean and ours agree when they lie within ``k`` of the larger of the
+    two spreads over agents (the thesis' Std row, ours over the study's agents)."""
+    return abs(printed.mean - ours.mean) <= k * max(printed.std, ours.std)
+
+
+def render_protocols(
+    settings: Sequence[ProtocolSetting], printed: Mapping[str, Stat], source: str
+) -> str:
+    """Markdown: each setting's distance and power return beside the thesis' power-return
+    rows (table 5.3), with the verdict of :func:`consistent`; then which settings fit."""
+    approaches = list(printed)
+    lines = [
+        "## Which protocol and initial std the printed rows fit",
+        "",
+        f"From study 2's baseline and std-1.0 experiments (`{source}`, docs/rl.md): the "
+        "agents' power return Σr_p (mean ± std over agents) under each protocol, beside "
+        "table 5.3's Mean and Std rows; fits = within "
+        f"{K_STD:g} x the larger of the two spreads.",
+        "",
+        "| variant | initial std | agents | protocol | n | distance (m) | Σr_p | "
+        + " | ".join(f"fits {a} ({printed[a].mean:.1f} ± {printed[a].std:.1f})" for a in approaches)
+        + " |",
+        "| --- | --- | --- | --- | --- | --- | --- | "
+        + " | ".join("---" for _ in approaches)
+        + " |",
+    ]
+    fits: dict[str, list[str]] = {a: [] for a in approaches}
+    for s in settings:
+        marks = []
+        for a in approaches:
+            ok = consistent(printed[a], s.power_reward)
+            marks.append("yes" if ok else "no")
+            if ok:
+                fits[a].append(f"{s.kind} agents, {s.protocol}, std {s.initial_std:.2f}")
+        lines.append(
+            f"| {s.variant} | {s.initial_std:.2f} | {s.kind} | {s.protocol} | {s.n} | "
+            f"{s.distance.mean:.2f} ± {s.distance.std:.2f} | "
+            f"{s.power_reward.mean:.1f} ± {s.power_reward.std:.1f} | " + " | ".join(marks) + " |"
+        )
+    lines += [""]
+    for a in approaches:
+        lines.append(f"* {a}'s printed power return fits: {'; '.join(fits[a]) or 'none'}.")
+    return "\n".join(lines) + "\n"

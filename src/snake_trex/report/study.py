@@ -123,14 +123,32 @@ def _file_data(files: Mapping[str, Any] | None, suffix: str) -> Mapping[str, Any
     return None
 
 
+def _evaluations(metrics: Mapping[str, Any] | None, metrics_dir: str) -> dict[str, dict]:
+    """``{"policy/pair_0": {"mean_action": summary, "sampled": summary}, ...}``: the
+    protocol summaries of every agent and control evaluation under ``metrics_dir``."""
+    out = {}
+    for path, content in (metrics or {}).items():
+        path = path.replace("\\", "/")
+        at = path.find(metrics_dir)
+        if at < 0 or not path.endswith(".json"):
+            continue
+        name = path[at + len(metrics_dir) :].removesuffix(".json")
+        data = (content or {}).get("data") or {}
+        if name.split("/")[0] in ("policy", "control") and "protocols" in data:
+            out[name] = {k: v["summary"] for k, v in data["protocols"].items()}
+    return out
+
+
 def experiment_records(
     exp_show: Sequence[Mapping[str, Any]], params_suffix: str, summary_suffix: str
 ) -> dict[str, dict]:
-    """Every named experiment of ``dvc exp show --json``: its params and summary metrics.
+    """Every named experiment of ``dvc exp show --json``: its params, summary metrics and
+    its agents' and controls' protocol summaries (``evaluations``).
 
     Experiments without a summary (queued, failed, running) are kept with ``summary``
     None, so the table can name them instead of dropping them.
     """
+    metrics_dir = summary_suffix.rsplit("/", 1)[0] + "/"
     out: dict[str, dict] = {}
     for base in exp_show:
         for exp in base.get("experiments") or []:
@@ -139,12 +157,63 @@ def experiment_records(
                 data = _data(rev)
                 if not name:
                     continue
+                metrics = data.get("metrics")
                 out[name] = {
                     "params": _file_data(data.get("params"), params_suffix),
-                    "summary": _file_data(data.get("metrics"), summary_suffix),
+                    "summary": _file_data(metrics, summary_suffix),
+                    "evaluations": _evaluations(metrics, metrics_dir),
                     "status": data.get("status") or rev.get("status") or "",
                 }
     return out
+
+
+PROTOCOL_COLUMNS = (
+    "variant",
+    "initial_std",
+    "kind",
+    "protocol",
+    "n",
+    "distance_mean",
+    "distance_std",
+    "power_reward_mean",
+    "power_reward_std",
+    "true_return_mean",
+)
+
+KINDS = {"policy/": "learned_reward", "control/ground_truth_": "ground_truth",
+         "control/untrained_": "untrained"}  # fmt: skip
+
+
+def protocol_rows(records: Mapping[str, Mapping[str, Any]], variants: Iterable[str]) -> list[dict]:
+    """Per variant, kind of agent and protocol: the mean over agents of each agent's mean
+    distance, power return and true return, and the std over agents (issue 20, item 5:
+    which protocol and initial std the printed rows are consistent with)."""
+    rows = []
+    for variant in variants:
+        rec = records.get(variant) or {}
+        evaluations = rec.get("evaluations") or {}
+        params = rec.get("params") or {}
+        if not evaluations or "policy" not in params:
+            continue
+        initial_std = math.exp(params["policy"]["log_std_init"])
+        for prefix, kind in KINDS.items():
+            chosen = [v for name, v in sorted(evaluations.items()) if name.startswith(prefix)]
+            for protocol in ("mean_action", "sampled"):
+                summaries = [c[protocol] for c in chosen if protocol in c]
+                if not summaries:
+                    continue
+                d = [s["distance_mean"] for s in summaries]
+                pr = [s["power_reward_mean"] for s in summaries]
+                rows.append({
+                    "variant": variant, "initial_std": initial_std, "kind": kind,
+                    "protocol": protocol, "n": len(summaries),
+                    "distance_mean": float(np.mean(d)), "distance_std": float(np.std(d)),
+                    "power_reward_mean": float(np.mean(pr)),
+                    "power_reward_std": float(np.std(pr)),
+                    "true_return_mean": float(np.mean(
+                        [s["ground_truth_return_mean"] for s in summaries])),
+                })  # fmt: skip
+    return rows
 
 
 STUDY_COLUMNS = (

@@ -1,0 +1,300 @@
+"""Study 2 (issue 20, studies/paper_scale/): the declared criterion, the study table over
+``dvc exp show --json``, the variants as ``dvc exp run --queue`` commands, and the study
+pipeline run as DVC experiments in a scratch copy."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from conftest import ROOT, tracked_files
+from snake_trex.cli import app
+from snake_trex.config import merge_overrides, parse_params
+from snake_trex.evaluation.controls import Stat
+from snake_trex.report.study import (
+    experiment_records,
+    experiment_summary,
+    pooled_stat,
+    study_rows,
+    walks,
+)
+
+STUDY = ROOT / "studies" / "paper_scale"
+DECLARATION = yaml.safe_load((STUDY / "study.yaml").read_text())
+
+
+def _module(name: str):  # type: ignore[no-untyped-def]
+    spec = importlib.util.spec_from_file_location(name, STUDY / f"{name}.py")
+    assert spec and spec.loader
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+queue_variants = _module("queue_variants")
+
+
+def _row(distance: float, true_return: float) -> dict:
+    return {
+        "distance_mean_action": distance,
+        "true_return_mean_action": true_return,
+        "power_reward_mean_action": 500.0,
+        "distance_sampled": distance,
+        "true_return_sampled": true_return,
+        "learned_return_end": 1.0,
+        "true_return_end": true_return,
+    }
+
+
+UNTRAINED = Stat(30.0, 2.0)  # walks above 36
+
+
+@pytest.mark.parametrize(
+    ("distance", "true_return", "expected"),
+    [(1.0, 36.1, True), (0.99, 100.0, False), (5.0, 36.0, False), (-3.0, 80.0, False)],
+)
+def test_an_agent_walks_only_far_enough_and_above_the_untrained_control(
+    distance: float, true_return: float, expected: bool
+) -> None:
+    assert walks(_row(distance, true_return), UNTRAINED, min_distance=1.0) is expected
+
+
+def test_the_yardstick_passes_with_a_majority_of_walking_ground_truth_agents() -> None:
+    agents = {"pair_0": _row(2.0, 50.0), "pair_1": _row(0.1, 50.0), "pair_2": _row(3.0, 20.0)}
+    truth = {f"ground_truth_{a}": _row(4.0, 60.0) for a in range(3)}
+    s = experiment_summary(agents, truth, UNTRAINED, 1.0)
+    assert (s["walking"], s["n_agents"], s["gt_walking"]) == (1, 3, 3)
+    assert s["yardstick_passes"] is True
+    assert s["mean_true_return"] == pytest.approx(40.0)
+    assert s["true_return_threshold"] == pytest.approx(36.0)
+    truth["ground_truth_1"] = _row(0.2, 60.0)
+    truth["ground_truth_2"] = _row(0.2, 60.0)
+    assert experiment_summary(agents, truth, UNTRAINED, 1.0)["yardstick_passes"] is False
+    with pytest.raises(ValueError, match="needs agents"):
+        experiment_summary({}, truth, UNTRAINED, 1.0)
+
+
+def test_the_untrained_control_pools_every_episode() -> None:
+    def evaluation(*returns: float) -> dict:
+        episodes = [{"ground_truth_return": r} for r in returns]
+        return {"protocols": {"mean_action": {"episodes": episodes}}}
+
+    stat = pooled_stat([evaluation(1.0, 3.0), evaluation(5.0, 7.0)])
+    assert stat.mean == pytest.approx(4.0)
+    assert stat.std == pytest.approx(math.sqrt(5.0))  # population std of 1, 3, 5, 7
+    with pytest.raises(ValueError):
+        pooled_stat([])
+
+
+def _exp_show(summaries: dict[str, dict | None]) -> list[dict]:
+    """The shape of DVC 3's ``dvc exp show --json``: the workspace, then the baseline
+    commit with its experiments."""
+    params = "studies/paper_scale/params.yaml"
+    metrics = "studies/paper_scale/metrics/summary.json"
+    revs = []
+    for name, summary in summaries.items():
+        data: dict = {"params": {params: {"data": {"policy": {"agents": [0, 1, 2]}}}}}
+        data["metrics"] = {metrics: {"data": summary}} if summary is not None else {}
+        if summary is None:
+            data["status"] = "Failed"
+        revs.append({"rev": "0" * 40, "name": name, "data": data})
+    return [
+        {"rev": "workspace", "name": None, "data": {}, "error": None, "experiments": None},
+        {
+            "rev": "1" * 40,
+            "name": "main",
+            "data": {},
+            "experiments": [{"revs": [r]} for r in revs],
+        },
+    ]
+
+
+def test_the_study_table_keeps_every_declared_variant_in_order_and_ranks_the_done() -> None:
+    done = {"walking": 1, "mean_true_return": 40.0, "n_agents": 3}
+    better = {"walking": 2, "mean_true_return": 10.0, "n_agents": 3}
+    records = experiment_records(
+        _exp_show({"baseline": done, "std1": better, "bradley_terry": None}),
+        "paper_scale/params.yaml",
+        "paper_scale/metrics/summary.json",
+    )
+    assert records["baseline"]["params"] == {"policy": {"agents": [0, 1, 2]}}
+    rows = study_rows(DECLARATION["variants"], records)
+    assert [r["variant"] for r in rows] == list(DECLARATION["variants"])
+    by = {r["variant"]: r for r in rows}
+    assert (by["std1"]["rank"], by["baseline"]["rank"]) == (1, 2)  # walking agents first
+    assert by["bradley_terry"]["status"] == "Failed"
+    assert by["trex_wrapper"]["status"] == "not run"
+    assert "rank" not in by["trex_wrapper"]
+
+
+def test_every_declared_variant_is_valid_params() -> None:
+    base = yaml.safe_load((STUDY / "params.yaml").read_text())
+    for name, spec in DECLARATION["variants"].items():
+        assert set(spec) <= {"within_thesis", "set"}, name
+        overrides: dict = {}
+        for key, value in spec["set"].items():
+            *path, last = key.split(".")
+            node = overrides
+            for part in path:
+                node = node.setdefault(part, {})
+            node[last] = value
+        assert all(k.split(".")[0] in base for k in spec["set"]), name
+        parse_params(merge_overrides(base, overrides), f"variant {name}")
+    stage_b = merge_overrides(base, DECLARATION["stage_b"])
+    assert parse_params(stage_b, "stage_b").policy.agents == (0, 1, 2, 3, 4)
+
+
+def test_a_variant_is_one_queued_dvc_experiment_with_its_keys_set() -> None:
+    (cmd,) = queue_variants.queue_commands(DECLARATION, ["trex_wrapper"], stage_b=False)
+    assert cmd[:6] == ["dvc", "exp", "run", "--queue", "-n", "trex_wrapper"]
+    assert cmd[-1] == "studies/paper_scale/dvc.yaml"
+    sets = [cmd[i + 1] for i, word in enumerate(cmd) if word == "-S"]
+    assert 'studies/paper_scale/params.yaml:policy.reward_ensemble="mean"' in sets
+    assert "studies/paper_scale/params.yaml:policy.ctrl_cost=0.1" in sets
+    (cmd,) = queue_variants.queue_commands(DECLARATION, ["baseline"], stage_b=True)
+    assert cmd[5] == "baseline-b"
+    assert "studies/paper_scale/params.yaml:policy.agents=[0, 1, 2, 3, 4]" in cmd
+    every = queue_variants.queue_commands(DECLARATION, [], stage_b=False)
+    assert [c[5] for c in every] == list(DECLARATION["variants"])
+
+
+def test_an_unknown_variant_or_option_exits_2_with_one_line(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    assert queue_variants.main(["--dry-run", "nonsense"]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "nonsense" in err
+    assert queue_variants.main(["--jobs"]) == 2
+    assert "--jobs" in capsys.readouterr().err
+
+
+def test_study_commands_name_a_bad_input_and_write_nothing(tmp_path: Path) -> None:
+    runner = CliRunner()
+    out = tmp_path / "out"
+    result = runner.invoke(
+        app,
+        ["study-summary", "--params", str(STUDY / "params.yaml"), "--metrics",
+         str(tmp_path / "none"), "--curves", str(tmp_path), "--out", str(out / "s.json")],
+    )  # fmt: skip
+    assert result.exit_code == 2, result.output
+    assert "pair_0.json: file is missing" in result.output
+    bad = tmp_path / "exp.json"
+    bad.write_text('{"not": "a list"}')
+    result = runner.invoke(
+        app,
+        ["study-table", "--study", str(STUDY / "study.yaml"), "--exp-json", str(bad),
+         "--out-dir", str(out)],
+    )  # fmt: skip
+    assert result.exit_code == 2 and "exp.json: not the output" in result.output
+    assert not out.exists()
+
+
+@pytest.fixture(scope="module")
+def study_smoke(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict]:
+    """Two variants of the study as DVC experiments (tiny budgets) in a scratch copy."""
+    repo = tmp_path_factory.mktemp("study")
+    for name in tracked_files():
+        if name.startswith(("repro/", "calibration/", "data/", "models/")) or name.endswith(
+            "dvc.lock"
+        ):
+            continue
+        target = repo / name
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(ROOT / name, target)
+    env = {
+        **os.environ,
+        "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}",
+        "PYTHONPATH": str(repo / "src"),
+    }
+
+    def run(*cmd: str) -> subprocess.CompletedProcess[str]:
+        result = subprocess.run(cmd, cwd=repo, env=env, capture_output=True, text=True)
+        assert result.returncode == 0, (cmd, result.stdout[-3000:], result.stderr[-3000:])
+        return result
+
+    params = "studies/paper_scale/params.yaml"
+    run("repro", "params", "--base", params, "--overlay", "params/smoke.yaml", "--out", params)
+    run("git", "init", "-q")
+    run("git", "add", "-A")
+    run("git", "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "smoke")
+    logs = {}
+    for name in ("baseline", "bradley_terry"):
+        (cmd,) = queue_variants.queue_commands(DECLARATION, [name], stage_b=False)
+        cmd = [c for c in cmd if c != "--queue"]
+        logs[name] = run(*cmd[:3], "--temp", *cmd[3:]).stdout
+    shown = run("dvc", "exp", "show", "--json").stdout
+    (repo / "exp.json").write_text(shown)
+    run("repro", "study-table", "--study", "studies/paper_scale/study.yaml",
+        "--exp-json", "exp.json", "--out-dir", "results")  # fmt: skip
+    return repo, logs
+
+
+@pytest.mark.slow
+def test_the_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(
+    study_smoke: tuple[Path, dict],
+) -> None:
+    repo, logs = study_smoke
+    # the second variant changes only the nets' loss: DVC's run-cache restores the rest
+    for stage in ("demonstrate", "rollout", "control@ground_truth-0"):
+        assert f"Stage 'studies/paper_scale/dvc.yaml:{stage}' is cached" in logs["bradley_terry"], (
+            stage
+        )
+    assert "Running stage 'studies/paper_scale/dvc.yaml:reward_net@pair-0'" in logs["bradley_terry"]
+    records = json.loads((repo / "results" / "experiments.json").read_text())
+    assert records["bradley_terry"]["params"]["reward_net"]["loss"] == "bradley_terry"
+    assert records["baseline"]["params"]["reward_net"]["loss"] == "thesis_bce"
+    summary = records["baseline"]["summary"]
+    assert summary["n_agents"] == summary["gt_n_agents"] == 2  # the smoke profile's agents
+    table = (repo / "results" / "study.csv").read_text().splitlines()
+    assert len(table) == 1 + len(DECLARATION["variants"])
+    assert sum(",done," in line for line in table) == 2
+
+
+def test_protocol_rows_and_which_printed_rows_they_fit() -> None:
+    from snake_trex.evaluation.controls import (
+        ProtocolSetting,
+        consistent,
+        render_protocols,
+    )
+    from snake_trex.report.study import protocol_rows
+
+    def summary(distance: float, power: float) -> dict:
+        return {"distance_mean": distance, "power_reward_mean": power,
+                "ground_truth_return_mean": 1.0}  # fmt: skip
+
+    evaluations = {
+        "policy/pair_0": {"mean_action": summary(0.0, 990.0), "sampled": summary(1.0, 530.0)},
+        "policy/pair_1": {"mean_action": summary(0.0, 980.0), "sampled": summary(3.0, 540.0)},
+        "control/ground_truth_0": {"mean_action": summary(5.0, 950.0)},
+    }
+    records = {"std1": {"params": {"policy": {"log_std_init": 0.0}}, "evaluations": evaluations}}
+    rows = protocol_rows(records, ["std1", "missing"])
+    by = {(r["kind"], r["protocol"]): r for r in rows}
+    assert set(by) == {
+        ("learned_reward", "mean_action"), ("learned_reward", "sampled"),
+        ("ground_truth", "mean_action"),
+    }  # fmt: skip
+    sampled = by[("learned_reward", "sampled")]
+    assert (sampled["initial_std"], sampled["n"]) == (1.0, 2)
+    assert sampled["power_reward_mean"] == pytest.approx(535.0)
+    assert sampled["power_reward_std"] == pytest.approx(5.0)
+    # within 3 x the larger spread
+    assert consistent(Stat(528.0, 2.0), Stat(535.0, 5.0))
+    assert not consistent(Stat(528.0, 2.0), Stat(560.0, 5.0))
+    setting = ProtocolSetting("std1", 1.0, "learned_reward", "sampled", 2,
+                              Stat(2.0, 1.0), Stat(535.0, 5.0))  # fmt: skip
+    text = render_protocols([setting], {"pair": Stat(535.0, 15.6)}, "protocols.csv")
+    assert (
+        "| std1 | 1.00 | learned_reward | sampled | 2 | 2.00 ± 1.00 | 535.0 ± 5.0 | yes |" in text
+    )
+    assert "pair's printed power return fits: learned_reward agents, sampled, std 1.00." in text
