@@ -388,6 +388,61 @@ stages:
         cache: false
         x: timestep
         y: ground_truth_return
+  probe:
+    cmd: repro probe --demonstrations data/demonstrations.npz --reward-dir models/reward --policy-dir
+      models/policy --out probe/probe.csv --attribution probe/attribution.csv
+    deps:
+    - data/demonstrations.npz
+    - models/reward
+    - models/policy
+    - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/cli.py
+    - ../../src/snake_trex/commands/__init__.py
+    - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/evaluation.py
+    - ../../src/snake_trex/config.py
+    - ../../src/snake_trex/envs/__init__.py
+    - ../../src/snake_trex/envs/curriculum.py
+    - ../../src/snake_trex/envs/gait.py
+    - ../../src/snake_trex/envs/model.py
+    - ../../src/snake_trex/envs/rewards.py
+    - ../../src/snake_trex/envs/snake.py
+    - ../../src/snake_trex/envs/task_ids.py
+    - ../../src/snake_trex/envs/tasks.py
+    - ../../src/snake_trex/evaluation/__init__.py
+    - ../../src/snake_trex/evaluation/attribution.py
+    - ../../src/snake_trex/evaluation/probe.py
+    - ../../src/snake_trex/io.py
+    - ../../src/snake_trex/pipeline/__init__.py
+    - ../../src/snake_trex/pipeline/provenance.py
+    - ../../src/snake_trex/preference/__init__.py
+    - ../../src/snake_trex/preference/prefnet.py
+    - ../../src/snake_trex/preference/train_config.py
+    - ../../src/snake_trex/preference/trajectories.py
+    - ../../src/snake_trex/rl/__init__.py
+    - ../../src/snake_trex/rl/actor.py
+    - ../../src/snake_trex/rl/checkpoints.py
+    - ../../src/snake_trex/rl/curves.py
+    - ../../src/snake_trex/rl/learned_reward.py
+    - ../../src/snake_trex/rl/policy.py
+    - ../../src/snake_trex/rl/ppo.py
+    - ../../src/snake_trex/rl/ppo_config.py
+    - ../../src/snake_trex/rl/ppo_maths.py
+    - ../../src/snake_trex/rl/ppo_update.py
+    - ../../src/snake_trex/rl/reward_wrapper.py
+    - ../../src/snake_trex/rl/rollout.py
+    - ../../src/snake_trex/rl/vec_env.py
+    params:
+    - env
+    - rollout
+    - data
+    - reward_net
+    - policy
+    outs:
+    - probe/probe.csv:
+        cache: false
+    - probe/attribution.csv:
+        cache: false
   summary:
     cmd: repro study-summary --metrics metrics --curves curves --out metrics/summary.json
     deps:

@@ -122,6 +122,16 @@ def stages() -> dict:
                 "models/control/${item.agent}/${item.kind}", "control/${item.kind}_${item.agent}"
             ),
         },
+        "probe": {
+            "cmd": "repro probe --demonstrations data/demonstrations.npz --reward-dir models/reward "
+            "--policy-dir models/policy --out probe/probe.csv --attribution probe/attribution.csv",
+            "deps": ["data/demonstrations.npz", "models/reward", "models/policy", *deps("probe")],
+            "params": ["env", "rollout", "data", "reward_net", "policy"],
+            "outs": [
+                {"probe/probe.csv": {"cache": False}},
+                {"probe/attribution.csv": {"cache": False}},
+            ],
+        },
         "summary": {
             "cmd": f"repro study-summary --metrics metrics --curves curves --out metrics/{SUMMARY}",
             "deps": [

@@ -29,8 +29,15 @@ def probe(
         False, "--skip-agents", help="Probe the fixed behaviours only; --policy-dir is not read."
     ),
     out: Path = typer.Option(Path("repro/probe/probe.csv"), help="Probe table (CSV)."),
+    attribution: Path | None = typer.Option(
+        None, help="Also attribute every net's r̂ to the input groups, per behaviour (CSV)."
+    ),
 ) -> None:
-    """Score fixed behaviours and every agent's own episode with every reward net."""
+    """Score fixed behaviours and every agent's own episode with every reward net.
+
+    With --attribution, every net's r̂ on each behaviour's states is attributed to the
+    snake's input groups by occlusion (snake_trex.evaluation.attribution).
+    """
     start = time.perf_counter()
     setup_logging()
     p = load_params_or_exit(params)
@@ -93,7 +100,25 @@ def probe(
         name: (lambda states, net=net: predict_returns(net, states)) for name, net in nets.items()
     }
     rows = probe_rows(scorers, behaviours)
+    attributions = None
+    if attribution is not None:
+        import numpy as np
+
+        from snake_trex.evaluation.attribution import attribute, format_attribution
+        from snake_trex.preference.prefnet import predict_state_rewards
+
+        demo_states = np.concatenate([t.states for t in train])
+        attributions = {}
+        for name, net in nets.items():
+            score = lambda s, net=net: predict_state_rewards(net, s)  # noqa: E731
+            attributions[(name, "demonstrations")] = attribute(score, demo_states, demo_states)
+            for behaviour, trajs in behaviours.items():
+                if not behaviour.startswith("demo"):
+                    states = np.concatenate([t.states for t in trajs])
+                    attributions[(name, behaviour)] = attribute(score, states, demo_states)
     atomic_write_text(out, format_probe(rows))
+    if attributions is not None and attribution is not None:
+        atomic_write_text(attribution, format_attribution(attributions))
     typer.echo(
         f"probe: {len(nets)} nets x {len(behaviours)} behaviours -> {out} "
         f"({time.perf_counter() - start:.0f} s)"
