@@ -22,9 +22,12 @@ REGENERATED = [n for n in TABLE_SPECS if n not in ("table_A_1", "table_A_2", "ta
 def smoke_repo(tmp_path_factory: pytest.TempPathFactory) -> Path:
     repo = tmp_path_factory.mktemp("smoke")
     for name in tracked_files():
-        if name == "dvc.lock" or name.startswith(("repro/", "data/", "models/", "calibration/")):
+        if name in ("dvc.lock", "studies/paper_scale/dvc.yaml") or name.startswith(
+            ("repro/", "data/", "models/", "calibration/")
+        ):
             continue  # the paper-scale run's lock and results: the smoke run makes its own;
-            # the calibration pipeline has its own smoke test (test_calibration_pipeline.py)
+            # the calibration pipeline and study 2 have their own smoke tests
+            # (test_calibration_pipeline.py, test_study.py), and `dvc status` would list them
         target = repo / name
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(ROOT / name, target)

@@ -298,3 +298,18 @@ def test_protocol_rows_and_which_printed_rows_they_fit() -> None:
         "| std1 | 1.00 | learned_reward | sampled | 2 | 2.00 ± 1.00 | 535.0 ± 5.0 | yes |" in text
     )
     assert "pair's printed power return fits: learned_reward agents, sampled, std 1.00." in text
+
+
+def test_what_the_training_demonstrations_carry() -> None:
+    from snake_trex.report.study import demonstration_summary
+
+    timestep = [30, 10, 20, 40, 50]  # the first 4 by checkpoint are the training set
+    distance = [3.0, 1.0, 2.0, 2.5, 99.0]
+    power = [900.0, 990.0, 950.0, 800.0, 0.0]
+    s = demonstration_summary(timestep, distance, power, n_train=4)
+    assert s["demo_mean_distance"] == pytest.approx(2.125)
+    assert s["demo_best_distance"] == 3.0
+    assert s["spearman_checkpoint_distance"] == pytest.approx(0.8)
+    assert s["spearman_checkpoint_power"] == pytest.approx(-1.0)
+    with pytest.raises(ValueError):
+        demonstration_summary([1], [1.0], [1.0], n_train=1)

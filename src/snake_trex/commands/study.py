@@ -89,12 +89,14 @@ def study_table(
     """
     from snake_trex.io import YamlError, atomic_write_text, read_yaml
     from snake_trex.report.study import (
+        MARKDOWN_COLUMNS,
         PROTOCOL_COLUMNS,
         STUDY_COLUMNS,
         agent_rows,
         experiment_records,
         markdown_table,
         protocol_rows,
+        record_demonstrations,
         study_rows,
     )
 
@@ -110,6 +112,13 @@ def study_table(
         raise fail(f"{exp_json}: not the output of `dvc exp show --json` (a list)")
     base = study.parent.name
     records = experiment_records(shown, f"{base}/params.yaml", f"{base}/metrics/{SUMMARY_NAME}")
+    for record in records.values():
+        demos = _at_rev(study.parent, record.get("rev"), "metrics/demonstrations.json")
+        if demos is not None and record["params"]:
+            try:
+                record["demonstrations"] = record_demonstrations(record, demos)
+            except (KeyError, TypeError, ValueError) as err:
+                raise fail(f"{record['rev']}: metrics/demonstrations.json: {err}") from None
     rows = study_rows(variants, records)
     agents = agent_rows(records, variants)
     columns = ["rank", *STUDY_COLUMNS]
@@ -117,13 +126,34 @@ def study_table(
         "study.csv": _csv(rows, columns),
         "agents.csv": _csv(agents, _columns(agents)),
         "protocols.csv": _csv(protocol_rows(records, variants), list(PROTOCOL_COLUMNS)),
-        "study.md": markdown_table(rows, columns),
+        "study.md": markdown_table(rows, MARKDOWN_COLUMNS),
         "experiments.json": json.dumps(records, indent=2, sort_keys=True) + "\n",
     }
     for name, text in texts.items():
         atomic_write_text(out_dir / name, text)
     done = sum(r["status"] == "done" for r in rows)
     typer.echo(f"{done} of {len(rows)} variants have results -> {out_dir}")
+
+
+def _at_rev(study_dir: Path, rev: str | None, name: str) -> dict | None:
+    """JSON file ``name`` of the study directory as committed in experiment ``rev`` (DVC
+    commits each experiment's metrics to git), or None where git has no such file."""
+    import subprocess
+
+    if not rev:
+        return None
+    try:
+        top = subprocess.run(
+            ["git", "rev-parse", "--show-prefix"], cwd=study_dir, capture_output=True,
+            text=True, check=True,
+        ).stdout.strip()  # fmt: skip
+        shown = subprocess.run(
+            ["git", "show", f"{rev}:{top}{name}"], cwd=study_dir, capture_output=True,
+            text=True, check=True,
+        ).stdout  # fmt: skip
+        return json.loads(shown)
+    except (OSError, subprocess.CalledProcessError, json.JSONDecodeError):
+        return None
 
 
 def _columns(rows: list[dict]) -> list[str]:

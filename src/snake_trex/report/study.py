@@ -139,6 +139,38 @@ def _evaluations(metrics: Mapping[str, Any] | None, metrics_dir: str) -> dict[st
     return out
 
 
+def demonstration_summary(
+    timestep: Sequence[float], distance: Sequence[float], power: Sequence[float], n_train: int
+) -> dict[str, float]:
+    """The training demonstrations (the first ``n_train`` by checkpoint, section 4.1):
+    their mean and best distance, and what a ranking by checkpoint carries: Spearman's
+    rank correlation of the checkpoint index with distance and with power return."""
+    from scipy.stats import spearmanr
+
+    order = np.argsort(np.asarray(timestep, float), kind="stable")[:n_train]
+    t = np.asarray(timestep, float)[order]
+    d = np.asarray(distance, float)[order]
+    pr = np.asarray(power, float)[order]
+    if t.size < 2:
+        raise ValueError("need at least two training demonstrations")
+    return {
+        "demo_mean_distance": float(d.mean()),
+        "demo_best_distance": float(d.max()),
+        "demo_mean_power_reward": float(pr.mean()),
+        "spearman_checkpoint_distance": float(spearmanr(t, d).statistic),
+        "spearman_checkpoint_power": float(spearmanr(t, pr).statistic),
+    }
+
+
+def record_demonstrations(record: Mapping[str, Any], metrics: Mapping[str, Any]) -> dict:
+    """:func:`demonstration_summary` of an experiment's ``metrics/demonstrations.json``
+    (its per-checkpoint lists, which ``dvc exp show`` leaves out), with its n_train."""
+    return demonstration_summary(
+        metrics["timestep"], metrics["distance"], metrics["power_reward"],
+        record["params"]["data"]["n_train"],
+    )  # fmt: skip
+
+
 def experiment_records(
     exp_show: Sequence[Mapping[str, Any]], params_suffix: str, summary_suffix: str
 ) -> dict[str, dict]:
@@ -161,6 +193,7 @@ def experiment_records(
                 out[name] = {
                     "params": _file_data(data.get("params"), params_suffix),
                     "summary": _file_data(metrics, summary_suffix),
+                    "rev": rev.get("rev"),
                     "evaluations": _evaluations(metrics, metrics_dir),
                     "status": data.get("status") or rev.get("status") or "",
                 }
@@ -228,12 +261,25 @@ STUDY_COLUMNS = (
     "mean_true_return_sampled",
     "mean_power_reward",
     "mean_learned_return_end",
+    "demo_mean_distance",
+    "demo_best_distance",
+    "spearman_checkpoint_distance",
+    "spearman_checkpoint_power",
     "gt_walking",
     "gt_mean_distance",
     "gt_mean_true_return",
     "true_return_threshold",
     "yardstick_passes",
 )
+
+
+MARKDOWN_COLUMNS = (
+    "rank", "variant", "within_thesis", "status", "walking", "n_agents", "mean_distance",
+    "mean_true_return", "mean_distance_sampled", "mean_learned_return_end",
+    "demo_mean_distance", "spearman_checkpoint_distance", "gt_walking", "gt_mean_distance",
+    "gt_mean_true_return", "true_return_threshold", "yardstick_passes",
+)  # fmt: skip
+"""The study table's columns in study.md (study.csv has every column)."""
 
 
 def study_rows(
@@ -258,6 +304,7 @@ def study_rows(
         else:
             row["status"] = "done"
             row.update({c: summary.get(c) for c in STUDY_COLUMNS if c in summary})
+            row.update(rec.get("demonstrations") or {})
         rows.append(row)
     done = [r for r in rows if r["status"] == "done"]
     done.sort(key=lambda r: (-r["walking"], -r["mean_true_return"]))
