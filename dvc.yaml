@@ -447,11 +447,13 @@ stages:
           cache: false
 
   controls:
-    cmd: repro audit-controls
+    # study 2's protocols.csv: which protocol and initial std the printed rows fit (issue 20)
+    cmd: repro audit-controls --protocols studies/paper_scale/results/protocols.csv
     deps:
       - repro/metrics/policy
       - repro/metrics/control
       - paper_tables
+      - studies/paper_scale/results/protocols.csv
       - src/snake_trex/__init__.py
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py

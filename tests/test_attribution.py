@@ -67,3 +67,22 @@ def test_format_attribution_and_bad_shapes() -> None:
     assert len(text.splitlines()) == 1 + len(SNAKE_GROUPS)
     with pytest.raises(ValueError):
         attribute(lambda s: s.sum(axis=1), demos[0], demos)
+
+
+def test_a_constant_input_is_occluded_by_itself() -> None:
+    # 200,000 float32 rows of 0.1: a float32 mean drifts to 0.0998, which a net that is
+    # steep along an input it never saw vary would read as an "explained" advantage
+    rng = np.random.default_rng(1)
+    demos = rng.normal(size=(200_000, OBS_DIM)).astype(np.float32)
+    lo = SNAKE_GROUPS["target_velocity"][0]
+    demos[:, lo] = 0.1
+    agent = demos[:1000] + 1.0
+    agent[:, lo] = 0.1
+
+    def score(states: np.ndarray) -> np.ndarray:  # steep in the constant input, with an
+        s = states.astype(float)  # interaction, so that a shift of it changes Δ
+        return s[:, 0] * (1.0 + 1e3 * (s[:, lo] - 0.1))
+
+    rows = {r.group: r for r in attribute(score, agent, demos)}
+    assert rows["target_velocity"].explained == pytest.approx(0.0, abs=1e-6)
+    assert rows["joint_angles"].explained == pytest.approx(1.0)

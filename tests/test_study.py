@@ -105,8 +105,6 @@ def _exp_show(summaries: dict[str, dict | None]) -> list[dict]:
     for name, summary in summaries.items():
         data: dict = {"params": {params: {"data": {"policy": {"agents": [0, 1, 2]}}}}}
         data["metrics"] = {metrics: {"data": summary}} if summary is not None else {}
-        if summary is None:
-            data["status"] = "Failed"
         revs.append({"rev": "0" * 40, "name": name, "data": data})
     return [
         {"rev": "workspace", "name": None, "data": {}, "error": None, "experiments": None},
@@ -114,7 +112,13 @@ def _exp_show(summaries: dict[str, dict | None]) -> list[dict]:
             "rev": "1" * 40,
             "name": "main",
             "data": {},
-            "experiments": [{"revs": [r]} for r in revs],
+            "experiments": [
+                {
+                    "revs": [r],
+                    "executor": {"state": "success" if r["data"]["metrics"] else "failed"},
+                }
+                for r in revs
+            ],
         },
     ]
 
@@ -132,7 +136,7 @@ def test_the_study_table_keeps_every_declared_variant_in_order_and_ranks_the_don
     assert [r["variant"] for r in rows] == list(DECLARATION["variants"])
     by = {r["variant"]: r for r in rows}
     assert (by["std1"]["rank"], by["baseline"]["rank"]) == (1, 2)  # walking agents first
-    assert by["bradley_terry"]["status"] == "Failed"
+    assert by["bradley_terry"]["status"] == "failed"
     assert by["trex_wrapper"]["status"] == "not run"
     assert "rank" not in by["trex_wrapper"]
 
@@ -277,8 +281,14 @@ def test_protocol_rows_and_which_printed_rows_they_fit() -> None:
         "policy/pair_1": {"mean_action": summary(0.0, 980.0), "sampled": summary(3.0, 540.0)},
         "control/ground_truth_0": {"mean_action": summary(5.0, 950.0)},
     }
-    records = {"std1": {"params": {"policy": {"log_std_init": 0.0}}, "evaluations": evaluations}}
-    rows = protocol_rows(records, ["std1", "missing"])
+    records = {
+        "std1": {"params": {"policy": {"log_std_init": 0.0}}, "evaluations": evaluations,
+                 "summary": {"walking": 0}},
+        "running": {"params": {"policy": {"log_std_init": 0.0}}, "evaluations": evaluations,
+                    "summary": None},
+    }  # fmt: skip
+    rows = protocol_rows(records, ["std1", "running", "missing"])
+    assert {r["variant"] for r in rows} == {"std1"}
     by = {(r["kind"], r["protocol"]): r for r in rows}
     assert set(by) == {
         ("learned_reward", "mean_action"), ("learned_reward", "sampled"),

@@ -59,7 +59,7 @@ def attribute(
     demonstrations themselves, where ``explained`` is NaN (there is no advantage)."""
     if states.ndim != 2 or demonstrations.ndim != 2 or len(demonstrations) == 0:
         raise ValueError("states and demonstrations must be non-empty (N, obs_dim) arrays")
-    baseline = demonstrations.mean(axis=0)
+    baseline = demonstrations.mean(axis=0, dtype=np.float64)  # float32 sums drift (200k rows)
     r = np.asarray(score(states), float)
     r_demo = np.asarray(score(demonstrations), float)
     advantage = r.mean() - r_demo.mean()

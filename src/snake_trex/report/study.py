@@ -177,8 +177,9 @@ def experiment_records(
     """Every named experiment of ``dvc exp show --json``: its params, summary metrics and
     its agents' and controls' protocol summaries (``evaluations``).
 
-    Experiments without a summary (queued, failed, running) are kept with ``summary``
-    None, so the table can name them instead of dropping them.
+    Experiments that have not succeeded (DVC's executor state: queued, running, failed)
+    are kept with their state and ``summary`` None, so the table names them instead of
+    dropping them; a running experiment's partial metrics are not read.
     """
     metrics_dir = summary_suffix.rsplit("/", 1)[0] + "/"
     out: dict[str, dict] = {}
@@ -190,12 +191,17 @@ def experiment_records(
                 if not name:
                     continue
                 metrics = data.get("metrics")
+                state = (exp.get("executor") or {}).get("state") or ""
+                if state and state != "success":  # queued, running, failed: no result yet
+                    out[name] = {"params": None, "summary": None, "evaluations": {},
+                                 "rev": None, "status": state}  # fmt: skip
+                    continue
                 out[name] = {
                     "params": _file_data(data.get("params"), params_suffix),
                     "summary": _file_data(metrics, summary_suffix),
                     "rev": rev.get("rev"),
                     "evaluations": _evaluations(metrics, metrics_dir),
-                    "status": data.get("status") or rev.get("status") or "",
+                    "status": state or "success",
                 }
     return out
 
@@ -218,16 +224,16 @@ KINDS = {"policy/": "learned_reward", "control/ground_truth_": "ground_truth",
 
 
 def protocol_rows(records: Mapping[str, Mapping[str, Any]], variants: Iterable[str]) -> list[dict]:
-    """Per variant, kind of agent and protocol: the mean over agents of each agent's mean
-    distance, power return and true return, and the std over agents (issue 20, item 5:
-    which protocol and initial std the printed rows are consistent with)."""
+    """Per finished variant, kind of agent and protocol: the mean over agents of each
+    agent's mean distance, power return and true return, and the std over agents (issue
+    20, item 5: which protocol and initial std the printed rows are consistent with)."""
     rows = []
     for variant in variants:
         rec = records.get(variant) or {}
         evaluations = rec.get("evaluations") or {}
         params = rec.get("params") or {}
-        if not evaluations or "policy" not in params:
-            continue
+        if not rec.get("summary") or not evaluations or "policy" not in params:
+            continue  # not finished: a running experiment shows part of its metrics
         initial_std = math.exp(params["policy"]["log_std_init"])
         for prefix, kind in KINDS.items():
             chosen = [v for name, v in sorted(evaluations.items()) if name.startswith(prefix)]
