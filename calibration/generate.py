@@ -19,6 +19,7 @@ import yaml
 
 from snake_trex.config import merge_overrides, parse_params, read_yaml
 from snake_trex.pipeline.deps import command_deps
+from snake_trex.pipeline.generated import stages_yaml, write_or_check
 
 ROOT = Path(__file__).resolve().parents[1]
 HERE = ROOT / "calibration"
@@ -224,21 +225,10 @@ HEADER = """# The calibration pipeline (issue 19, docs/calibration.md): the thes
 
 
 def main(check: bool) -> int:
-    files = {
-        HERE / "dvc.yaml": HEADER
-        + yaml.safe_dump({"stages": stages()}, sort_keys=False, width=100, allow_unicode=True)
-    }
+    files = {HERE / "dvc.yaml": stages_yaml(HEADER, stages())}
     for task, switches in SWITCHES.items():
         files.update(switch_params(task, s) for s in switches)
-    stale = [p for p, text in files.items() if not p.is_file() or p.read_text() != text]
-    if check:
-        for path in stale:
-            print(f"{path.relative_to(ROOT)}: differs from what calibration/generate.py writes")
-        return 1 if stale else 0
-    for path in stale:
-        path.write_text(files[path])
-        print(f"wrote {path.relative_to(ROOT)}")
-    return 0
+    return write_or_check(files, ROOT, "calibration/generate.py", check)
 
 
 if __name__ == "__main__":

@@ -124,10 +124,13 @@ def _exp_show(summaries: dict[str, dict | None]) -> list[dict]:
 
 
 def test_the_study_table_keeps_every_declared_variant_in_order_and_ranks_the_done() -> None:
-    done = {"walking": 1, "mean_true_return": 40.0, "n_agents": 3}
-    better = {"walking": 2, "mean_true_return": 10.0, "n_agents": 3}
+    done = {"walking": 1, "mean_true_return": 40.0, "n_agents": 3, "yardstick_passes": True}
+    better = {"walking": 2, "mean_true_return": 10.0, "n_agents": 3, "yardstick_passes": True}
+    no_yardstick = {"walking": 3, "mean_true_return": 90.0, "yardstick_passes": False}
     records = experiment_records(
-        _exp_show({"baseline": done, "std1": better, "bradley_terry": None}),
+        _exp_show(
+            {"baseline": done, "std1": better, "bradley_terry": None, "deterministic": no_yardstick}
+        ),
         "paper_scale/params.yaml",
         "paper_scale/metrics/summary.json",
     )
@@ -139,6 +142,7 @@ def test_the_study_table_keeps_every_declared_variant_in_order_and_ranks_the_don
     assert by["bradley_terry"]["status"] == "failed"
     assert by["trex_wrapper"]["status"] == "not run"
     assert "rank" not in by["trex_wrapper"]
+    assert "rank" not in by["deterministic"]  # done, but its yardstick failed
 
 
 def test_every_declared_variant_is_valid_params() -> None:

@@ -20,6 +20,7 @@ import yaml
 from snake_trex.config import merge_overrides, parse_params
 from snake_trex.io import read_yaml
 from snake_trex.pipeline.deps import command_deps
+from snake_trex.pipeline.generated import stages_yaml, write_or_check
 from snake_trex.rl.ppo_config import PPOConfig
 
 HERE = Path(__file__).resolve().parent
@@ -172,20 +173,8 @@ def study_params() -> str:
 
 
 def main(check: bool) -> int:
-    files = {
-        HERE / "dvc.yaml": HEADER
-        + yaml.safe_dump({"stages": stages()}, sort_keys=False, width=100, allow_unicode=True),
-        HERE / "params.yaml": study_params(),
-    }
-    stale = [p for p, text in files.items() if not p.is_file() or p.read_text() != text]
-    if check:
-        for path in stale:
-            print(f"{path.relative_to(ROOT)}: differs from what {Path(__file__).name} writes")
-        return 1 if stale else 0
-    for path in stale:
-        path.write_text(files[path])
-        print(f"wrote {path.relative_to(ROOT)}")
-    return 0
+    files = {HERE / "dvc.yaml": stages_yaml(HEADER, stages()), HERE / "params.yaml": study_params()}
+    return write_or_check(files, ROOT, "studies/paper_scale/generate.py", check)
 
 
 if __name__ == "__main__":

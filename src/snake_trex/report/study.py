@@ -294,8 +294,9 @@ def study_rows(
 ) -> list[dict]:
     """One row per declared variant, in the declared order, run or not.
 
-    Ranked by the criterion: walking agents, then mean true return (mean action); a
-    variant without a summary gets its status (``not run`` when DVC has no experiment).
+    Ranked by the criterion where the yardstick passes: walking agents, then mean true
+    return (mean action); a variant without a summary gets its status (``not run`` when
+    DVC has no experiment).
     """
     rows = []
     for name, spec in variants.items():
@@ -312,7 +313,8 @@ def study_rows(
             row.update({c: summary.get(c) for c in STUDY_COLUMNS if c in summary})
             row.update(rec.get("demonstrations") or {})
         rows.append(row)
-    done = [r for r in rows if r["status"] == "done"]
+    # a result counts only where its yardstick passes (study.yaml): the others get no rank
+    done = [r for r in rows if r["status"] == "done" and r.get("yardstick_passes")]
     done.sort(key=lambda r: (-r["walking"], -r["mean_true_return"]))
     for rank, r in enumerate(done, 1):
         r["rank"] = rank
