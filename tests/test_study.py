@@ -263,6 +263,11 @@ def test_the_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(
     assert records["baseline"]["params"]["reward_net"]["loss"] == "thesis_bce"
     summary = records["baseline"]["summary"]
     assert summary["n_agents"] == summary["gt_n_agents"] == 2  # the smoke profile's agents
+    # what dvc exp show leaves out is read from each experiment's commit
+    demos = records["baseline"]["demonstrations"]
+    assert demos["demo_best_distance"] >= demos["demo_mean_distance"]
+    assert -1.0 <= demos["spearman_checkpoint_power"] <= 1.0
+    assert (repo / "results" / "curves.png").stat().st_size > 0
     table = (repo / "results" / "study.csv").read_text().splitlines()
     assert len(table) == 1 + len(DECLARATION["variants"])
     assert sum(",done," in line for line in table) == 2

@@ -129,15 +129,24 @@ def study_table(
         "study.md": markdown_table(rows, MARKDOWN_COLUMNS),
         "experiments.json": json.dumps(records, indent=2, sort_keys=True) + "\n",
     }
+    curves = {
+        r["variant"]: c
+        for r in rows
+        if r["status"] == "done" and (c := _curves_at_rev(study.parent, records[r["variant"]]))
+    }
     for name, text in texts.items():
         atomic_write_text(out_dir / name, text)
+    if curves:
+        from snake_trex.report.figures import figure_study_curves
+
+        figure_study_curves(curves, out_dir / "curves.png")
     done = sum(r["status"] == "done" for r in rows)
     typer.echo(f"{done} of {len(rows)} variants have results -> {out_dir}")
 
 
-def _at_rev(study_dir: Path, rev: str | None, name: str) -> dict | None:
-    """JSON file ``name`` of the study directory as committed in experiment ``rev`` (DVC
-    commits each experiment's metrics to git), or None where git has no such file."""
+def _text_at_rev(study_dir: Path, rev: str | None, name: str) -> str | None:
+    """File ``name`` of the study directory as committed in experiment ``rev`` (DVC
+    commits each experiment's metrics and curves to git), or None where git has none."""
     import subprocess
 
     if not rev:
@@ -147,13 +156,43 @@ def _at_rev(study_dir: Path, rev: str | None, name: str) -> dict | None:
             ["git", "rev-parse", "--show-prefix"], cwd=study_dir, capture_output=True,
             text=True, check=True,
         ).stdout.strip()  # fmt: skip
-        shown = subprocess.run(
+        return subprocess.run(
             ["git", "show", f"{rev}:{top}{name}"], cwd=study_dir, capture_output=True,
             text=True, check=True,
         ).stdout  # fmt: skip
-        return json.loads(shown)
-    except (OSError, subprocess.CalledProcessError, json.JSONDecodeError):
+    except (OSError, subprocess.CalledProcessError):
         return None
+
+
+def _at_rev(study_dir: Path, rev: str | None, name: str) -> dict | None:
+    text = _text_at_rev(study_dir, rev, name)
+    try:
+        return None if text is None else json.loads(text)
+    except json.JSONDecodeError:
+        return None
+
+
+def _curves_at_rev(study_dir: Path, record: dict) -> dict:
+    """Every agent's and ground-truth control's learning curve of a finished experiment."""
+    import tempfile
+
+    from snake_trex.rl.curves import read_curve
+
+    curves = {}
+    names = [f"policy/{n}" for n in (record.get("summary") or {}).get("agents", {})]
+    names += [f"control/{n}" for n in (record.get("summary") or {}).get("ground_truth", {})]
+    with tempfile.TemporaryDirectory() as tmp:
+        for name in names:
+            text = _text_at_rev(study_dir, record.get("rev"), f"curves/{name}.tsv")
+            if text is None:
+                continue
+            path = Path(tmp) / "curve.tsv"
+            path.write_text(text)
+            try:
+                curves[name.split("/", 1)[1]] = read_curve(path)
+            except ValueError as err:
+                raise fail(f"{record['rev']}: curves/{name}.tsv: {err}") from None
+    return curves
 
 
 def _columns(rows: list[dict]) -> list[str]:

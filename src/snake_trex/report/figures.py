@@ -173,3 +173,32 @@ def figure_reward_probe(rows: list[Mapping[str, Any]], path: Path) -> None:
         ax.set_ylabel("ĝ = Σ r̂ over the episode")
         ax.axvline(0.0, color="grey", lw=0.5)
     _save(fig, path)
+
+
+def figure_study_curves(
+    variants: Mapping[str, Mapping[str, Mapping[str, np.ndarray]]], path: Path
+) -> None:
+    """Study 2 (docs/rl.md): one row per finished variant, the learned and ground-truth
+    return and the distance per episode over training of its agents (solid) and of its
+    ground-truth controls (dashed). ``variants[variant][name]``: a learning curve; names
+    starting with ``ground_truth`` are the controls."""
+    names = list(variants)
+    fig, axes = plt.subplots(len(names), 3, figsize=(13, 2.6 * len(names)), squeeze=False)
+    for row, variant in zip(axes, names, strict=True):
+        for name, c in sorted(variants[variant].items()):
+            t = c["timestep"] / 1e6
+            control = name.startswith("ground_truth")
+            style = {"ls": "--", "color": "k", "lw": 0.7} if control else {"lw": 0.7}
+            if not control:
+                row[0].plot(t, c["learned_return"], label=name, **style)
+            row[1].plot(t, c["ground_truth_return"], label=name, **style)
+            row[2].plot(t, c["distance"], label=name, **style)
+        row[0].set_title(f"{variant}: learned return Σ r̂", fontsize=9)
+        row[1].set_title("ground-truth return Σ r (dashed: ground-truth control)", fontsize=9)
+        row[2].set_title("distance per episode (m)", fontsize=9)
+        row[2].axhline(0.0, color="grey", lw=0.5)
+        row[0].legend(fontsize=6)
+    for ax in axes[-1]:
+        ax.set_xlabel("timestep (millions)")
+    fig.tight_layout()
+    _save(fig, path)
