@@ -232,6 +232,10 @@ def study_smoke(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict]:
 
     params = "studies/paper_scale/params.yaml"
     run("repro", "params", "--base", params, "--overlay", "params/smoke.yaml", "--out", params)
+    one = repo / "one_agent.yaml"  # one net and one agent: the fewest stages that show it
+    one.write_text("reward_net: {seeds: [0]}\npolicy: {agents: [0]}\n")
+    run("repro", "params", "--base", params, "--overlay", str(one), "--out", params)
+    one.unlink()
     run("git", "init", "-q")
     run("git", "add", "-A")
     run("git", "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "smoke")
@@ -262,7 +266,7 @@ def test_the_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(
     assert records["bradley_terry"]["params"]["reward_net"]["loss"] == "bradley_terry"
     assert records["baseline"]["params"]["reward_net"]["loss"] == "thesis_bce"
     summary = records["baseline"]["summary"]
-    assert summary["n_agents"] == summary["gt_n_agents"] == 2  # the smoke profile's agents
+    assert summary["n_agents"] == summary["gt_n_agents"] == 1  # the fixture's one agent
     # what dvc exp show leaves out is read from each experiment's commit
     demos = records["baseline"]["demonstrations"]
     assert demos["demo_best_distance"] >= demos["demo_mean_distance"]
