@@ -100,24 +100,26 @@ def probe(
         name: (lambda states, net=net: predict_returns(net, states)) for name, net in nets.items()
     }
     rows = probe_rows(scorers, behaviours)
-    attributions = None
+    attributions: dict = {}  # (net, behaviour) -> attribution, with --attribution only
     if attribution is not None:
         import numpy as np
 
-        from snake_trex.evaluation.attribution import attribute, format_attribution
+        from snake_trex.evaluation.attribution import attribute, format_attribution, reference
         from snake_trex.preference.prefnet import predict_state_rewards
 
         demo_states = np.concatenate([t.states for t in train])
-        attributions = {}
         for name, net in nets.items():
             score = lambda s, net=net: predict_state_rewards(net, s)  # noqa: E731
-            attributions[(name, "demonstrations")] = attribute(score, demo_states, demo_states)
+            ref = reference(score, demo_states)  # once per net, not per behaviour
+            attributions[(name, "demonstrations")] = attribute(
+                score, demo_states, ref, on_demonstrations=True
+            )
             for behaviour, trajs in behaviours.items():
                 if not behaviour.startswith("demo"):
                     states = np.concatenate([t.states for t in trajs])
-                    attributions[(name, behaviour)] = attribute(score, states, demo_states)
+                    attributions[(name, behaviour)] = attribute(score, states, ref)
     atomic_write_text(out, format_probe(rows))
-    if attributions is not None and attribution is not None:
+    if attribution is not None:
         atomic_write_text(attribution, format_attribution(attributions))
     typer.echo(
         f"probe: {len(nets)} nets x {len(behaviours)} behaviours -> {out} "
@@ -171,10 +173,11 @@ def audit_controls(
     }
     columns = {name: key for key, name in NET_COLUMN_NAMES.items()}
     printed: dict[str, dict[str, float]] = {}
+    printed_rows: dict[str, dict[str, dict[str, str]]] = {}  # table -> Row -> column -> cell
     for table in QUANTITIES:
         path = paper_dir / f"{table}.csv"
         try:
-            rows = {r["Row"]: r for r in csv.DictReader(path.open())}
+            rows = printed_rows[table] = {r["Row"]: r for r in csv.DictReader(path.open())}
             printed[table] = {
                 columns[c]: float(v) for c, v in rows["Mean"].items() if c in columns and v
             }
@@ -182,25 +185,28 @@ def audit_controls(
             raise fail(f"{path}: cannot read the printed Mean row ({err})") from None
     text = render_controls(control_rows(printed, means, controls), controls)
     if protocols is not None:
-        text += "\n" + _protocol_section(protocols, paper_dir / "table_5_3.csv", columns)
+        table = paper_dir / "table_5_3.csv"
+        text += "\n" + _protocol_section(protocols, table, printed_rows["table_5_3"], columns)
     atomic_write_text(out, text)
     typer.echo(f"controls audit -> {out}")
 
 
-def _protocol_section(protocols: Path, table: Path, columns: dict[str, str]) -> str:
-    """Study 2's settings beside table 5.3's Mean and Std rows (issue 20, item 5)."""
+def _protocol_section(
+    protocols: Path, table: Path, rows: dict[str, dict[str, str]], columns: dict[str, str]
+) -> str:
+    """Study 2's settings beside table 5.3's Mean and Std rows (issue 20, item 5); ``rows``:
+    ``table`` as audit-controls read it."""
     import csv
 
     from snake_trex.evaluation.controls import ProtocolSetting, Stat, render_protocols
 
     try:
-        rows = {r["Row"]: r for r in csv.DictReader(table.open())}
         printed = {
             columns[c]: Stat(float(v), float(rows["Std"][c]))
             for c, v in rows["Mean"].items()
             if c in columns and v
         }
-    except (OSError, KeyError, ValueError) as err:
+    except (KeyError, ValueError) as err:
         raise fail(f"{table}: cannot read the printed Mean and Std rows ({err})") from None
     try:
         with protocols.open(encoding="utf-8") as handle:

@@ -4,8 +4,10 @@ the study table over every DVC experiment."""
 from __future__ import annotations
 
 import csv
+import functools
 import io
 import json
+import subprocess
 from pathlib import Path
 
 import typer
@@ -144,18 +146,25 @@ def study_table(
     typer.echo(f"{done} of {len(rows)} variants have results -> {out_dir}")
 
 
-def _text_at_rev(study_dir: Path, rev: str | None, name: str) -> str | None:
-    """File ``name`` of the study directory as committed in experiment ``rev`` (DVC
-    commits each experiment's metrics and curves to git), or None where git has none."""
-    import subprocess
-
-    if not rev:
-        return None
+@functools.cache
+def _git_prefix(study_dir: Path) -> str | None:
+    """The study directory's path inside its git repository (``git rev-parse``), once."""
     try:
-        top = subprocess.run(
+        return subprocess.run(
             ["git", "rev-parse", "--show-prefix"], cwd=study_dir, capture_output=True,
             text=True, check=True,
         ).stdout.strip()  # fmt: skip
+    except (OSError, subprocess.CalledProcessError):
+        return None
+
+
+def _text_at_rev(study_dir: Path, rev: str | None, name: str) -> str | None:
+    """File ``name`` of the study directory as committed in experiment ``rev`` (DVC
+    commits each experiment's metrics and curves to git), or None where git has none."""
+    top = _git_prefix(study_dir)
+    if not rev or top is None:
+        return None
+    try:
         return subprocess.run(
             ["git", "show", f"{rev}:{top}{name}"], cwd=study_dir, capture_output=True,
             text=True, check=True,

@@ -49,31 +49,64 @@ class GroupAttribution:
     explained: float  # (Δ - Δ_G) / Δ; NaN on the demonstrations themselves
 
 
+@dataclass(frozen=True)
+class Reference:
+    """What :func:`attribute` needs of the demonstrations, computed once per net: the
+    occlusion baseline and the mean r̂ of the demonstrations, plain and per occluded group."""
+
+    baseline: np.ndarray
+    mean: float
+    occluded_mean: Mapping[str, float]
+
+
+def reference(
+    score: Scorer, demonstrations: np.ndarray, groups: Mapping[str, tuple[int, int]] = SNAKE_GROUPS
+) -> Reference:
+    """The demonstrations' side of the attribution (module docstring)."""
+    if demonstrations.ndim != 2 or len(demonstrations) == 0:
+        raise ValueError("states and demonstrations must be non-empty (N, obs_dim) arrays")
+    baseline = demonstrations.mean(axis=0, dtype=np.float64)  # float32 sums drift (200k rows)
+    return Reference(
+        baseline,
+        float(np.asarray(score(demonstrations), float).mean()),
+        {
+            name: float(np.asarray(score(occlude(demonstrations, g, baseline)), float).mean())
+            for name, g in groups.items()
+        },
+    )
+
+
 def attribute(
     score: Scorer,
     states: np.ndarray,
-    demonstrations: np.ndarray,
+    demonstrations: np.ndarray | Reference,
     groups: Mapping[str, tuple[int, int]] = SNAKE_GROUPS,
+    on_demonstrations: bool | None = None,
 ) -> list[GroupAttribution]:
-    """Every group's attribution on ``states`` (module docstring); ``states`` may be the
-    demonstrations themselves, where ``explained`` is NaN (there is no advantage)."""
-    if states.ndim != 2 or demonstrations.ndim != 2 or len(demonstrations) == 0:
+    """Every group's attribution on ``states`` (module docstring), against the
+    demonstrations or their precomputed :func:`reference`. On the demonstrations
+    themselves (``on_demonstrations``, by default: ``states is demonstrations``)
+    ``explained`` is NaN: there is no advantage."""
+    if on_demonstrations is None:
+        on_demonstrations = states is demonstrations
+    ref = (
+        demonstrations
+        if isinstance(demonstrations, Reference)
+        else reference(score, demonstrations, groups)
+    )
+    if states.ndim != 2:
         raise ValueError("states and demonstrations must be non-empty (N, obs_dim) arrays")
-    baseline = demonstrations.mean(axis=0, dtype=np.float64)  # float32 sums drift (200k rows)
     r = np.asarray(score(states), float)
-    r_demo = np.asarray(score(demonstrations), float)
-    advantage = r.mean() - r_demo.mean()
-    same = states is demonstrations
+    advantage = r.mean() - ref.mean
     changes = {}
     explained = {}
     for name, group in groups.items():
-        r_g = np.asarray(score(occlude(states, group, baseline)), float)
+        r_g = np.asarray(score(occlude(states, group, ref.baseline)), float)
         changes[name] = r - r_g
-        if same:
+        if on_demonstrations:
             explained[name] = float("nan")
         else:
-            r_demo_g = np.asarray(score(occlude(demonstrations, group, baseline)), float)
-            without = r_g.mean() - r_demo_g.mean()
+            without = r_g.mean() - ref.occluded_mean[name]
             explained[name] = (advantage - without) / advantage if advantage else float("nan")
     magnitude = {n: float(np.abs(c).mean()) for n, c in changes.items()}
     total = sum(magnitude.values())
