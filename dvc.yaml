@@ -161,16 +161,25 @@ stages:
       - src/snake_trex/pipeline/__init__.py
       - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/approaches.py
+      - src/snake_trex/preference/labels.py
+      - src/snake_trex/preference/losses.py
       - src/snake_trex/preference/prefnet.py
+      - src/snake_trex/preference/relabel.py
+      - src/snake_trex/preference/subtrajectories.py
       - src/snake_trex/preference/train_config.py
+      - src/snake_trex/preference/training.py
       - src/snake_trex/preference/trajectories.py
+      - src/snake_trex/registry.py
       - src/snake_trex/rl
     params:
       - env
       - data
       - rollout.target_velocity
-      - reward_net.seeds
+      - rollout.steps
+      - reward_net
       - policy
+      - relabel
     outs:
       - models/policy/${item.approach}_${item.agent}
 

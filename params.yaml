@@ -109,6 +109,14 @@ controls:                  # what "learned nothing" and "learned from r" look li
   kinds: [untrained, untrained_log_std_0, ground_truth]
   seed: 0
 
+relabel:                   # beyond the thesis (issue 20 (h), docs/rl.md "Relabelling"): a scripted
+                           # teacher labels the agent's own snippets during its training
+  rounds: 0                # 0: the thesis' offline R̂; k: k rounds between k + 1 equal blocks
+  pairs_per_round: 100     # agent snippet vs demonstration snippet, preferred by Σ r (eq. 2.30a)
+  episodes_per_round: 2    # the agent's sampled roll-outs the snippets are cut from
+  epochs: 1                # fine-tuning epochs per round over the net's tuples + all labels
+  seed: 0                  # roll-out seeds, snippets and fine-tuning seeds of the rounds
+
 evaluation:                # 5.1, 5.3
   random_permutations: 10000  # silent; size of the random-ranking NDCG distribution
   random_seed: 0              # silent

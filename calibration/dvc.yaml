@@ -209,9 +209,16 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
     - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/actor.py
     - ../src/snake_trex/rl/checkpoints.py
@@ -222,15 +229,18 @@ stages:
     - ../src/snake_trex/rl/ppo_config.py
     - ../src/snake_trex/rl/ppo_maths.py
     - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/relabel.py
     - ../src/snake_trex/rl/reward_wrapper.py
     - ../src/snake_trex/rl/rollout.py
     - ../src/snake_trex/rl/vec_env.py
     params:
     - params/halfcheetah_trex.yaml:
       - env
+      - data
       - rollout
       - reward_net
       - policy
+      - relabel
     outs:
     - models/halfcheetah/trex/policy/${item.approach}_${item.agent}
   evaluate_trex_halfcheetah:
@@ -398,9 +408,16 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
     - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/actor.py
     - ../src/snake_trex/rl/checkpoints.py
@@ -411,15 +428,18 @@ stages:
     - ../src/snake_trex/rl/ppo_config.py
     - ../src/snake_trex/rl/ppo_maths.py
     - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/relabel.py
     - ../src/snake_trex/rl/reward_wrapper.py
     - ../src/snake_trex/rl/rollout.py
     - ../src/snake_trex/rl/vec_env.py
     params:
     - params/halfcheetah_thesis.yaml:
       - env
+      - data
       - rollout
       - reward_net
       - policy
+      - relabel
     outs:
     - models/halfcheetah/thesis/policy/${item.approach}_${item.agent}
   evaluate_thesis_halfcheetah:
@@ -586,9 +606,16 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
     - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/actor.py
     - ../src/snake_trex/rl/checkpoints.py
@@ -599,15 +626,18 @@ stages:
     - ../src/snake_trex/rl/ppo_config.py
     - ../src/snake_trex/rl/ppo_maths.py
     - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/relabel.py
     - ../src/snake_trex/rl/reward_wrapper.py
     - ../src/snake_trex/rl/rollout.py
     - ../src/snake_trex/rl/vec_env.py
     params:
     - params/halfcheetah_switch_labels.yaml:
       - env
+      - data
       - rollout
       - reward_net
       - policy
+      - relabel
     outs:
     - models/halfcheetah/switch_labels/policy/${item.approach}_${item.agent}
   evaluate_switch_labels_halfcheetah:
@@ -774,9 +804,16 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
     - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/actor.py
     - ../src/snake_trex/rl/checkpoints.py
@@ -787,15 +824,18 @@ stages:
     - ../src/snake_trex/rl/ppo_config.py
     - ../src/snake_trex/rl/ppo_maths.py
     - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/relabel.py
     - ../src/snake_trex/rl/reward_wrapper.py
     - ../src/snake_trex/rl/rollout.py
     - ../src/snake_trex/rl/vec_env.py
     params:
     - params/halfcheetah_switch_loss.yaml:
       - env
+      - data
       - rollout
       - reward_net
       - policy
+      - relabel
     outs:
     - models/halfcheetah/switch_loss/policy/${item.approach}_${item.agent}
   evaluate_switch_loss_halfcheetah:
@@ -962,9 +1002,16 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
     - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/actor.py
     - ../src/snake_trex/rl/checkpoints.py
@@ -975,15 +1022,18 @@ stages:
     - ../src/snake_trex/rl/ppo_config.py
     - ../src/snake_trex/rl/ppo_maths.py
     - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/relabel.py
     - ../src/snake_trex/rl/reward_wrapper.py
     - ../src/snake_trex/rl/rollout.py
     - ../src/snake_trex/rl/vec_env.py
     params:
     - params/halfcheetah_switch_training.yaml:
       - env
+      - data
       - rollout
       - reward_net
       - policy
+      - relabel
     outs:
     - models/halfcheetah/switch_training/policy/${item.approach}_${item.agent}
   evaluate_switch_training_halfcheetah:
@@ -1150,9 +1200,16 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
     - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/actor.py
     - ../src/snake_trex/rl/checkpoints.py
@@ -1163,15 +1220,18 @@ stages:
     - ../src/snake_trex/rl/ppo_config.py
     - ../src/snake_trex/rl/ppo_maths.py
     - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/relabel.py
     - ../src/snake_trex/rl/reward_wrapper.py
     - ../src/snake_trex/rl/rollout.py
     - ../src/snake_trex/rl/vec_env.py
     params:
     - params/halfcheetah_switch_wrapper.yaml:
       - env
+      - data
       - rollout
       - reward_net
       - policy
+      - relabel
     outs:
     - models/halfcheetah/switch_wrapper/policy/${item.approach}_${item.agent}
   evaluate_switch_wrapper_halfcheetah:
@@ -1250,7 +1310,6 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -1569,9 +1628,16 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
     - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/actor.py
     - ../src/snake_trex/rl/checkpoints.py
@@ -1582,15 +1648,18 @@ stages:
     - ../src/snake_trex/rl/ppo_config.py
     - ../src/snake_trex/rl/ppo_maths.py
     - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/relabel.py
     - ../src/snake_trex/rl/reward_wrapper.py
     - ../src/snake_trex/rl/rollout.py
     - ../src/snake_trex/rl/vec_env.py
     params:
     - params/hopper_trex.yaml:
       - env
+      - data
       - rollout
       - reward_net
       - policy
+      - relabel
     outs:
     - models/hopper/trex/policy/${item.approach}_${item.agent}
   evaluate_trex_hopper:
@@ -1758,9 +1827,16 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
     - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/actor.py
     - ../src/snake_trex/rl/checkpoints.py
@@ -1771,15 +1847,18 @@ stages:
     - ../src/snake_trex/rl/ppo_config.py
     - ../src/snake_trex/rl/ppo_maths.py
     - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/relabel.py
     - ../src/snake_trex/rl/reward_wrapper.py
     - ../src/snake_trex/rl/rollout.py
     - ../src/snake_trex/rl/vec_env.py
     params:
     - params/hopper_thesis.yaml:
       - env
+      - data
       - rollout
       - reward_net
       - policy
+      - relabel
     outs:
     - models/hopper/thesis/policy/${item.approach}_${item.agent}
   evaluate_thesis_hopper:
@@ -1858,7 +1937,6 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py

@@ -132,7 +132,7 @@ def stages() -> dict:
                 f"--reward-dir models/{t}/{setting}/reward --demonstrations data/{t}/demonstrations.npz "
                 f"--out models/{t}/{setting}/policy --no-progress",
                 "deps": [net_dep, *deps("train-policy")],
-                "params": [{pfile: ["env", "rollout", "reward_net", "policy"]}],
+                "params": [{pfile: ["env", "data", "rollout", "reward_net", "policy", "relabel"]}],
                 "outs": [f"models/{t}/{setting}/policy/${{item.approach}}_${{item.agent}}"],
             }
             out[f"evaluate_{setting}_{t}"] = {

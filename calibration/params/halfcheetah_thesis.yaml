@@ -93,6 +93,13 @@ controls:
   kinds: [untrained, ground_truth]
   seed: 0
 
+relabel:                   # issue 20 (h), beyond the thesis and T-REX: off in the calibration
+  rounds: 0
+  pairs_per_round: 100
+  episodes_per_round: 2
+  epochs: 1
+  seed: 0
+
 evaluation:
   random_permutations: 10000
   random_seed: 0

@@ -231,6 +231,22 @@ class ControlParams(_Section):
         return value
 
 
+class RelabelParams(_Section):
+    """Relabelling rounds by a scripted teacher during the agents' training (issue 20 (h),
+    :mod:`snake_trex.rl.relabel`); ``rounds: 0`` is the thesis' offline R̂."""
+
+    rounds: int = Field(ge=0)
+    pairs_per_round: int = Field(gt=0)
+    episodes_per_round: int = Field(gt=0)
+    epochs: int = Field(gt=0)
+    seed: int = Field(ge=0, lt=2**32)
+
+    @property
+    def label_budget(self) -> int:
+        """The teacher's labels over an agent's training: ``rounds * pairs_per_round``."""
+        return self.rounds * self.pairs_per_round
+
+
 class EvaluationParams(_Section):
     """Sections 5.1 and 5.3."""
 
@@ -246,6 +262,7 @@ class Params(_Section):
     reward_net: RewardNetParams
     policy: PolicyParams
     controls: ControlParams
+    relabel: RelabelParams
     evaluation: EvaluationParams
 
     @model_validator(mode="after")
@@ -259,6 +276,24 @@ class Params(_Section):
                 raise ValueError(f"{key}: required for task 'snake'")
             if not snake and value is not None:
                 raise ValueError(f"{key}: the snake's key; task {self.env.task!r} has none")
+        return self
+
+    @model_validator(mode="after")
+    def _relabel_fits(self) -> Params:
+        if self.relabel.rounds == 0:
+            return self
+        if self.policy.reward_bound != "none":
+            raise ValueError(
+                "relabel.rounds: the bound policy.reward_bound 'demonstrations' is fixed "
+                "before training and would not follow the relabelled R̂"
+            )
+        if self.relabel.rounds >= self.policy.total_timesteps // self.policy.n_steps_total:
+            raise ValueError(
+                f"relabel.rounds: {self.relabel.rounds} rounds need more PPO batches than "
+                f"policy.total_timesteps / policy.n_steps_total gives"
+            )
+        if self.data.sub_len >= self.rollout.steps:
+            raise ValueError("relabel.rounds: data.sub_len must be shorter than rollout.steps")
         return self
 
     @model_validator(mode="after")

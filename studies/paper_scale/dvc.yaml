@@ -189,9 +189,16 @@ stages:
     - ../../src/snake_trex/pipeline/__init__.py
     - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
+    - ../../src/snake_trex/preference/approaches.py
+    - ../../src/snake_trex/preference/labels.py
+    - ../../src/snake_trex/preference/losses.py
     - ../../src/snake_trex/preference/prefnet.py
+    - ../../src/snake_trex/preference/relabel.py
+    - ../../src/snake_trex/preference/subtrajectories.py
     - ../../src/snake_trex/preference/train_config.py
+    - ../../src/snake_trex/preference/training.py
     - ../../src/snake_trex/preference/trajectories.py
+    - ../../src/snake_trex/registry.py
     - ../../src/snake_trex/rl/__init__.py
     - ../../src/snake_trex/rl/actor.py
     - ../../src/snake_trex/rl/checkpoints.py
@@ -202,6 +209,7 @@ stages:
     - ../../src/snake_trex/rl/ppo_config.py
     - ../../src/snake_trex/rl/ppo_maths.py
     - ../../src/snake_trex/rl/ppo_update.py
+    - ../../src/snake_trex/rl/relabel.py
     - ../../src/snake_trex/rl/reward_wrapper.py
     - ../../src/snake_trex/rl/rollout.py
     - ../../src/snake_trex/rl/vec_env.py
@@ -209,8 +217,10 @@ stages:
     - env
     - data
     - rollout.target_velocity
-    - reward_net.seeds
+    - rollout.steps
+    - reward_net
     - policy
+    - relabel
     outs:
     - models/policy/${item.approach}_${item.agent}
   evaluate_policy:
@@ -291,7 +301,6 @@ stages:
     - ../../src/snake_trex/pipeline/__init__.py
     - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
-    - ../../src/snake_trex/preference/prefnet.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py

@@ -94,7 +94,15 @@ def stages() -> dict:
             "cmd": "repro train-policy --approach ${item.approach} --agent ${item.agent} "
             "--reward-dir models/reward --demonstrations data/demonstrations.npz --out models/policy --no-progress",
             "deps": ["models/reward", "data/demonstrations.npz", *deps("train-policy")],
-            "params": ["env", "data", "rollout.target_velocity", "reward_net.seeds", "policy"],
+            "params": [
+                "env",
+                "data",
+                "rollout.target_velocity",
+                "rollout.steps",
+                "reward_net",
+                "policy",
+                "relabel",
+            ],
             "outs": ["models/policy/${item.approach}_${item.agent}"],
         },
         "evaluate_policy": {

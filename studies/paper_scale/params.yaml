@@ -117,6 +117,12 @@ controls:
   - untrained
   - ground_truth
   seed: 0
+relabel:
+  rounds: 0
+  pairs_per_round: 100
+  episodes_per_round: 2
+  epochs: 1
+  seed: 0
 evaluation:
   random_permutations: 10000
   random_seed: 0

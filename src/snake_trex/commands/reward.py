@@ -45,10 +45,9 @@ def train_reward(
     """Build the labelled tuples and train one PrefNet (sections 4.1-4.3, table A.3)."""
     setup_logging()
     p = _params_with_registered_names(params)
-    import numpy as np
     import torch
 
-    from snake_trex.preference.approaches import build_dataset
+    from snake_trex.preference.approaches import seeded_dataset
     from snake_trex.preference.prefnet import save_prefnet
     from snake_trex.preference.training import train_prefnet
 
@@ -56,10 +55,7 @@ def train_reward(
     torch.set_num_threads(1)
     train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test, p.env.task)
     start = time.perf_counter()
-    # One generator per seed: the same seed draws the same sub-trajectory pool for every
-    # approach (its first draws), so approaches differ only in tuples and labels.
-    rng = np.random.default_rng(seed)
-    dataset = build_dataset(train, approach, n_sub=p.data.n_sub, sub_len=p.data.sub_len, rng=rng)
+    dataset = seeded_dataset(train, approach, p.data.n_sub, p.data.sub_len, seed)
     net, history = train_prefnet(dataset, p.reward_net.train_config(), seed=seed, progress=progress)
     save_prefnet(out, net)
     write_metrics(

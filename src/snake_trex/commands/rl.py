@@ -182,11 +182,36 @@ def _learned_reward(p, approach: str, agent: int, reward_dir: Path, demonstratio
     return reward, seeds, paths
 
 
-def _train(p, reward, ppo, seed: int, agent_dir: Path, progress: bool, steps=None):  # type: ignore[no-untyped-def]
-    """One agent (or control) with the policy stage's settings; its curve in its directory."""
-    from snake_trex.rl.policy import train_policy
+def _relabel_callback(p, approach: str, reward, seeds: list[int], demonstrations: Path):  # type: ignore[no-untyped-def]
+    """The relabelling rounds of ``relabel.*`` (issue 20 (h)) for an agent on ``reward``."""
+    from snake_trex.preference.approaches import get_approach, seeded_dataset
+    from snake_trex.rl.relabel import RelabelCallback, RelabelSettings
 
-    return train_policy(
+    k = get_approach(approach).tuple_size
+    if k != 2:
+        raise fail(
+            f"relabel.rounds: the teacher labels pairs; --approach {approach} has {k}-tuples"
+        )
+    train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test, p.env.task)
+    d = p.data
+    return RelabelCallback(
+        reward,
+        [seeded_dataset(train, approach, d.n_sub, d.sub_len, seed) for seed in seeds],
+        train,
+        RelabelSettings(**p.relabel.model_dump()),
+        p.reward_net.train_config(),
+        d.sub_len,
+        _rollout_settings(p, None),
+        p.policy.total_timesteps,
+        p.env.kwargs(),
+    )
+
+
+def _train(p, reward, ppo, seed: int, agent_dir: Path, progress: bool, steps=None, callbacks=()):  # type: ignore[no-untyped-def]
+    """One agent (or control) with the policy stage's settings; its curve in its directory."""
+    from snake_trex.rl.policy import train_policy as train_agent  # not the command below
+
+    return train_agent(
         reward,
         ppo,
         seed=seed,
@@ -197,6 +222,7 @@ def _train(p, reward, ppo, seed: int, agent_dir: Path, progress: bool, steps=Non
         progress=progress,
         curve_path=agent_dir / CURVE_NAME,
         total_timesteps=steps,
+        callbacks=callbacks,
     )
 
 
@@ -223,19 +249,40 @@ def train_policy(
     from snake_trex.rl.ppo_config import PPOConfig
 
     agent_dir = out / f"{approach}_{agent}"
-    ckpt = _train(p, reward, PPOConfig.from_section(p.policy), agent, agent_dir, progress)
-    write_json(
-        agent_dir / "agent.json",
-        {
-            "approach": approach,
-            "agent": agent,
-            "net_seed": seeds[0],
-            "net_seeds": seeds,
-            "nets": [str(path) for path in paths],
-            "reward": reward.describe(),
-        },
+    relabel = []
+    if p.relabel.rounds:
+        relabel = [_relabel_callback(p, approach, reward, seeds, demonstrations)]
+    ckpt = _train(
+        p, reward, PPOConfig.from_section(p.policy), agent, agent_dir, progress, None, relabel
     )
+    summary = {
+        "approach": approach,
+        "agent": agent,
+        "net_seed": seeds[0],
+        "net_seeds": seeds,
+        "nets": [str(path) for path in paths],
+        "reward": reward.describe(),
+    }
+    if relabel:
+        summary["relabel"] = _save_relabelled(relabel[0], p, approach, seeds, agent_dir)
+    write_json(agent_dir / "agent.json", summary)
     typer.echo(f"agent {approach}/{agent} on {', '.join(map(str, paths))} -> {ckpt.model_path}")
+
+
+def _save_relabelled(callback, p, approach: str, seeds: list[int], agent_dir: Path) -> dict:  # type: ignore[no-untyped-def]
+    """The rounds' records (``relabel.json``) and the relabelled nets beside the agent."""
+    from snake_trex.preference.prefnet import save_prefnet
+
+    nets = []
+    for seed, net in zip(seeds, callback.reward.nets, strict=True):
+        path = agent_dir / f"reward_{approach}_{seed}.pt"
+        save_prefnet(path, net)
+        nets.append(path.name)
+    write_json(
+        agent_dir / "relabel.json",
+        {"settings": p.relabel.model_dump(), "nets": nets, "rounds": callback.records},
+    )
+    return {"rounds": len(callback.records), "labels": p.relabel.label_budget, "nets": nets}
 
 
 def train_control(

@@ -306,6 +306,21 @@ def build_dataset(
     return dataset_from_pool(pool, approach, rng, n_tuples=n_tuples)
 
 
+def seeded_dataset(
+    train_trajectories: Sequence[Trajectory],
+    approach: str | Approach,
+    n_sub: int,
+    sub_len: int,
+    seed: int,
+) -> PreferenceDataset:
+    """The tuples the net of ``seed`` trains on (``repro train-reward``): one generator per
+    seed, so the same seed draws the same sub-trajectory pool for every approach (its first
+    draws) and approaches differ only in tuples and labels."""
+    return build_dataset(
+        train_trajectories, approach, n_sub=n_sub, sub_len=sub_len, rng=np.random.default_rng(seed)
+    )
+
+
 def check_names(approaches: Sequence[str], loss: str) -> None:
     """ValueError naming the key unless every approach and the loss are registered."""
     from snake_trex.preference.losses import LOSSES

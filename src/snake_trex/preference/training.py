@@ -147,38 +147,33 @@ def _progress_bar(enabled: bool, total: int):  # pragma: no cover - cosmetic
     return bar
 
 
-def train_prefnet(
-    dataset: PreferenceDataset,
-    config: TrainConfig,
-    seed: int = 0,
-    progress: bool = False,
-) -> tuple[PrefNet, TrainHistory]:
-    """Train a PrefNet on ``dataset`` (section 4.3) and return it with its history.
-
-    Args:
-        dataset: labelled tuples from :func:`snake_trex.preference.approaches.build_dataset`.
-        config: hyperparameters (``params.yaml`` section ``reward_net``, table A.3).
-        seed: seeds the weight initialisation, the split and the shuffling.
-        progress: show a rich progress bar over the batches.
-
-    Returns:
-        The network (kept epoch's weights, in eval mode) and the per-epoch history.
-        Per-epoch metrics are also logged at INFO level on this module's logger.
-    """
-    get_loss(config.loss)  # a name the registry knows (validation stays torch-free)
-    loss = get_loss(config.loss)
+def _prepare(
+    dataset: PreferenceDataset, config: TrainConfig
+) -> tuple[Loss, torch.Tensor, torch.Tensor]:
+    """The loss, states and labels of ``dataset``, checked for this loss up front."""
+    loss = get_loss(config.loss)  # a name the registry knows (validation stays torch-free)
     loss.check_tuple_size(dataset.tuple_size)
     states, labels = _tensors(dataset)
     loss(torch.zeros_like(labels), labels)  # validates the labels for this loss up front
+    return loss, states, labels
 
-    generator = torch.Generator().manual_seed(seed)
-    train_idx, val_idx = split_indices(len(dataset), config.split_ratio, generator)
+
+def _fit(
+    net: PrefNet,
+    states: torch.Tensor,
+    labels: torch.Tensor,
+    split: tuple[torch.Tensor, torch.Tensor],
+    loss: Loss,
+    config: TrainConfig,
+    epochs: int,
+    keep: str,
+    generator: torch.Generator,
+    progress: bool,
+) -> TrainHistory:
+    """Adam on ``net`` for ``epochs`` epochs of the training tuples (shuffled by
+    ``generator``), validated after each; the kept epoch's weights are left in ``net``."""
+    train_idx, val_idx = split
     val_states, val_labels = states[val_idx], labels[val_idx]
-    with torch.random.fork_rng(devices=[]):
-        torch.manual_seed(seed)
-        net = PrefNet(obs_dim=dataset.states.shape[-1])
-    if config.input_normalization == "zscore":
-        net.set_input_normalization(dataset.states)
     optimizer = torch.optim.Adam(net.parameters(), lr=config.lr, weight_decay=config.weight_decay)
 
     history = TrainHistory(n_train=int(train_idx.numel()), n_val=int(val_idx.numel()))
@@ -187,9 +182,9 @@ def train_prefnet(
     best_state: dict[str, torch.Tensor] | None = None
     best_val = math.inf
     n_batches = math.ceil(train_idx.numel() / config.batch_size)
-    bar = _progress_bar(progress, config.epochs * n_batches)
+    bar = _progress_bar(progress, epochs * n_batches)
     try:
-        for epoch in range(config.epochs):
+        for epoch in range(epochs):
             started = time.perf_counter()
             net.train()
             order = train_idx[torch.randperm(train_idx.numel(), generator=generator)]
@@ -216,7 +211,7 @@ def train_prefnet(
             logger.info(
                 "epoch %d/%d: train loss %.4f acc %.4f | val loss %.4f acc %.4f | %.1f s",
                 epoch + 1,
-                config.epochs,
+                epochs,
                 history.train_loss[-1],
                 history.train_accuracy[-1],
                 val_loss,
@@ -225,7 +220,7 @@ def train_prefnet(
             )
             if not math.isfinite(history.train_loss[-1]):
                 raise FloatingPointError(f"training loss became non-finite in epoch {epoch + 1}")
-            if config.keep == "best_val_loss" and val_loss < best_val:
+            if keep == "best_val_loss" and val_loss < best_val:
                 best_val = val_loss
                 best_state = {k: v.detach().clone() for k, v in net.state_dict().items()}
                 history.kept_epoch = epoch
@@ -233,9 +228,61 @@ def train_prefnet(
         torch.set_float32_matmul_precision(previous_precision)
         if bar is not None:
             bar.stop()
-    if config.keep == "last" or best_state is None:
-        history.kept_epoch = config.epochs - 1
+    if keep == "last" or best_state is None:
+        history.kept_epoch = epochs - 1
     else:
         net.load_state_dict(best_state)
     net.eval()
+    return history
+
+
+def train_prefnet(
+    dataset: PreferenceDataset,
+    config: TrainConfig,
+    seed: int = 0,
+    progress: bool = False,
+) -> tuple[PrefNet, TrainHistory]:
+    """Train a PrefNet on ``dataset`` (section 4.3) and return it with its history.
+
+    Args:
+        dataset: labelled tuples from :func:`snake_trex.preference.approaches.build_dataset`.
+        config: hyperparameters (``params.yaml`` section ``reward_net``, table A.3).
+        seed: seeds the weight initialisation, the split and the shuffling.
+        progress: show a rich progress bar over the batches.
+
+    Returns:
+        The network (kept epoch's weights, in eval mode) and the per-epoch history.
+        Per-epoch metrics are also logged at INFO level on this module's logger.
+    """
+    loss, states, labels = _prepare(dataset, config)
+    generator = torch.Generator().manual_seed(seed)
+    split = split_indices(len(dataset), config.split_ratio, generator)
+    with torch.random.fork_rng(devices=[]):
+        torch.manual_seed(seed)
+        net = PrefNet(obs_dim=dataset.states.shape[-1])
+    if config.input_normalization == "zscore":
+        net.set_input_normalization(dataset.states)
+    history = _fit(
+        net, states, labels, split, loss, config, config.epochs, config.keep, generator, progress
+    )
     return net, history
+
+
+def fine_tune_prefnet(
+    net: PrefNet, dataset: PreferenceDataset, config: TrainConfig, epochs: int, seed: int
+) -> TrainHistory:
+    """Go on training ``net`` in place on ``dataset`` for ``epochs`` epochs (issue 20 (h)).
+
+    The relabelling rounds' update: the same loss, optimiser settings, batches and split
+    rule as :func:`train_prefnet`, a fresh Adam, the split and shuffling seeded by
+    ``seed``; the last epoch's weights are kept (the new labels must take effect), and
+    the input normalisation the net was trained with stays as it is.
+    """
+    if epochs < 1:
+        raise ValueError(f"epochs must be >= 1, got {epochs}")
+    loss, states, labels = _prepare(dataset, config)
+    generator = torch.Generator().manual_seed(seed)
+    split = split_indices(len(dataset), config.split_ratio, generator)
+    for p in net.parameters():
+        p.requires_grad_(True)
+    return _fit(net, states, labels, split, loss, config, epochs, "last", generator, False)

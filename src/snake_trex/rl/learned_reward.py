@@ -172,14 +172,21 @@ class LearnedReward:
             raise ValueError("net_normalization: a bound in r̂'s units cannot be combined with it")
         stats = tuple(RunningVariance() for _ in self.nets)
         object.__setattr__(self, "_stats", stats)
+        object.__setattr__(self, "_numpy_nets", ())
+        self.refresh()
+
+    def refresh(self) -> None:
+        """Take up the nets' current weights after they were changed in place (the
+        relabelling rounds, :mod:`snake_trex.rl.relabel`): the nets go back to eval mode
+        without gradients and the numpy inference copies are rebuilt; the running
+        statistics of ``net_normalization`` go on."""
         for net in self.nets:
             net.eval()
             for p in net.parameters():
                 p.requires_grad_(False)
-        numpy_nets = ()
         if self.inference == "numpy":
             numpy_nets = tuple(NumpyPrefNet.from_torch(n) for n in self.nets)
-        object.__setattr__(self, "_numpy_nets", numpy_nets)
+            object.__setattr__(self, "_numpy_nets", numpy_nets)
 
     def net_outputs(self, states: np.ndarray) -> np.ndarray:
         """r̂ of every net for a batch of states: (k, n) float64."""

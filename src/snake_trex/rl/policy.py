@@ -29,6 +29,7 @@ from pathlib import Path
 import gymnasium as gym
 import numpy as np
 import torch
+from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 from stable_baselines3.common.vec_env import VecNormalize
 
 from snake_trex.envs.tasks import make_task_env
@@ -87,12 +88,14 @@ def train_policy(
     progress: bool = False,
     curve_path: Path | None = None,
     total_timesteps: int | None = None,
+    callbacks: Sequence[BaseCallback] = (),
 ) -> Checkpoint:
     """Train one agent and save it as a checkpoint (model + VecNormalize) in ``out_dir``.
 
     ``reward`` is R̂ (a net or a :class:`LearnedReward`), or None for the ground-truth
     reward. ``total_timesteps`` overrides ``config.total_timesteps`` (0: untrained). The
-    learning curve goes to ``curve_path``.
+    learning curve goes to ``curve_path``; ``callbacks`` run beside it (the relabelling
+    rounds of :mod:`snake_trex.rl.relabel`).
     """
     steps = config.total_timesteps if total_timesteps is None else total_timesteps
     env = make_learned_reward_env(reward, config, target_velocity, normalize_reward, env_kwargs)
@@ -103,7 +106,8 @@ def train_policy(
     curve = LearningCurveCallback(curve_path, max(steps, 1), label)
     start = time.perf_counter()
     if steps > 0:
-        model.learn(total_timesteps=steps, callback=curve, progress_bar=progress)
+        callback = CallbackList([curve, *callbacks]) if callbacks else curve
+        model.learn(total_timesteps=steps, callback=callback, progress_bar=progress)
     log.info("%s: trained in %.0f s", label, time.perf_counter() - start)
     out_dir.mkdir(parents=True, exist_ok=True)
     ckpt = save_checkpoint(model, env, out_dir, model.num_timesteps)

@@ -1,0 +1,135 @@
+"""Iterative relabelling by a scripted teacher (issue 20 (h); beyond the thesis' offline setting).
+
+The thesis learns R̂ once, offline, from the demonstrations' timesteps. Online
+preference learning (Christiano et al. 2017; imitation's ``PreferenceComparisons`` with
+its synthetic gatherer) instead keeps asking a teacher about the agent's own behaviour.
+Here the teacher is scripted: it prefers the snippet with the higher ground-truth return
+``Σ r`` (eq. 2.30a) over its λ steps.
+
+One round's queries (:func:`teacher_pairs`): ``n_pairs`` pairs, each of one snippet of
+the agent's own roll-outs and one snippet of a training demonstration (so the labels tell
+R̂ where the agent's behaviour stands against what was demonstrated), both λ steps at
+starts ``l ~ U[0, Λ - λ - 1]`` as in section 4.1, the two members in random order. Pairs
+whose snippets have equal returns are redrawn. The labels are one-hot on the preferred
+member, as eq. 4.1a's pair labels, so the thesis' losses train on them unchanged.
+
+Everything here is a pure function of its inputs and the ``numpy.random.Generator``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from snake_trex.preference.approaches import PreferenceDataset
+from snake_trex.preference.trajectories import Trajectory
+
+RELABEL_APPROACH = "teacher_pair"
+"""``PreferenceDataset.approach`` of the teacher's pairs."""
+
+
+def _snippets(
+    trajectories: Sequence[Trajectory], n: int, sub_len: int, rng: np.random.Generator
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """``n`` random snippets: (n, λ, D) states, (n,) true returns, starts, timesteps."""
+    length = trajectories[0].length
+    if any(t.length != length for t in trajectories):
+        raise ValueError("trajectories of different lengths")
+    if length < sub_len + 1:
+        raise ValueError(f"a trajectory of {length} steps is too short for snippets of {sub_len}")
+    which = rng.integers(0, len(trajectories), size=n)
+    starts = rng.integers(0, length - sub_len, size=n, dtype=np.int64)
+    offsets = np.arange(sub_len)
+    states = np.stack(
+        [trajectories[w].states[s + offsets] for w, s in zip(which, starts, strict=True)]
+    )
+    returns = np.array(
+        [trajectories[w].reward[s : s + sub_len].sum() for w, s in zip(which, starts, strict=True)]
+    )
+    stamps = np.array([trajectories[w].timestep for w in which], dtype=np.int64) + starts
+    return states.astype(np.float32), returns, starts, stamps
+
+
+def teacher_labels(returns: np.ndarray) -> np.ndarray:
+    """(M, 2) true snippet returns -> (M, 2) float32 one-hot labels on the higher return.
+
+    ValueError on a tie (the teacher has no preference; :func:`teacher_pairs` redraws).
+    """
+    returns = np.asarray(returns, dtype=np.float64)
+    if returns.ndim != 2 or returns.shape[1] != 2:
+        raise ValueError(f"returns: expected shape (M, 2), got {returns.shape}")
+    if np.any(returns[:, 0] == returns[:, 1]):
+        raise ValueError("returns: a pair of equal returns has no preferred member")
+    return (returns == returns.max(axis=1, keepdims=True)).astype(np.float32)
+
+
+def teacher_pairs(
+    agent: Sequence[Trajectory],
+    demonstrations: Sequence[Trajectory],
+    n_pairs: int,
+    sub_len: int,
+    rng: np.random.Generator,
+    max_rounds: int = 100,
+) -> tuple[PreferenceDataset, np.ndarray]:
+    """One round's labelled pairs (module docstring) and their (M, 2) true snippet returns.
+
+    ``members`` of the dataset is the role of each member: 1 for the agent's snippet, 0
+    for the demonstration's. ``total_timesteps`` holds the source's timestep plus the
+    start (the agent's timestep is its training timestep when it was rolled out).
+    """
+    if n_pairs < 1:
+        raise ValueError(f"n_pairs must be >= 1, got {n_pairs}")
+    if not agent or not demonstrations:
+        raise ValueError("teacher_pairs needs agent roll-outs and demonstrations")
+    a_states, a_ret, a_start, a_stamp = _snippets(agent, n_pairs, sub_len, rng)
+    d_states, d_ret, d_start, d_stamp = _snippets(demonstrations, n_pairs, sub_len, rng)
+    for _ in range(max_rounds):
+        tied = np.flatnonzero(a_ret == d_ret)
+        if tied.size == 0:
+            break
+        d_states[tied], d_ret[tied], d_start[tied], d_stamp[tied] = _snippets(
+            demonstrations, tied.size, sub_len, rng
+        )
+    else:
+        raise RuntimeError(f"{tied.size} teacher pairs still tied after {max_rounds} redraws")
+    agent_first = rng.random(n_pairs) < 0.5
+
+    def arrange(agent_part: np.ndarray, demo_part: np.ndarray) -> np.ndarray:
+        """(M, 2, ...) with the agent's member first where ``agent_first``, else second."""
+        first = agent_first.reshape(-1, *[1] * (agent_part.ndim - 1))
+        return np.stack(
+            [np.where(first, agent_part, demo_part), np.where(first, demo_part, agent_part)], 1
+        )
+
+    returns = arrange(a_ret, d_ret)
+    dataset = PreferenceDataset(
+        states=np.ascontiguousarray(arrange(a_states, d_states), dtype=np.float32),
+        labels=teacher_labels(returns),
+        total_timesteps=arrange(a_stamp, d_stamp),
+        starts=arrange(a_start, d_start),
+        members=arrange(np.ones(n_pairs, np.int64), np.zeros(n_pairs, np.int64)),
+        approach=RELABEL_APPROACH,
+    )
+    return dataset, returns
+
+
+def concatenate(datasets: Sequence[PreferenceDataset]) -> PreferenceDataset:
+    """The tuples of ``datasets`` one after the other (all of the same tuple size and λ)."""
+    if not datasets:
+        raise ValueError("concatenate needs at least one dataset")
+    shapes = {d.states.shape[1:] for d in datasets}
+    if len(shapes) != 1:
+        raise ValueError(f"datasets of different tuple shapes {sorted(shapes)}")
+    fields = ("labels", "total_timesteps", "starts", "members")
+    return PreferenceDataset(
+        states=np.concatenate([d.states for d in datasets]),
+        **{f: np.concatenate([getattr(d, f) for d in datasets]) for f in fields},
+        approach="+".join(dict.fromkeys(d.approach for d in datasets)),
+    )
+
+
+def agent_preferred_share(dataset: PreferenceDataset) -> float:
+    """Share of the teacher's pairs in which the agent's snippet is the preferred one."""
+    agent = dataset.members == 1
+    return float(dataset.labels[agent].mean())
