@@ -93,6 +93,7 @@ stages:
       - src/snake_trex/commands/reward.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/input_groups.py
       - src/snake_trex/envs/task_ids.py
       - src/snake_trex/io.py
       - src/snake_trex/pipeline/__init__.py
@@ -122,6 +123,7 @@ stages:
       - src/snake_trex/commands/reward.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/input_groups.py
       - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
@@ -323,6 +325,7 @@ stages:
       - src/snake_trex/commands/report.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/input_groups.py
       - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
@@ -357,6 +360,7 @@ stages:
       - src/snake_trex/commands/report.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/input_groups.py
       - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
@@ -397,6 +401,7 @@ stages:
       - src/snake_trex/commands/compare.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/input_groups.py
       - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
@@ -461,6 +466,7 @@ stages:
       - src/snake_trex/commands/evaluation.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/input_groups.py
       - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
@@ -498,6 +504,7 @@ stages:
       - src/snake_trex/commands/report.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/input_groups.py
       - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py

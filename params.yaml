@@ -68,6 +68,7 @@ reward_net:                # 4.2-4.3, table A.3
   matmul_precision: medium # silent; bfloat16 products where the CPU has them (docs/preference.md)
   input_normalization: none  # silent; none | zscore (mitigation study, docs/rl.md)
   weight_decay: 0.0          # silent; Adam L2 (T-REX's MuJoCo nets used 0.01; mitigation study)
+  masked_inputs: []         # silent; issue 20 / docs/rl.md: snake input groups R̂ may not read ([] = thesis)
 
 policy:                    # table A.2 and 5.2
   total_timesteps: 1000000 # max_timesteps 1 million (A.2, 5.2)

@@ -19,6 +19,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -59,6 +60,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -113,6 +115,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -151,6 +154,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/evaluation/__init__.py
     - ../src/snake_trex/evaluation/metrics.py
@@ -200,6 +204,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -247,6 +252,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -305,6 +311,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -343,6 +350,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/evaluation/__init__.py
     - ../src/snake_trex/evaluation/metrics.py
@@ -389,6 +397,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -436,6 +445,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -493,6 +503,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -531,6 +542,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/evaluation/__init__.py
     - ../src/snake_trex/evaluation/metrics.py
@@ -577,6 +589,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -624,6 +637,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -681,6 +695,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -719,6 +734,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/evaluation/__init__.py
     - ../src/snake_trex/evaluation/metrics.py
@@ -765,6 +781,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -812,6 +829,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -869,6 +887,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -907,6 +926,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/evaluation/__init__.py
     - ../src/snake_trex/evaluation/metrics.py
@@ -953,6 +973,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1000,6 +1021,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1057,6 +1079,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -1095,6 +1118,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/evaluation/__init__.py
     - ../src/snake_trex/evaluation/metrics.py
@@ -1141,6 +1165,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1188,6 +1213,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1241,6 +1267,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1291,6 +1318,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1342,6 +1370,7 @@ stages:
     - ../src/snake_trex/commands/calibration.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -1379,6 +1408,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1419,6 +1449,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1473,6 +1504,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -1511,6 +1543,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/evaluation/__init__.py
     - ../src/snake_trex/evaluation/metrics.py
@@ -1560,6 +1593,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1607,6 +1641,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1665,6 +1700,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -1703,6 +1739,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/evaluation/__init__.py
     - ../src/snake_trex/evaluation/metrics.py
@@ -1749,6 +1786,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1796,6 +1834,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1849,6 +1888,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1899,6 +1939,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1950,6 +1991,7 @@ stages:
     - ../src/snake_trex/commands/calibration.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -1989,6 +2031,7 @@ stages:
     - ../src/snake_trex/commands/calibration.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py

@@ -15,6 +15,10 @@ from snake_trex.evaluation.attribution import SNAKE_GROUPS, attribute, format_at
 
 
 def test_the_groups_tile_the_snake_observation_in_its_order() -> None:
+    from snake_trex.envs import input_groups
+
+    # one table for the attribution and the input mask (issue 20 (g))
+    assert SNAKE_GROUPS is input_groups.SNAKE_GROUPS and input_groups.SNAKE_OBS_DIM == OBS_DIM
     edges = list(SNAKE_GROUPS.values())
     assert edges[0][0] == 0 and edges[-1][1] == OBS_DIM
     assert all(a[1] == b[0] for a, b in itertools.pairwise(edges))

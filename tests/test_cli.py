@@ -61,6 +61,7 @@ def test_bad_parameters_name_the_key(tmp_path: Path) -> None:
         "reward_net.seeds": {"reward_net": {"seeds": [0, 0, 2]}},
         "reward_net.input_normalization": {"reward_net": {"input_normalization": "minmax"}},
         "reward_net.weight_decay": {"reward_net": {"weight_decay": -0.1}},
+        "reward_net.masked_inputs": {"reward_net": {"masked_inputs": ["servo_force"]}},
         "controls.kinds": {"controls": {"kinds": ["untrained", "untrained"]}},
     }
     for key, overrides in cases.items():
@@ -136,6 +137,23 @@ def test_missing_and_malformed_inputs(tmp_path: Path) -> None:
         app, ["make-tables", "--params", params, "--ranking", str(tmp_path / "no.json")]
     )
     assert result.exit_code == 2 and "no.json" in result.output
+
+
+def test_masked_inputs_are_the_snakes_only(tmp_path: Path) -> None:
+    # issue 20 (g): the input groups are the snake's; a standard task's net sees every input
+    hopper = read_yaml(ROOT / "calibration" / "params" / "hopper_trex.yaml")
+    path = tmp_path / "hopper.yaml"
+    path.write_text(yaml.safe_dump(merge_overrides(hopper, {"reward_net": {"masked_inputs": []}})))
+    assert runner.invoke(app, ["params", "--base", str(path)]).exit_code == 0
+    masked = {"reward_net": {"masked_inputs": ["servo_forces"]}}
+    path.write_text(yaml.safe_dump(merge_overrides(hopper, masked)))
+    for command in (["params", "--base"], ["rollout", "--checkpoints", "x", "--params"]):
+        result = runner.invoke(app, [*command, str(path)])
+        assert result.exit_code == 2 and "Traceback" not in result.output
+        (line,) = result.output.strip().splitlines()
+        assert "reward_net.masked_inputs" in line and "'Hopper-v5'" in line
+    snake = _params_with(tmp_path, {"reward_net": {"masked_inputs": ["heading", "servo_forces"]}})
+    assert runner.invoke(app, ["params", "--base", str(snake)]).exit_code == 0
 
 
 def test_a_params_file_cut_off_halfway_names_the_missing_sections(tmp_path: Path) -> None:

@@ -8,10 +8,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
+from snake_trex.envs.input_groups import SNAKE_GROUPS, input_mask
 from snake_trex.envs.snake import PlanarSnakeEnv
 from snake_trex.evaluation.probe import (
     demonstration_groups,
@@ -23,6 +24,7 @@ from snake_trex.preference.prefnet import PrefNet, load_prefnet, predict_returns
 from snake_trex.rl.curves import CURVE_COLUMNS, format_curve, read_curve
 from snake_trex.rl.learned_reward import (
     LearnedReward,
+    NumpyPrefNet,
     bound_reward,
     combine_ensemble,
     control_cost,
@@ -118,6 +120,35 @@ def test_numpy_inference_is_torchs_reward_to_rounding(normalize: bool) -> None:
         assert got.dtype == expected.dtype == np.float32
         np.testing.assert_allclose(got, expected, rtol=1e-5, atol=1e-6)
     assert LearnedReward(nets, inference="numpy").describe()["inference"] == "numpy"
+
+
+@settings(max_examples=25)
+@given(
+    st.sets(st.sampled_from(list(SNAKE_GROUPS)), min_size=1, max_size=len(SNAKE_GROUPS) - 1),
+    st.integers(0, 2**31 - 1),
+    st.booleans(),
+)
+def test_numpy_inference_carries_the_input_mask(masked: set[str], seed: int, zscore: bool) -> None:
+    """Issue 20 (g): the numpy twin of a masked net ignores the masked inputs too."""
+    rng = np.random.default_rng(seed)
+    torch.manual_seed(seed)
+    net = PrefNet()
+    if zscore:
+        net.set_input_normalization(rng.normal(2.0, 3.0, size=(40, 27)))
+    states = rng.normal(scale=5.0, size=(16, 27)).astype(np.float32)
+    other = states.copy()
+    cols = [i for g in masked for i in range(*SNAKE_GROUPS[g])]
+    other[:, cols] = rng.normal(scale=100.0, size=(16, len(cols)))
+    unmasked = NumpyPrefNet.from_torch(net)
+    assert unmasked.input_mask is None
+    assert not np.allclose(unmasked(states), unmasked(other))  # the check below can fail
+    net.input_mask.copy_(torch.tensor(input_mask(masked)))  # the mask alone, weights as they are
+    twin = NumpyPrefNet.from_torch(net)
+    np.testing.assert_array_equal(twin(states), twin(other))
+    torch_r = LearnedReward((net,))
+    numpy_r = LearnedReward((net,), inference="numpy")
+    for x in (states, other):
+        np.testing.assert_allclose(numpy_r(x, None), torch_r(x, None), rtol=1e-5, atol=1e-5)
 
 
 def test_numpy_inference_needs_a_prefnet() -> None:

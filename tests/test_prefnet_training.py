@@ -8,8 +8,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from pydantic import ValidationError
 
+from snake_trex.envs.input_groups import SNAKE_GROUPS, input_mask
 from snake_trex.evaluation.metrics import ndcg_of_returns, spearman
 from snake_trex.preference.approaches import PreferenceDataset, build_dataset
 from snake_trex.preference.prefnet import (
@@ -121,6 +124,68 @@ def test_predict_returns_matches_per_state_sums() -> None:
     assert net.training  # prediction does not leave the net in eval mode
 
 
+# ------------------------------------------------------------------ input mask (issue 20 (g))
+
+
+def _columns(groups: set[str] | tuple[str, ...]) -> list[int]:
+    return [i for g in groups for i in range(*SNAKE_GROUPS[g])]
+
+
+def _outputs(net: PrefNet, states: np.ndarray) -> list[np.ndarray]:
+    """r̂ and ĝ of (M, λ, 27) states by every path: forward, returns with and without
+    gradients (the fused backward's forward), predict_state_rewards."""
+    x = torch.from_numpy(states)
+    with torch.no_grad():
+        plain = [net(x).numpy(), net.returns(x).numpy()]
+    fused = net.returns(x).detach().numpy()  # the weights require grad: _SubtrajectoryReturns
+    return [*plain, fused, predict_state_rewards(net, states)]
+
+
+@settings(max_examples=25)
+@given(
+    st.sets(st.sampled_from(list(SNAKE_GROUPS)), min_size=1, max_size=len(SNAKE_GROUPS) - 1),
+    st.integers(0, 2**31 - 1),
+    st.booleans(),
+)
+def test_masked_inputs_do_not_change_r_hat(masked: set[str], seed: int, zscore: bool) -> None:
+    rng = np.random.default_rng(seed)
+    torch.manual_seed(seed)
+    net = PrefNet()
+    if zscore:
+        net.set_input_normalization(rng.normal(2.0, 3.0, size=(40, 27)))
+    states = rng.normal(size=(3, 6, 27)).astype(np.float32)
+    other = states.copy()
+    cols = _columns(masked)
+    other[..., cols] = rng.normal(scale=100.0, size=other[..., cols].shape)
+    # without the mask the perturbation shows in every path (the check below can fail)
+    for a, b in zip(_outputs(net, states), _outputs(net, other), strict=True):
+        assert not np.allclose(a, b)
+    # the mask alone (first-layer weights untouched) ...
+    net.input_mask.copy_(torch.tensor(input_mask(masked)))
+    assert net.masks_inputs
+    assert net.layers[0].weight[:, cols].abs().sum() > 0
+    for a, b in zip(_outputs(net, states), _outputs(net, other), strict=True):
+        np.testing.assert_array_equal(a, b)
+    # ... and set_input_mask, which also zeroes the masked columns of the first layer
+    net.set_input_mask(input_mask(masked))
+    assert torch.count_nonzero(net.layers[0].weight[:, cols]) == 0
+    for a, b in zip(_outputs(net, states), _outputs(net, other), strict=True):
+        np.testing.assert_array_equal(a, b)
+    # the fused backward: no gradient reaches a masked input
+    x = torch.from_numpy(other).requires_grad_(True)
+    net.returns(x).sum().backward()
+    assert torch.count_nonzero(x.grad[..., cols]) == 0
+    assert torch.count_nonzero(x.grad) > 0
+
+
+def test_set_input_mask_refuses_a_bad_mask() -> None:
+    net = PrefNet()
+    for bad in (np.ones(26), np.full(27, 0.5)):
+        with pytest.raises(ValueError, match="input mask"):
+            net.set_input_mask(bad)
+    assert not net.masks_inputs
+
+
 # ------------------------------------------------------------------ persistence
 
 
@@ -139,6 +204,32 @@ def test_save_load_round_trip(tmp_path: Path) -> None:
     # It is a plain state_dict readable with weights_only=True.
     state = torch.load(path, weights_only=True)
     assert set(state) == set(net.state_dict())
+    assert not loaded.masks_inputs
+
+
+def test_the_input_mask_is_saved_and_old_nets_load_unmasked(tmp_path: Path) -> None:
+    torch.manual_seed(4)
+    net = PrefNet()
+    net.set_input_mask(input_mask(["heading", "servo_forces"]))
+    save_prefnet(tmp_path / "masked.pt", net)
+    loaded = load_prefnet(tmp_path / "masked.pt")
+    assert torch.equal(loaded.input_mask, net.input_mask) and loaded.masks_inputs
+    states = np.random.default_rng(0).normal(size=(4, 27)).astype(np.float32)
+    np.testing.assert_array_equal(
+        predict_state_rewards(loaded, states), predict_state_rewards(net, states)
+    )
+    # a net saved before the mask existed: all inputs kept
+    state = {k: v for k, v in PrefNet().state_dict().items() if k != "input_mask"}
+    torch.save(state, tmp_path / "old.pt")
+    assert torch.equal(load_prefnet(tmp_path / "old.pt").input_mask, torch.ones(27))
+    # a mask of the wrong shape, or not of zeros and ones, is refused
+    for bad, message in (
+        (torch.ones(26), r"input_mask has shape \(26,\)"),
+        (torch.full((27,), 0.5), "input_mask must hold only 0"),
+    ):
+        torch.save({**state, "input_mask": bad}, tmp_path / "bad.pt")
+        with pytest.raises(PrefNetFileError, match=rf"bad\.pt: {message}"):
+            load_prefnet(tmp_path / "bad.pt")
 
 
 class _NotWeights:
@@ -196,6 +287,11 @@ def test_train_config_comes_from_params_and_validates() -> None:
         train_config(split_ratio=1.0)
     with pytest.raises(ValidationError):
         train_config(batch_size=0)
+    assert config.masked_inputs == ()  # the thesis' net reads every input
+    assert train_config(masked_inputs=["heading"]).masked_inputs == ("heading",)
+    for bad, message in ((["servo"], "unknown input group"), (["heading"] * 2, "distinct")):
+        with pytest.raises(ValidationError, match=message):
+            train_config(masked_inputs=bad)
 
 
 def test_training_is_deterministic_and_seed_dependent() -> None:
@@ -259,6 +355,38 @@ def test_matmul_precision_is_scoped_and_deterministic(precision: str) -> None:
         assert torch.equal(tensor, b.state_dict()[name]), name
 
 
+@pytest.mark.parametrize("weight_decay", [0.0, 0.1])
+def test_training_with_masked_inputs(weight_decay: float) -> None:
+    ds = _random_dataset(n=40)
+    masked = ("heading", "servo_forces")
+    config = train_config(epochs=2, batch_size=8, lr=1e-2, weight_decay=weight_decay)
+    net, _ = train_prefnet(ds, config.model_copy(update={"masked_inputs": masked}), seed=3)
+    plain, _ = train_prefnet(ds, config, seed=3)
+    assert torch.equal(net.input_mask, torch.tensor(input_mask(masked)))
+    assert not plain.masks_inputs
+    cols = _columns(masked)
+    assert torch.count_nonzero(net.layers[0].weight[:, cols]) == 0
+    kept = [i for i in range(27) if i not in cols]
+    assert not torch.equal(net.layers[0].weight[:, kept], plain.layers[0].weight[:, kept])
+    states = ds.states[:5]
+    other = states.copy()
+    other[..., cols] += 50.0
+    for a, b in zip(_outputs(net, states), _outputs(net, other), strict=True):
+        np.testing.assert_array_equal(a, b)
+    assert not np.allclose(
+        predict_state_rewards(plain, states), predict_state_rewards(plain, other)
+    )
+
+
+def test_masked_inputs_need_the_snakes_observation() -> None:
+    states, labels = make_preference_states(10, 2, 5, np.random.default_rng(0))
+    zeros = np.zeros((10, 2), np.int64)
+    ds = PreferenceDataset(states[..., :17], labels, zeros, zeros, zeros, "pair")
+    with pytest.raises(ValueError, match="masked_inputs: the snake's input groups need 27"):
+        train_prefnet(ds, train_config(epochs=1, masked_inputs=["heading"]))
+    train_prefnet(ds, train_config(epochs=1))  # unmasked: any task's observation
+
+
 def test_bradley_terry_refuses_triplets() -> None:
     with pytest.raises(ValueError, match=r"bradley_terry.*k = 3"):
         train_prefnet(_random_dataset(k=3), train_config(loss="bradley_terry", epochs=1))
@@ -298,6 +426,23 @@ def test_prefnet_learns_to_rank_later_trajectories(
     assert ndcg_of_returns(predicted) > 0.95
     assert spearman(predicted, truth) > 0.9
     assert history.val_accuracy[history.kept_epoch] > 0.8
+
+
+@pytest.mark.parametrize(
+    ("masked", "learns"), [(("heading", "servo_forces"), True), (("joint_angles",), False)]
+)
+def test_a_masked_net_learns_only_from_what_it_sees(
+    synthetic_split: tuple[list[Trajectory], list[Trajectory]],
+    masked: tuple[str, ...],
+    learns: bool,
+) -> None:
+    # the synthetic reward reads s_0..s_2 (joint angles' columns), the rest is noise: the
+    # learning bar above is met without the other groups and missed without these
+    train, test = synthetic_split
+    ds = build_dataset(train, "pair", n_sub=50, sub_len=20, rng=np.random.default_rng(1))
+    net, _ = train_prefnet(ds, train_config(batch_size=16, masked_inputs=masked), seed=0)
+    rho = spearman(predict_returns(net, test), cumulative_rewards(test))
+    assert (rho > 0.9) == learns
 
 
 def test_untrained_network_fails_the_learning_bar(

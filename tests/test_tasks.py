@@ -92,6 +92,10 @@ def test_params_of_a_task_refuse_the_snakes_keys_and_the_snake_needs_them() -> N
         ({"env": {"a1": 0.2}}, r"env: .*a1: the snake's keys; task 'Hopper-v5' takes none"),
         ({"rollout": {"target_velocity": 0.1}}, r"rollout.target_velocity: the snake's key"),
         ({"env": {"task": "Hoppr-v5"}}, r"env.task: .*unknown task 'Hoppr-v5'"),
+        (
+            {"reward_net": {"masked_inputs": ["heading"]}},
+            r"reward_net.masked_inputs: names the snake's input groups; task 'Hopper-v5' has none",
+        ),
         ({"policy": {"net_normalization": "zscore"}}, r"policy.net_normalization"),
         (
             {"policy": {"reward_bound": "demonstrations"}},

@@ -52,6 +52,7 @@ reward_net:
   matmul_precision: medium
   input_normalization: none
   weight_decay: 0.0
+  masked_inputs: []
 policy:
   total_timesteps: 1000000
   n_steps_total: 2048

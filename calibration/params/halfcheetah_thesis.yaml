@@ -56,6 +56,7 @@ reward_net:                # table A.3
   matmul_precision: medium
   input_normalization: none
   weight_decay: 0.0
+  masked_inputs: []        # the snake's input groups only (issue 20); the net sees every input
 
 policy:                    # table A.2; the wrapper as the snake pipeline has it
   total_timesteps: 1000000

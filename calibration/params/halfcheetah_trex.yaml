@@ -56,6 +56,7 @@ reward_net:                # T-REX's preference_learning.py
   matmul_precision: medium
   input_normalization: none
   weight_decay: 0.02       # its loss adds 0.01 * Σ w², whose gradient is Adam's decay 0.02 * w
+  masked_inputs: []        # the snake's input groups only (issue 20); the net sees every input
 
 policy:                    # table A.2 (as PPO2's MuJoCo defaults T-REX ran); T-REX's wrapper
   total_timesteps: 1000000

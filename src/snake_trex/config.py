@@ -259,6 +259,11 @@ class Params(_Section):
                 raise ValueError(f"{key}: required for task 'snake'")
             if not snake and value is not None:
                 raise ValueError(f"{key}: the snake's key; task {self.env.task!r} has none")
+        if not snake and self.reward_net.masked_inputs:
+            raise ValueError(
+                "reward_net.masked_inputs: names the snake's input groups; task "
+                f"{self.env.task!r} has none (use [] for its net)"
+            )
         return self
 
     @model_validator(mode="after")

@@ -16,6 +16,7 @@ stages:
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
     - ../../src/snake_trex/envs/curriculum.py
+    - ../../src/snake_trex/envs/input_groups.py
     - ../../src/snake_trex/envs/model.py
     - ../../src/snake_trex/envs/rewards.py
     - ../../src/snake_trex/envs/snake.py
@@ -54,6 +55,7 @@ stages:
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
     - ../../src/snake_trex/envs/curriculum.py
+    - ../../src/snake_trex/envs/input_groups.py
     - ../../src/snake_trex/envs/model.py
     - ../../src/snake_trex/envs/rewards.py
     - ../../src/snake_trex/envs/snake.py
@@ -101,6 +103,7 @@ stages:
     - ../../src/snake_trex/commands/reward.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
+    - ../../src/snake_trex/envs/input_groups.py
     - ../../src/snake_trex/envs/task_ids.py
     - ../../src/snake_trex/io.py
     - ../../src/snake_trex/pipeline/__init__.py
@@ -138,6 +141,7 @@ stages:
     - ../../src/snake_trex/commands/reward.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
+    - ../../src/snake_trex/envs/input_groups.py
     - ../../src/snake_trex/envs/task_ids.py
     - ../../src/snake_trex/evaluation/__init__.py
     - ../../src/snake_trex/evaluation/metrics.py
@@ -180,6 +184,7 @@ stages:
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
     - ../../src/snake_trex/envs/curriculum.py
+    - ../../src/snake_trex/envs/input_groups.py
     - ../../src/snake_trex/envs/model.py
     - ../../src/snake_trex/envs/rewards.py
     - ../../src/snake_trex/envs/snake.py
@@ -229,6 +234,7 @@ stages:
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
     - ../../src/snake_trex/envs/curriculum.py
+    - ../../src/snake_trex/envs/input_groups.py
     - ../../src/snake_trex/envs/model.py
     - ../../src/snake_trex/envs/rewards.py
     - ../../src/snake_trex/envs/snake.py
@@ -282,6 +288,7 @@ stages:
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
     - ../../src/snake_trex/envs/curriculum.py
+    - ../../src/snake_trex/envs/input_groups.py
     - ../../src/snake_trex/envs/model.py
     - ../../src/snake_trex/envs/rewards.py
     - ../../src/snake_trex/envs/snake.py
@@ -350,6 +357,7 @@ stages:
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
     - ../../src/snake_trex/envs/curriculum.py
+    - ../../src/snake_trex/envs/input_groups.py
     - ../../src/snake_trex/envs/model.py
     - ../../src/snake_trex/envs/rewards.py
     - ../../src/snake_trex/envs/snake.py
@@ -404,6 +412,7 @@ stages:
     - ../../src/snake_trex/envs/__init__.py
     - ../../src/snake_trex/envs/curriculum.py
     - ../../src/snake_trex/envs/gait.py
+    - ../../src/snake_trex/envs/input_groups.py
     - ../../src/snake_trex/envs/model.py
     - ../../src/snake_trex/envs/rewards.py
     - ../../src/snake_trex/envs/snake.py
@@ -457,6 +466,7 @@ stages:
     - ../../src/snake_trex/commands/study.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
+    - ../../src/snake_trex/envs/input_groups.py
     - ../../src/snake_trex/envs/task_ids.py
     - ../../src/snake_trex/evaluation/__init__.py
     - ../../src/snake_trex/evaluation/controls.py

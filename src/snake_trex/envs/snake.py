@@ -14,6 +14,9 @@ index  content
 26     target velocity v_t (m/s)
 ====== ===================================================================
 
+The same ranges by name (``joint_angles`` ... ``target_velocity``):
+:mod:`snake_trex.envs.input_groups`.
+
 Action: 8 servo angle set-points in [-1.5, 1.5] rad (section 2.4.2), clipped.
 
 Each control step (20 Hz) a target point is put 2 m ahead of the head along +x

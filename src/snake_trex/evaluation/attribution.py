@@ -19,15 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-SNAKE_GROUPS: dict[str, tuple[int, int]] = {
-    "joint_angles": (0, 8),
-    "joint_speeds": (8, 16),
-    "heading": (16, 17),
-    "head_velocity": (17, 18),
-    "servo_forces": (18, 26),
-    "target_velocity": (26, 27),
-}
-"""The snake's observation (snake_trex.envs.snake: ``_observation``) by input group."""
+from snake_trex.envs.input_groups import SNAKE_GROUPS  # re-exported: the attribution's groups
 
 Scorer = Callable[[np.ndarray], np.ndarray]
 """Per-state r̂ of a (N, 27) array, shape (N,)."""

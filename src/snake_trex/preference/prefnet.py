@@ -12,6 +12,15 @@ statistics are buffers of the net (``input_mean``, ``input_std``), saved with it
 weights and applied inside ``forward`` / ``returns``, so every user of the net (ranking,
 reward wrapper, probe) sees the same function. Without them the net takes raw states.
 
+Input mask (beyond the thesis, issue 20 (g); ``reward_net.masked_inputs``): a buffer
+``input_mask`` (1 = kept, 0 = masked) multiplies the inputs after the z-score in every
+path (``forward``, ``returns``, and so :func:`predict_state_rewards` and the numpy twin
+:class:`snake_trex.rl.learned_reward.NumpyPrefNet`), so r̂ cannot depend on a masked
+input at all. :meth:`PrefNet.set_input_mask` also zeroes the first layer's weights of the
+masked columns (training sets the mask before the first step and again on the weights it
+keeps), so a saved net reads the same with or without its mask. A net saved before the
+mask existed loads with all ones.
+
 Weights are stored as a plain ``state_dict`` with ``torch.save`` and read back with
 ``torch.load(..., weights_only=True)`` (no arbitrary unpickling).
 """
@@ -36,6 +45,7 @@ HIDDEN_DIM = 256
 
 
 _NORMALIZATION_BUFFERS = ("input_mean", "input_std")
+_MASK_BUFFER = "input_mask"
 
 
 class PrefNetFileError(ValueError):
@@ -58,6 +68,7 @@ class PrefNet(nn.Module):
         )
         self.register_buffer("input_mean", torch.zeros(obs_dim))
         self.register_buffer("input_std", torch.ones(obs_dim))
+        self.register_buffer("input_mask", torch.ones(obs_dim))
 
     @property
     def normalizes_inputs(self) -> bool:
@@ -70,10 +81,30 @@ class PrefNet(nn.Module):
         self.input_mean.copy_(flat.mean(dim=0).float())
         self.input_std.copy_(flat.std(dim=0, correction=0).clamp_min(1e-6).float())
 
+    @property
+    def masks_inputs(self) -> bool:
+        """True when some inputs are masked (an ``input_mask`` entry is 0)."""
+        return bool((self.input_mask == 0).any())
+
+    @torch.no_grad()
+    def set_input_mask(self, mask: Sequence[float] | np.ndarray | torch.Tensor) -> None:
+        """Mask inputs (issue 20 (g)): ``mask`` (27,) holds 1 = kept, 0 = masked.
+
+        Also zeroes the first layer's weights of the masked columns: they multiply a
+        zero input, so r̂ is unchanged, and the saved weights then say the same.
+        """
+        values = torch.as_tensor(np.asarray(mask, dtype=np.float32))
+        if values.shape != (self.obs_dim,) or not bool(((values == 0) | (values == 1)).all()):
+            raise ValueError(f"input mask: expected ({self.obs_dim},) zeros and ones")
+        self.input_mask.copy_(values)
+        self.layers[0].weight.mul_(self.input_mask)
+
     def _inputs(self, flat: torch.Tensor) -> torch.Tensor:
-        if not self.normalizes_inputs:
-            return flat
-        return (flat - self.input_mean) / self.input_std
+        if self.normalizes_inputs:
+            flat = (flat - self.input_mean) / self.input_std
+        if self.masks_inputs:
+            flat = flat * self.input_mask
+        return flat
 
     def forward(self, states: torch.Tensor) -> torch.Tensor:
         """Predicted reward r̂ of every state: (..., 27) -> (...)."""
@@ -263,8 +294,8 @@ def load_prefnet(
     obs_dim = stored_dim
     net = PrefNet(obs_dim=obs_dim, hidden_dim=hidden_dim)
     expected = net.state_dict()
-    for name in _NORMALIZATION_BUFFERS:  # nets saved before input normalisation existed
-        state.setdefault(name, expected[name].clone())
+    for name in (*_NORMALIZATION_BUFFERS, _MASK_BUFFER):  # nets saved before these existed
+        state.setdefault(name, expected[name].clone())  # no z-score, no mask
     missing = sorted(set(expected) - set(state))
     unexpected = sorted(set(state) - set(expected))
     if missing or unexpected:
@@ -280,6 +311,9 @@ def load_prefnet(
             )
         if not torch.is_floating_point(state[name]) or not bool(torch.isfinite(state[name]).all()):
             raise PrefNetFileError(f"{path}: {name} is not a finite floating-point tensor")
+    mask = state[_MASK_BUFFER]
+    if not bool(((mask == 0) | (mask == 1)).all()):
+        raise PrefNetFileError(f"{path}: {_MASK_BUFFER} must hold only 0 (masked) and 1 (kept)")
     net.load_state_dict({k: v.to(torch.float32) for k, v in state.items()})
     net.eval()
     return net

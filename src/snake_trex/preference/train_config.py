@@ -8,7 +8,9 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, StrictStr, field_validator
+
+from snake_trex.envs.input_groups import check_group_names
 
 
 class TrainConfig(BaseModel):
@@ -36,3 +38,14 @@ class TrainConfig(BaseModel):
         "float32"
     )
     eval_batch_size: int = Field(1024, ge=1, description="tuples per validation forward")
+    masked_inputs: tuple[StrictStr, ...] = Field(
+        strict=False,
+        description="the snake's input groups (snake_trex.envs.input_groups) R̂ must not "
+        "depend on: PrefNet's input mask (issue 20 (g)); () is the thesis' net",
+    )
+
+    @field_validator("masked_inputs")
+    @classmethod
+    def _known_groups(cls, value: tuple[str, ...]) -> tuple[str, ...]:
+        check_group_names(value)
+        return value

@@ -36,6 +36,11 @@ Thesis settings (table A.3): 90/10 train/validation split, Adam, learning rate 5
   ``torch.random.fork_rng`` (the caller's global RNG state is left untouched) and all
   shuffling from a dedicated generator, so the same seed and data give identical
   weights (with the same number of torch threads).
+* **Input mask** (beyond the thesis, issue 20 (g)): ``config.masked_inputs`` names
+  snake input groups (:data:`snake_trex.envs.input_groups.SNAKE_GROUPS`) the net must not
+  read; :meth:`PrefNet.set_input_mask` is applied before the first step and again to the
+  kept weights (the masked first-layer columns are zero in the returned net). An empty
+  tuple is the thesis' net, with the same weights as before the mask existed.
 """
 
 from __future__ import annotations
@@ -48,6 +53,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import torch
 
+from snake_trex.envs.input_groups import SNAKE_OBS_DIM, input_mask
 from snake_trex.preference.approaches import PreferenceDataset
 from snake_trex.preference.losses import Loss, get_loss, tuple_correct
 from snake_trex.preference.prefnet import PrefNet
@@ -147,6 +153,18 @@ def _progress_bar(enabled: bool, total: int):  # pragma: no cover - cosmetic
     return bar
 
 
+def _input_mask(masked: tuple[str, ...], obs_dim: int) -> tuple[float, ...] | None:
+    """The net's input mask for ``masked`` groups, or None when nothing is masked."""
+    if not masked:
+        return None
+    if obs_dim != SNAKE_OBS_DIM:
+        raise ValueError(
+            f"masked_inputs: the snake's input groups need {SNAKE_OBS_DIM} inputs, the "
+            f"dataset's states have {obs_dim}"
+        )
+    return input_mask(masked)
+
+
 def train_prefnet(
     dataset: PreferenceDataset,
     config: TrainConfig,
@@ -171,6 +189,8 @@ def train_prefnet(
     states, labels = _tensors(dataset)
     loss(torch.zeros_like(labels), labels)  # validates the labels for this loss up front
 
+    mask = _input_mask(config.masked_inputs, dataset.states.shape[-1])
+
     generator = torch.Generator().manual_seed(seed)
     train_idx, val_idx = split_indices(len(dataset), config.split_ratio, generator)
     val_states, val_labels = states[val_idx], labels[val_idx]
@@ -179,6 +199,8 @@ def train_prefnet(
         net = PrefNet(obs_dim=dataset.states.shape[-1])
     if config.input_normalization == "zscore":
         net.set_input_normalization(dataset.states)
+    if mask is not None:
+        net.set_input_mask(mask)
     optimizer = torch.optim.Adam(net.parameters(), lr=config.lr, weight_decay=config.weight_decay)
 
     history = TrainHistory(n_train=int(train_idx.numel()), n_val=int(val_idx.numel()))
@@ -237,5 +259,7 @@ def train_prefnet(
         history.kept_epoch = config.epochs - 1
     else:
         net.load_state_dict(best_state)
+    if mask is not None:  # the kept weights' masked columns: zero, whatever the optimiser did
+        net.set_input_mask(mask)
     net.eval()
     return net, history

@@ -115,12 +115,14 @@ def net_outputs(nets: Sequence[torch.nn.Module], states: np.ndarray) -> np.ndarr
 
 @dataclass(frozen=True)
 class NumpyPrefNet:
-    """A PrefNet's r̂ (section 4.3: 27 -> 256 -> ReLU -> 256 -> ReLU -> 1) in numpy float32."""
+    """A PrefNet's r̂ (section 4.3: 27 -> 256 -> ReLU -> 256 -> ReLU -> 1) in numpy float32,
+    with the net's z-score and input mask (issue 20 (g)), None where it has none."""
 
     weights: tuple[np.ndarray, ...]
     biases: tuple[np.ndarray, ...]
     input_mean: np.ndarray | None
     input_std: np.ndarray | None
+    input_mask: np.ndarray | None
 
     @classmethod
     def from_torch(cls, net: torch.nn.Module) -> NumpyPrefNet:
@@ -136,13 +138,17 @@ class NumpyPrefNet:
             normalizes = bool(getattr(net, "normalizes_inputs", False))
             mean = net.input_mean.numpy().copy() if normalizes else None
             std = net.input_std.numpy().copy() if normalizes else None
-        return cls(weights, biases, mean, std)
+            masks = bool(getattr(net, "masks_inputs", False))
+            mask = net.input_mask.numpy().copy() if masks else None
+        return cls(weights, biases, mean, std, mask)
 
     def __call__(self, states: np.ndarray) -> np.ndarray:
         """r̂ of a batch of states (n, D) -> (n,) float32."""
         x = np.ascontiguousarray(states, dtype=np.float32)
         if self.input_mean is not None:
             x = (x - self.input_mean) / self.input_std
+        if self.input_mask is not None:
+            x = x * self.input_mask
         for w, b in zip(self.weights[:-1], self.biases[:-1], strict=True):
             x = np.maximum(x @ w + b, 0.0)
         return (x @ self.weights[-1] + self.biases[-1])[:, 0]
