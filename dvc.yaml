@@ -93,6 +93,7 @@ stages:
       - src/snake_trex/commands/reward.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/input_groups.py
       - src/snake_trex/envs/task_ids.py
       - src/snake_trex/io.py
       - src/snake_trex/pipeline/__init__.py
@@ -122,6 +123,7 @@ stages:
       - src/snake_trex/commands/reward.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/input_groups.py
       - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
@@ -332,6 +334,7 @@ stages:
       - src/snake_trex/commands/report.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/input_groups.py
       - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
@@ -366,6 +369,7 @@ stages:
       - src/snake_trex/commands/report.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/input_groups.py
       - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
@@ -406,6 +410,7 @@ stages:
       - src/snake_trex/commands/compare.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/input_groups.py
       - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
@@ -470,6 +475,7 @@ stages:
       - src/snake_trex/commands/evaluation.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/input_groups.py
       - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
@@ -507,6 +513,7 @@ stages:
       - src/snake_trex/commands/report.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/input_groups.py
       - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py

@@ -19,6 +19,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -59,6 +60,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -113,6 +115,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -151,6 +154,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/evaluation/__init__.py
     - ../src/snake_trex/evaluation/metrics.py
@@ -200,6 +204,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -257,6 +262,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -315,6 +321,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -353,6 +360,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/evaluation/__init__.py
     - ../src/snake_trex/evaluation/metrics.py
@@ -399,6 +407,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -456,6 +465,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -513,6 +523,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -551,6 +562,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/evaluation/__init__.py
     - ../src/snake_trex/evaluation/metrics.py
@@ -597,6 +609,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -654,6 +667,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -711,6 +725,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -749,6 +764,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/evaluation/__init__.py
     - ../src/snake_trex/evaluation/metrics.py
@@ -795,6 +811,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -852,6 +869,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -909,6 +927,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -947,6 +966,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/evaluation/__init__.py
     - ../src/snake_trex/evaluation/metrics.py
@@ -993,6 +1013,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1050,6 +1071,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1107,6 +1129,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -1145,6 +1168,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/evaluation/__init__.py
     - ../src/snake_trex/evaluation/metrics.py
@@ -1191,6 +1215,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1248,6 +1273,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1301,6 +1327,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1350,6 +1377,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1401,6 +1429,7 @@ stages:
     - ../src/snake_trex/commands/calibration.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -1438,6 +1467,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1478,6 +1508,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1532,6 +1563,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -1570,6 +1602,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/evaluation/__init__.py
     - ../src/snake_trex/evaluation/metrics.py
@@ -1619,6 +1652,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1676,6 +1710,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1734,6 +1769,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -1772,6 +1808,7 @@ stages:
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/evaluation/__init__.py
     - ../src/snake_trex/evaluation/metrics.py
@@ -1818,6 +1855,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1875,6 +1913,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1928,6 +1967,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -1977,6 +2017,7 @@ stages:
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/model.py
     - ../src/snake_trex/envs/rewards.py
     - ../src/snake_trex/envs/snake.py
@@ -2028,6 +2069,7 @@ stages:
     - ../src/snake_trex/commands/calibration.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
@@ -2067,6 +2109,7 @@ stages:
     - ../src/snake_trex/commands/calibration.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/pipeline/__init__.py
