@@ -270,7 +270,8 @@ def train_policy(
 
 
 def _save_relabelled(callback, p, approach: str, seeds: list[int], agent_dir: Path) -> dict:  # type: ignore[no-untyped-def]
-    """The rounds' records (``relabel.json``) and the relabelled nets beside the agent."""
+    """The relabelled nets beside the agent, and what ``agent.json`` says of the rounds
+    (their records reach the evaluation's metrics with the rest of ``agent.json``)."""
     from snake_trex.preference.prefnet import save_prefnet
 
     nets = []
@@ -278,11 +279,12 @@ def _save_relabelled(callback, p, approach: str, seeds: list[int], agent_dir: Pa
         path = agent_dir / f"reward_{approach}_{seed}.pt"
         save_prefnet(path, net)
         nets.append(path.name)
-    write_json(
-        agent_dir / "relabel.json",
-        {"settings": p.relabel.model_dump(), "nets": nets, "rounds": callback.records},
-    )
-    return {"rounds": len(callback.records), "labels": p.relabel.label_budget, "nets": nets}
+    return {
+        "settings": p.relabel.model_dump(),
+        "labels": p.relabel.label_budget,
+        "nets": nets,
+        "rounds": callback.records,
+    }
 
 
 def train_control(
