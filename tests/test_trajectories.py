@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import zipfile
 from pathlib import Path
 
@@ -232,6 +233,86 @@ def test_load_sorts_by_timestep(tmp_path: Path) -> None:
     loaded = load_trajectories(path)
     assert [t.timestep for t in loaded] == [0, 5000, 10_000]
     assert [float(t.states[0, 0]) for t in loaded] == [0.0, 1.0, 2.0]
+
+
+# ------------------------------------------------------------------ noise levels (D-REX)
+
+
+def _noisy(index: int, noise: float) -> Trajectory:
+    return dataclasses.replace(_traj(index, value=float(index)), noise=noise)
+
+
+def test_noise_levels_round_trip_as_format_3(tmp_path: Path) -> None:
+    trajs = [_noisy(i, eps) for i, eps in enumerate([0.0, 0.0, 0.35, 1.0])]
+    path = tmp_path / "noise.npz"
+    save_trajectories(path, trajs[::-1])
+    with np.load(path) as archive:
+        assert int(archive["format_version"]) == 3 and archive["noise"].dtype == np.float64
+    loaded = load_trajectories(path, "snake")
+    assert [t.noise for t in loaded] == [0.0, 0.0, 0.35, 1.0]
+    assert [t.timestep for t in loaded] == [0, 1, 2, 3]  # the running index
+    assert all(np.array_equal(a.states, b.states) for a, b in zip(loaded, trajs, strict=True))
+    # without noise levels: format 2 and no noise member, as before format 3 existed
+    plain = tmp_path / "plain.npz"
+    save_trajectories(plain, [_traj(0), _traj(5000)])
+    with np.load(plain) as archive:
+        assert int(archive["format_version"]) == 2 and "noise" not in archive.files
+    assert [t.noise for t in load_trajectories(plain)] == [None, None]
+    with pytest.raises(ValueError, match="every trajectory has a noise level or none"):
+        save_trajectories(tmp_path / "mixed.npz", [_noisy(0, 0.5), _traj(5000)])
+
+
+@pytest.mark.parametrize("bad", [float("nan"), -0.1, 1.5, float("inf")])
+def test_a_trajectory_refuses_a_bad_noise_level(bad: float) -> None:
+    with pytest.raises(ValueError, match=r"noise must be in \[0, 1\]"):
+        _noisy(0, bad)
+
+
+def test_a_trajectory_refuses_a_noise_level_that_is_no_number() -> None:
+    for bad in (True, "0.5"):
+        with pytest.raises(TypeError, match="noise must be a number"):
+            _noisy(0, bad)  # type: ignore[arg-type]
+
+
+def _noise_arrays() -> dict[str, np.ndarray]:
+    arrays = _arrays([_traj(0), _traj(1)])
+    arrays["format_version"] = np.array(3, dtype=np.int64)
+    arrays["noise"] = np.array([0.0, 0.5])
+    return arrays
+
+
+@pytest.mark.parametrize(
+    ("mutate", "message"),
+    [
+        (
+            lambda a: a["noise"].__setitem__(0, np.nan),
+            r"noise levels must be in \[0, 1\], got \[nan\]",
+        ),
+        (
+            lambda a: a["noise"].__setitem__(1, -0.5),
+            r"noise levels must be in \[0, 1\], got \[-0.5\]",
+        ),
+        (
+            lambda a: a["noise"].__setitem__(1, 1.25),
+            r"noise levels must be in \[0, 1\], got \[1.25\]",
+        ),
+        (lambda a: a.update(noise=a["noise"].astype(np.float32)), "noise must be float64"),
+        (lambda a: a.update(noise=a["noise"][:1]), r"noise must have shape \(2,\)"),
+        (lambda a: a.pop("noise"), "format 3 needs array 'noise'"),
+        (lambda a: a.update(format_version=np.array(2)), "format 2 has no array 'noise'"),
+        (
+            lambda a: a.update(format_version=np.array(4)),
+            "format_version must be the integer 2 or 3",
+        ),
+    ],
+)
+def test_load_refuses_bad_noise_members(tmp_path: Path, mutate, message: str) -> None:
+    arrays = _noise_arrays()
+    mutate(arrays)
+    path = tmp_path / "bad.npz"
+    np.savez_compressed(path, **arrays)
+    with pytest.raises(TrajectoryFileError, match=rf"bad\.npz: .*{message}"):
+        load_trajectories(path)
 
 
 # ------------------------------------------------------------------ split

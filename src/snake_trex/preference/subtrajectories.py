@@ -12,7 +12,8 @@ episodes can end early (Hopper) holds Λ steps over several episodes (the roll-o
 and goes on, :mod:`snake_trex.rl.rollout`); its sub-trajectories are cut the same way, so
 some span a reset, as T-REX's snippets of concatenated roll-outs did.  The ground-truth
 return of each sub-trajectory's source trajectory is kept too, for approaches that rank
-by return (T-REX's labels) instead of by timestep.
+by return (T-REX's labels) instead of by timestep, and so is its noise level ε when the
+trajectories are D-REX's noise roll-outs (:mod:`snake_trex.preference.noise_ranking`).
 """
 
 from __future__ import annotations
@@ -41,6 +42,8 @@ class SubTrajectories:
         start: (S,) int64 start ``l_k`` inside the source trajectory.
         trajectory_return: (S,) float64 ground-truth return ``Σ r`` of the source
             trajectory (None for a pool built without it).
+        noise: (S,) float64 noise level ε of the source trajectory (D-REX), or None
+            when the trajectories have none (the checkpoints' demonstrations).
     """
 
     states: np.ndarray
@@ -48,6 +51,7 @@ class SubTrajectories:
     checkpoint_timestep: np.ndarray
     start: np.ndarray
     trajectory_return: np.ndarray | None = None
+    noise: np.ndarray | None = None
 
     @property
     def total_timestep(self) -> np.ndarray:
@@ -83,7 +87,8 @@ def sample_subtrajectories(
 
     Section 4.1, step (5).  The result is ordered trajectory by trajectory (in the input
     order), ``n_sub`` per trajectory, and is a pure function of the inputs and ``rng``
-    (starts are drawn one trajectory at a time, in input order).
+    (starts are drawn one trajectory at a time, in input order). The pool has noise
+    levels when every trajectory has one (ValueError when only some have).
     """
     if rng is None:
         raise ValueError("pass an explicit numpy.random.Generator for reproducibility")
@@ -92,6 +97,9 @@ def sample_subtrajectories(
     dims = {t.obs_dim for t in trajectories}
     if len(dims) != 1:
         raise ValueError(f"trajectories of different observation sizes {sorted(dims)}")
+    noisy = {t.noise is not None for t in trajectories}
+    if len(noisy) != 1:
+        raise ValueError("either every trajectory has a noise level or none has")
     offsets = np.arange(sub_len, dtype=np.int64)
     states = np.empty((len(trajectories) * n_sub, sub_len, dims.pop()), dtype=np.float32)
     starts = np.empty(len(trajectories) * n_sub, dtype=np.int64)
@@ -102,10 +110,14 @@ def sample_subtrajectories(
     index = np.repeat(np.arange(len(trajectories), dtype=np.int64), n_sub)
     checkpoint = np.array([t.timestep for t in trajectories], dtype=np.int64)[index]
     returns = np.array([t.cumulative_reward for t in trajectories], dtype=np.float64)[index]
+    noise = None
+    if noisy == {True}:
+        noise = np.array([t.noise for t in trajectories], dtype=np.float64)[index]
     return SubTrajectories(
         states=states,
         trajectory_index=index,
         checkpoint_timestep=checkpoint,
         start=starts,
         trajectory_return=returns,
+        noise=noise,
     )

@@ -19,10 +19,17 @@ thesis, whose policy was checkpointed every 5000th step), not the checkpoint ind
 ``i``.  The total timestep of a sub-trajectory is ``t_i + l_k`` (section 4.2); with
 ``t_i`` in environment steps the checkpoint dominates the start ``l_k < Λ``.
 
+A *noise* trajectory (D-REX, Brown, Goo and Niekum 2019; beyond the thesis) is a
+roll-out of one checkpoint with ε-greedy action noise (:mod:`snake_trex.rl.noise_rollout`);
+its ``noise`` is ε in [0, 1] and its ``timestep`` is the roll-out's running index in its
+file (0, 1, ...; every roll-out comes from the same checkpoint, and timesteps are unique
+per file), not a checkpoint timestep. The checkpoints' demonstrations have no noise
+level (``noise`` None).
+
 File format (one file holds a set of trajectories of one task, all of the same length
 Λ and observation size D): a compressed ``.npz`` archive with exactly these members::
 
-    format_version  ()         int64    == 2
+    format_version  ()         int64    2, or 3 for a file with noise levels
     task            ()         str      "snake" or a Gymnasium id
     states          (N, Λ, D)  float32
     distance        (N, Λ)     float64
@@ -30,6 +37,12 @@ File format (one file holds a set of trajectories of one task, all of the same l
     power_reward    (N, Λ)     float64  (only for a task with a power reward: the snake)
     terminated      (N, Λ)     bool
     timestep        (N,)       int64    unique, non-negative
+    noise           (N,)       float64  ε in [0, 1] (format 3 only, and required there)
+
+A set without noise levels is written as format 2, byte for byte as before version 3
+existed (the checkpoints' demonstrations); a set with noise levels as format 3, which
+a reader of format 2 refuses by its version. Either every trajectory of a file has a
+noise level or none has.
 
 Trajectories are written sorted by timestep and :func:`load_trajectories` returns
 them sorted by timestep.  Loading never unpickles (``allow_pickle=False``); any
@@ -53,7 +66,10 @@ OBS_DIM = 27
 """Dimension of the snake's observation ``s`` (26 degrees of freedom + target velocity, 2.4.1)."""
 
 FORMAT_VERSION = 2
-"""Version of the ``.npz`` trajectory file format written by :func:`save_trajectories`."""
+"""Version of the ``.npz`` trajectory file format of trajectories without noise levels."""
+
+NOISE_FORMAT_VERSION = 3
+"""Version of the format with the ``noise`` member (D-REX's noise roll-outs)."""
 
 DEFAULT_TASK = "snake"
 """The task of trajectories saved without one (the thesis' snake)."""
@@ -62,10 +78,21 @@ _FLOAT_FIELDS = ("distance", "reward", "power_reward")
 _REQUIRED_FLOATS = ("distance", "reward")
 _KEYS = frozenset({"format_version", "task", "states", "timestep", "terminated", *_REQUIRED_FLOATS})
 _OPTIONAL_KEYS = frozenset({"power_reward"})
+_NOISE_KEY = "noise"  # format 3's member
 
 
 class TrajectoryFileError(ValueError):
     """A trajectory file is missing, unreadable, truncated or has the wrong content."""
+
+
+def check_noise_level(value: object) -> float:
+    """ε of a noise roll-out as a float; ValueError unless a real number in [0, 1]."""
+    if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
+        raise TypeError(f"noise must be a number in [0, 1], got {value!r}")
+    noise = float(value)
+    if not 0.0 <= noise <= 1.0:  # NaN fails too
+        raise ValueError(f"noise must be in [0, 1], got {noise}")
+    return noise
 
 
 def _frozen_array(value: object, dtype: type) -> np.ndarray:
@@ -87,6 +114,9 @@ class Trajectory:
         timestep: environment timestep ``t_i`` of the checkpoint that produced it.
         terminated: (Λ,) bool, True where a step ended an episode by termination (the
             roll-out reset the environment after it); None means no step did.
+        noise: ε of a D-REX noise roll-out (the probability of a random action per
+            step), in [0, 1]; None for a checkpoint's demonstration. A noise
+            trajectory's ``timestep`` is its running index in its file.
 
     The arrays are copied on construction and made read-only, so a trajectory is
     immutable.  Values must be finite.
@@ -98,6 +128,7 @@ class Trajectory:
     power_reward: np.ndarray | None
     timestep: int
     terminated: np.ndarray | None = None
+    noise: float | None = None
 
     def __post_init__(self) -> None:
         states = _frozen_array(self.states, np.float32)
@@ -126,6 +157,8 @@ class Trajectory:
         if self.timestep < 0:
             raise ValueError(f"timestep must be non-negative, got {self.timestep}")
         object.__setattr__(self, "timestep", int(self.timestep))
+        if self.noise is not None:
+            object.__setattr__(self, "noise", check_noise_level(self.noise))
 
     @property
     def length(self) -> int:
@@ -233,7 +266,7 @@ def save_trajectories(
     Atomic: the archive is written to a temporary file in the same directory and then
     moved over ``path`` with ``os.replace``, so readers never see a half-written file.
     Raises ValueError if the set is empty, the lengths or observation sizes differ, some
-    but not all have a power reward, or timesteps repeat.
+    but not all have a power reward or a noise level, or timesteps repeat.
     """
     path = Path(path)
     if len(trajectories) == 0:
@@ -247,8 +280,12 @@ def save_trajectories(
     with_power = {t.power_reward is not None for t in ordered}
     if len(with_power) != 1:
         raise ValueError("either every trajectory has a power reward or none has")
+    with_noise = {t.noise is not None for t in ordered}
+    if len(with_noise) != 1:
+        raise ValueError("either every trajectory has a noise level or none has")
+    noisy = with_noise == {True}
     arrays = {
-        "format_version": np.array(FORMAT_VERSION, dtype=np.int64),
+        "format_version": np.array(NOISE_FORMAT_VERSION if noisy else FORMAT_VERSION, np.int64),
         "task": np.array(task),
         "states": np.stack([t.states for t in ordered]).astype(np.float32, copy=False),
         "terminated": np.stack([t.terminated for t in ordered]).astype(bool),
@@ -256,6 +293,8 @@ def save_trajectories(
     }
     for name in _FLOAT_FIELDS if with_power == {True} else _REQUIRED_FLOATS:
         arrays[name] = np.stack([getattr(t, name) for t in ordered]).astype(np.float64)
+    if noisy:
+        arrays["noise"] = np.array([t.noise for t in ordered], dtype=np.float64)
     atomic_write(path, lambda handle: np.savez_compressed(handle, **arrays))
 
 
@@ -271,7 +310,7 @@ def _read_archive(path: Path) -> dict[str, np.ndarray]:
             missing = sorted(_KEYS - names)
             if missing:
                 raise TrajectoryFileError(f"{path}: missing array(s) {missing}")
-            unexpected = sorted(names - _KEYS - _OPTIONAL_KEYS)
+            unexpected = sorted(names - _KEYS - _OPTIONAL_KEYS - {_NOISE_KEY})
             if unexpected:
                 raise TrajectoryFileError(f"{path}: unexpected array(s) {unexpected}")
             return {name: archive[name] for name in sorted(names)}
@@ -300,7 +339,8 @@ def load_trajectories(path: str | os.PathLike[str], task: str | None = None) -> 
     file must hold trajectories of that task), every shape and dtype (no silent
     casting: ``states`` must be float32, the per-step values float64, ``terminated``
     bool and ``timestep`` an integer type), finiteness and unique non-negative
-    timesteps.  Returns the trajectories sorted by timestep.
+    timesteps; a format-3 file must have ``noise`` (float64, each in [0, 1]), a
+    format-2 file must not.  Returns the trajectories sorted by timestep.
 
     Raises:
         TrajectoryFileError: naming the file and the problem.
@@ -308,10 +348,19 @@ def load_trajectories(path: str | os.PathLike[str], task: str | None = None) -> 
     path = Path(path)
     data = _read_archive(path)
     version = data["format_version"]
+    versions = (FORMAT_VERSION, NOISE_FORMAT_VERSION)
     _check(
         path,
-        version.shape == () and version.dtype.kind in "iu" and int(version) == FORMAT_VERSION,
-        f"format_version must be the integer {FORMAT_VERSION}, got {version!r}",
+        version.shape == () and version.dtype.kind in "iu" and int(version) in versions,
+        f"format_version must be the integer {FORMAT_VERSION} or {NOISE_FORMAT_VERSION}, "
+        f"got {version!r}",
+    )
+    noisy = int(version) == NOISE_FORMAT_VERSION
+    _check(
+        path,
+        (_NOISE_KEY in data) == noisy,
+        f"format {int(version)} {'needs' if noisy else 'has no'} array 'noise'"
+        + ("" if noisy else " (noise levels are format 3)"),
     )
     stored_task = data["task"]
     _check(
@@ -361,6 +410,12 @@ def load_trajectories(path: str | os.PathLike[str], task: str | None = None) -> 
     _check(path, np.unique(ts).size == n, "timestep contains duplicate values")
     for name in ("states", *floats):
         _check(path, bool(np.all(np.isfinite(data[name]))), f"{name} contains non-finite values")
+    noise = data.get(_NOISE_KEY)
+    if noise is not None:
+        _check(path, noise.shape == (n,), f"noise must have shape ({n},), got {noise.shape}")
+        _check(path, noise.dtype == np.float64, f"noise must be float64, got {noise.dtype}")
+        bad = noise[~((noise >= 0.0) & (noise <= 1.0))]  # NaN is outside too
+        _check(path, bad.size == 0, f"noise levels must be in [0, 1], got {bad.tolist()}")
     order = np.argsort(ts, kind="stable")
     power = data.get("power_reward")
     return [
@@ -371,6 +426,7 @@ def load_trajectories(path: str | os.PathLike[str], task: str | None = None) -> 
             power_reward=None if power is None else power[i],
             timestep=int(ts[i]),
             terminated=terminated[i],
+            noise=None if noise is None else float(noise[i]),
         )
         for i in order
     ]
