@@ -20,6 +20,12 @@ the one from the trajectory with the higher ground-truth return preferred.  It r
 the rank of the source trajectory's return (``ranks_by="return"``) instead of by the
 total timestep; the thesis' approaches rank by timestep.
 
+D-REX's labels (Brown, Goo and Niekum 2019; beyond the thesis) rank by noise
+(``ranks_by="noise"``): sub-trajectories of noise roll-outs of one checkpoint, the one
+rolled out with less ε-greedy noise preferred. :mod:`snake_trex.preference.noise_ranking`
+derives such an approach from any registered one (same k and label function, no
+monotonicity check).
+
 Tuple sampling (phases 1-3): the k members of a tuple are drawn uniformly, with
 replacement, from the pool of sub-trajectories; a tuple whose members' total
 timesteps ``t_i + l_k`` are not all distinct is redrawn, and so is a tuple the
@@ -63,8 +69,10 @@ class Approach:
         label_fn: (M, k) total timesteps -> (M, k) float32 labels.
         accept: optional filter on (total timesteps, starts); None keeps every tuple.
         description: one line for help texts.
-        ranks_by: what the labels order: ``timestep`` (the thesis: ``t_i + l_k``) or
-            ``return`` (T-REX: the rank of the source trajectory's ground-truth return).
+        ranks_by: what the labels order: ``timestep`` (the thesis: ``t_i + l_k``),
+            ``return`` (T-REX: the rank of the source trajectory's ground-truth return)
+            or ``noise`` (D-REX: the rank of the source trajectory's noise level, less
+            noise ranked higher; :func:`noise_ranks`).
     """
 
     name: str
@@ -72,7 +80,7 @@ class Approach:
     label_fn: LabelFunction
     accept: AcceptFunction | None = None
     description: str = ""
-    ranks_by: Literal["timestep", "return"] = "timestep"
+    ranks_by: Literal["timestep", "return", "noise"] = "timestep"
 
     def labels(self, total_timesteps: np.ndarray) -> np.ndarray:
         """Labels of (M, k) tuples of total timesteps."""
@@ -207,10 +215,23 @@ def return_ranks(pool: SubTrajectories) -> np.ndarray:
     return ranks.astype(np.int64).reshape(-1)
 
 
+def noise_ranks(pool: SubTrajectories) -> np.ndarray:
+    """(S,) int64: rank of each member's source trajectory by noise level, the *most*
+    noise ranked 0 and less noise higher (equal levels share a rank): D-REX's preference
+    of less noise, as a key the label functions order like a timestep."""
+    if pool.noise is None:
+        raise ValueError("ranking by noise needs the pool's noise levels (noise roll-outs)")
+    _, ranks = np.unique(-pool.noise, return_inverse=True)
+    return ranks.astype(np.int64).reshape(-1)
+
+
 def ranking_keys(pool: SubTrajectories, approach: Approach) -> np.ndarray:
-    """(S,) int64 key the approach's labels order: ``t_i + l_k`` or the return's rank."""
+    """(S,) int64 key the approach's labels order: ``t_i + l_k``, the return's rank or
+    the noise level's rank."""
     if approach.ranks_by == "return":
         return return_ranks(pool)
+    if approach.ranks_by == "noise":
+        return noise_ranks(pool)
     return pool.total_timestep
 
 
@@ -224,8 +245,8 @@ def sample_tuples(
     """Draw ``n_tuples`` tuples of pool indices for ``approach`` (section 4.2, phases 1-3).
 
     Every member is uniform over the pool; tuples with repeated keys (total timesteps,
-    or return ranks for an approach ranking by return: so the members come from
-    trajectories of different returns) or rejected by the approach's acceptance test
+    or return or noise ranks for an approach ranking by them: so the members come from
+    trajectories of different returns or noise levels) or rejected by the approach's acceptance test
     are redrawn (all rejected tuples of a
     round are redrawn together, in index order, which keeps the result a pure function
     of ``rng``).  Returns (n_tuples, k) int64.
