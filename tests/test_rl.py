@@ -14,6 +14,13 @@ from snake_trex.rl.actor import NumpyGaussianActor
 from snake_trex.rl.checkpoints import list_checkpoints, load_checkpoint
 from snake_trex.rl.curves import CURVE_COLUMNS, read_curve
 from snake_trex.rl.demonstrator import train_demonstrator
+from snake_trex.rl.noise_rollout import (
+    EpsilonGreedyActor,
+    NoiseSchedule,
+    last_checkpoint,
+    noise_rollout,
+    rollout_noise,
+)
 from snake_trex.rl.policy import (
     PROTOCOLS,
     evaluate_agent,
@@ -23,7 +30,7 @@ from snake_trex.rl.policy import (
 )
 from snake_trex.rl.ppo import make_ppo, make_vec_env
 from snake_trex.rl.reward_wrapper import LearnedRewardVecEnv
-from snake_trex.rl.rollout import RolloutSettings, rollout_checkpoints
+from snake_trex.rl.rollout import RolloutSettings, rollout, rollout_checkpoints
 from snake_trex.testing.params import ppo_config
 
 SHORT = {"episode_length": 100}
@@ -106,6 +113,92 @@ def test_rollout_workers_give_the_same_bytes(demonstrator: Path) -> None:
             assert getattr(a, field).tobytes() == getattr(b, field).tobytes()
     with pytest.raises(ValueError, match="workers"):
         rollout_checkpoints(ckpts, settings, SHORT, workers=0)
+
+
+# ------------------------------------------------------------------ D-REX's noise roll-outs
+
+
+class _ConstantActor:
+    """A policy that always acts 5.0, outside the snake's action space, so it shows."""
+
+    def act(self, observation: np.ndarray, rng: np.random.Generator | None) -> np.ndarray:
+        return np.full(8, 5.0)
+
+
+def test_epsilon_greedy_replaces_a_fraction_epsilon_of_the_actions() -> None:
+    low, high = -np.ones(8), np.full(8, 2.0)
+    for eps in (0.0, 0.3, 1.0):
+        noisy = EpsilonGreedyActor(_ConstantActor(), eps, low, high, np.random.default_rng(0))  # type: ignore[arg-type]
+        actions = np.array([noisy.act(np.zeros(27), None) for _ in range(4000)])
+        policy = np.all(actions == 5.0, axis=1)
+        assert abs((~policy).mean() - eps) < 0.03
+        random = actions[~policy]
+        assert np.all((random >= low) & (random <= high))
+        if eps == 1.0:  # uniform over the space: its mean and spread
+            assert np.allclose(random.mean(axis=0), 0.5, atol=0.05)
+            assert np.allclose(random.std(axis=0), 3 / np.sqrt(12), atol=0.05)
+    with pytest.raises(ValueError, match="noise must be in"):
+        EpsilonGreedyActor(_ConstantActor(), 1.5, low, high, np.random.default_rng(0))  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="bounded action space"):
+        EpsilonGreedyActor(_ConstantActor(), 0.5, low, np.full(8, np.inf), np.random.default_rng(0))  # type: ignore[arg-type]
+
+
+def test_noise_schedule_orders_the_runs_level_by_level() -> None:
+    schedule = NoiseSchedule((0.5, 0.0, 1.0), 2)
+    assert schedule.runs() == [(0, 0.5), (1, 0.5), (2, 0.0), (3, 0.0), (4, 1.0), (5, 1.0)]
+    for levels, k, message in (
+        ((), 1, "at least one"),
+        ((0.1, 0.1), 1, "distinct"),
+        ((0.1, 1.1), 1, "noise must be in"),
+        ((0.1,), 0, "episodes_per_level"),
+    ):
+        with pytest.raises(ValueError, match=message):
+            NoiseSchedule(levels, k)
+
+
+@pytest.mark.parametrize("deterministic", [False, True])
+def test_zero_noise_is_the_plain_rollout_and_full_noise_ignores_the_policy(
+    demonstrator: Path, deterministic: bool
+) -> None:
+    from snake_trex.envs.tasks import make_task_env
+
+    first, *_, last = list_checkpoints(demonstrator)
+    actors = [NumpyGaussianActor.from_sb3(*load_checkpoint(c)) for c in (first, last)]
+    env = make_task_env(**SHORT)
+    settings = RolloutSettings(steps=50, target_velocity=0.1, deterministic=deterministic, seed=4)
+    plain = rollout(actors[1], env, settings, timestep=0, seed=4 + 3)
+    quiet = noise_rollout(actors[1], env, settings, 0.0, index=3)
+    assert quiet.timestep == 3 and quiet.noise == 0.0
+    assert quiet.states.tobytes() == plain.states.tobytes()
+    assert quiet.reward.tobytes() == plain.reward.tobytes()
+    # ε = 1: every action is random, the same whichever policy is noised
+    loud = [noise_rollout(a, env, settings, 1.0, index=3) for a in actors]
+    assert loud[0].states.tobytes() == loud[1].states.tobytes()
+    assert not np.array_equal(loud[1].states, plain.states)
+    half = noise_rollout(actors[1], env, settings, 0.5, index=3)
+    assert not np.array_equal(half.states, plain.states)
+    assert not np.array_equal(half.states, loud[1].states)
+
+
+def test_noise_rollouts_of_the_last_checkpoint_are_the_same_bytes_for_any_workers(
+    demonstrator: Path,
+) -> None:
+    ckpts = list_checkpoints(demonstrator)
+    ckpt = last_checkpoint(ckpts[::-1])
+    assert ckpt.timestep == 4000  # the latest, whatever the order
+    schedule = NoiseSchedule((0.0, 0.5, 1.0), 2)
+    settings = RolloutSettings(steps=40, target_velocity=0.1, seed=2)
+    serial = rollout_noise(ckpt, schedule, settings, SHORT)
+    shared = rollout_noise(ckpt, schedule, settings, SHORT, workers=2)
+    assert [t.timestep for t in serial] == [0, 1, 2, 3, 4, 5]
+    assert [t.noise for t in serial] == [0.0, 0.0, 0.5, 0.5, 1.0, 1.0]
+    for a, b in zip(serial, shared, strict=True):
+        assert (a.timestep, a.noise) == (b.timestep, b.noise)
+        for field in ("states", "distance", "reward", "power_reward"):
+            assert getattr(a, field).tobytes() == getattr(b, field).tobytes()
+    # the episodes of one level differ (their own seeds)
+    assert not np.array_equal(serial[0].states, serial[1].states)
+    assert np.all(serial[0].states[:, 26] == np.float32(0.1))  # the target velocity
 
 
 def test_wrapper_reward_is_prefnet_output() -> None:

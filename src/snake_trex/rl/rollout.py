@@ -24,8 +24,9 @@ path, so ``rollout.workers: 2`` keeps both cores busy there.
 from __future__ import annotations
 
 import logging
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
+from typing import Protocol, TypeVar
 
 import gymnasium as gym
 import numpy as np
@@ -37,6 +38,18 @@ from snake_trex.rl.actor import NumpyGaussianActor
 from snake_trex.rl.checkpoints import Checkpoint, load_checkpoint
 
 log = logging.getLogger(__name__)
+
+Job = TypeVar("Job")
+Result = TypeVar("Result")
+
+
+class Actor(Protocol):
+    """What a roll-out needs of a policy: :class:`NumpyGaussianActor`, or one wrapping it
+    (D-REX's ε-greedy noise, :class:`snake_trex.rl.noise_rollout.EpsilonGreedyActor`)."""
+
+    def act(self, observation: np.ndarray, rng: np.random.Generator | None) -> np.ndarray:
+        """The step's action: the mean if ``rng`` is None, else sampled from ``rng``."""
+        ...
 
 
 @dataclass(frozen=True)
@@ -57,7 +70,7 @@ class RolloutSettings:
 
 
 def rollout(
-    actor: NumpyGaussianActor,
+    actor: Actor,
     env: gym.Env,
     settings: RolloutSettings,
     timestep: int,
@@ -108,25 +121,37 @@ def rollout_checkpoints(
 
     ``workers`` > 1 shares the checkpoints out to that many processes (same results).
     """
+    jobs = [(i, ckpt, settings, dict(env_kwargs or {})) for i, ckpt in enumerate(checkpoints)]
+    return map_jobs(_rollout_job, jobs, workers, progress)
+
+
+def map_jobs(
+    function: Callable[[Job], Result],
+    jobs: Sequence[Job],
+    workers: int,
+    progress: bool = False,
+    description: str = "roll-outs",
+) -> list[Result]:
+    """``function`` of every job, in the jobs' order, in this process (``workers`` 1) or
+    shared out to ``workers`` processes (forkserver); the jobs must be independent."""
     if workers < 1:
         raise ValueError(f"workers: must be >= 1, got {workers}")
-    jobs = [(i, ckpt, settings, dict(env_kwargs or {})) for i, ckpt in enumerate(checkpoints)]
     if workers == 1 or len(jobs) < 2:
-        return list(_progress(map(_rollout_job, jobs), len(jobs), progress))
+        return list(_progress(map(function, jobs), len(jobs), progress, description))
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
 
     context = multiprocessing.get_context("forkserver")
     with ProcessPoolExecutor(min(workers, len(jobs)), mp_context=context) as pool:
-        return list(_progress(pool.map(_rollout_job, jobs), len(jobs), progress))
+        return list(_progress(pool.map(function, jobs), len(jobs), progress, description))
 
 
-_ENV: dict[str, gym.Env] = {}  # one environment per process, reused (reset per checkpoint)
+_ENV: dict[str, gym.Env] = {}  # one environment per process, reused (reset per roll-out)
 
 
-def _rollout_job(job: tuple[int, Checkpoint, RolloutSettings, dict]) -> Trajectory:
-    """Roll checkpoint ``i`` out with seed ``settings.seed + i`` (in any process)."""
-    i, ckpt, settings, env_kwargs = job
+def process_env(env_kwargs: dict) -> gym.Env:
+    """This process's environment of ``env_kwargs``, made once and reused (every roll-out
+    resets it with its own seed); torch is kept to one thread in the process."""
     key = repr(sorted(env_kwargs.items()))
     if key not in _ENV:
         import torch
@@ -134,9 +159,16 @@ def _rollout_job(job: tuple[int, Checkpoint, RolloutSettings, dict]) -> Trajecto
         torch.set_num_threads(1)
         _ENV.clear()
         _ENV[key] = make_task_env(**env_kwargs)
+    return _ENV[key]
+
+
+def _rollout_job(job: tuple[int, Checkpoint, RolloutSettings, dict]) -> Trajectory:
+    """Roll checkpoint ``i`` out with seed ``settings.seed + i`` (in any process)."""
+    i, ckpt, settings, env_kwargs = job
+    env = process_env(env_kwargs)
     model, vec_normalize = load_checkpoint(ckpt, env_kwargs=env_kwargs)
     actor = NumpyGaussianActor.from_sb3(model, vec_normalize)
-    traj = rollout(actor, _ENV[key], settings, ckpt.timestep, settings.seed + i)
+    traj = rollout(actor, env, settings, ckpt.timestep, settings.seed + i)
     log.debug(
         "checkpoint %d: distance %.2f m, return %.1f",
         ckpt.timestep,
@@ -146,9 +178,9 @@ def _rollout_job(job: tuple[int, Checkpoint, RolloutSettings, dict]) -> Trajecto
     return traj
 
 
-def _progress(items: Iterable, total: int, enabled: bool):  # type: ignore[no-untyped-def]
+def _progress(items: Iterable, total: int, enabled: bool, description: str):  # type: ignore[no-untyped-def]
     if not enabled:
         return items
     from rich.progress import track
 
-    return track(items, total=total, description="roll-outs")
+    return track(items, total=total, description=description)
