@@ -49,6 +49,14 @@ rollout:                   # demonstrations (4.1 steps 2-4) and agent evaluation
   seed: 0                  # silent
   workers: 2               # silent; processes sharing the checkpoints out (same results for any number)
 
+noise_rollout:             # beyond the thesis; D-REX (Brown et al. 2019), issue 20: the last
+                           # checkpoint with ε-greedy noise, at rollout's steps and velocity
+  levels: [0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45,
+           0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95]
+                           # D-REX's MuJoCo noise_range np.arange(0., 1.0, 0.05): 20 levels
+  episodes_per_level: 5    # D-REX's MuJoCo num_trajs 5 per level
+  seed: 0                  # silent; roll-out j has seed + j, as the checkpoints' roll-outs
+
 data:                      # 4.1
   n_train: 200             # N_train = 200 (4.1)
   n_test: 100              # N_test = 100 (4.1)
@@ -68,6 +76,9 @@ reward_net:                # 4.2-4.3, table A.3
   matmul_precision: medium # silent; bfloat16 products where the CPU has them (docs/preference.md)
   input_normalization: none  # silent; none | zscore (mitigation study, docs/rl.md)
   weight_decay: 0.0          # silent; Adam L2 (T-REX's MuJoCo nets used 0.01; mitigation study)
+  demonstrations: checkpoints  # the thesis' (4.2); noise | mixed: beyond the thesis; D-REX, issue 20
+  noise_margin: 0.3          # beyond the thesis; D-REX, issue 20: its MuJoCo min_noise_margin
+                             # (least ε gap in a noise tuple; noise | mixed only)
 
 policy:                    # table A.2 and 5.2
   total_timesteps: 1000000 # max_timesteps 1 million (A.2, 5.2)

@@ -121,6 +121,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
@@ -313,6 +314,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
@@ -501,6 +503,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
@@ -689,6 +692,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
@@ -877,6 +881,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
@@ -1065,6 +1070,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
@@ -1481,6 +1487,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
@@ -1673,6 +1680,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py

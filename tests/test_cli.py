@@ -440,3 +440,253 @@ def test_probe_can_skip_the_agents(tmp_path: Path) -> None:
     behaviours = {line.split(",")[1] for line in out.read_text().splitlines()[1:]}
     assert {"zero_action", "gait_forward", "demo_best"} <= behaviours
     assert not any(b.startswith("agent:") for b in behaviours)
+
+
+# ------------------------------------------------------------------ D-REX (issue 20)
+
+
+def _params_file(tmp_path: Path, name: str, overrides: dict, smoke: bool = True) -> Path:
+    """params.yaml (with the smoke profile) and ``overrides``, written to ``name``."""
+    data = read_yaml(ROOT / "params.yaml")
+    if smoke:
+        data = merge_overrides(data, read_yaml(ROOT / "params" / "smoke.yaml"))
+    path = tmp_path / name
+    path.write_text(yaml.safe_dump(merge_overrides(data, overrides)))
+    return path
+
+
+def _noise_file(path: Path, levels: list[float], length: int = 30, task: str = "snake") -> Path:
+    """Synthetic noise roll-outs (two per level) saved as ``repro rollout-noise`` does."""
+    import dataclasses
+
+    import numpy as np
+
+    from snake_trex.preference.trajectories import save_trajectories
+    from snake_trex.testing.synthetic import SyntheticConfig, make_trajectories
+
+    trajs = make_trajectories(
+        SyntheticConfig(n_trajectories=2 * len(levels), length=length, timestep_spacing=1),
+        np.random.default_rng(0),
+    )
+    noisy = [dataclasses.replace(t, noise=levels[i // 2]) for i, t in enumerate(trajs)]
+    if task != "snake":
+        noisy = [dataclasses.replace(t, power_reward=None) for t in noisy]
+    save_trajectories(path, noisy, task=task)
+    return path
+
+
+def _checkpoint_demonstrations(path: Path, params: Path) -> Path:
+    import numpy as np
+
+    from snake_trex.preference.trajectories import save_trajectories
+    from snake_trex.testing.synthetic import SyntheticConfig, make_trajectories
+
+    p = load_params(params)
+    config = SyntheticConfig(n_trajectories=p.data.n_train + p.data.n_test, length=p.rollout.steps)
+    save_trajectories(path, make_trajectories(config, np.random.default_rng(1)))
+    return path
+
+
+def _tiny_checkpoints(directory: Path) -> None:
+    """Two untrained demonstrator checkpoints of the smoke profile's snake (no training)."""
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from snake_trex.rl.checkpoints import save_checkpoint
+    from snake_trex.rl.ppo import make_ppo, make_vec_env
+    from snake_trex.testing.params import ppo_config
+
+    config = ppo_config("demonstrator", n_steps_total=512, n_envs=4, batch_size=128)
+    venv = VecNormalize(make_vec_env(4, {"episode_length": 100}), norm_reward=False)
+    for timestep, seed in ((1000, 0), (2000, 1)):
+        save_checkpoint(make_ppo(venv, config, seed), venv, directory, timestep)
+
+
+def test_noise_parameters_name_the_key(tmp_path: Path) -> None:
+    cases = [
+        ("noise_rollout.levels", {"noise_rollout": {"levels": [0.0, 1.5]}}),
+        ("noise_rollout.levels", {"noise_rollout": {"levels": [0.0, float("nan")]}}),
+        ("noise_rollout.levels", {"noise_rollout": {"levels": [0.1, 0.1]}}),
+        ("noise_rollout.levels", {"noise_rollout": {"levels": [0.5]}}),
+        ("noise_rollout.levels", {"noise_rollout": {"levels": ["0.5", 0.1]}}),
+        ("noise_rollout.episodes_per_level", {"noise_rollout": {"episodes_per_level": 0}}),
+        ("noise_rollout.seed", {"noise_rollout": {"seed": -1}}),
+        ("noise_rollout.steps", {"noise_rollout": {"steps": 10}}),  # rollout's, not its own
+        ("reward_net.demonstrations", {"reward_net": {"demonstrations": "human"}}),
+        ("reward_net.noise_margin", {"reward_net": {"noise_margin": 1.0}}),
+        ("reward_net.noise_margin", {"reward_net": {"noise_margin": -0.1}}),
+        (
+            "reward_net.noise_margin",  # no two levels that far apart
+            {
+                "reward_net": {"demonstrations": "mixed", "noise_margin": 0.5},
+                "noise_rollout": {"levels": [0.0, 0.2, 0.4]},
+            },
+        ),
+    ]
+    for key, overrides in cases:
+        path = _params_file(tmp_path, "p.yaml", overrides, smoke=False)
+        for args in (["params", "--base", str(path)], ["rollout-noise", "--params", str(path)]):
+            result = runner.invoke(app, args)
+            assert result.exit_code == 2, (key, args, result.output)
+            assert f"{key}" in result.output and "Traceback" not in result.output, result.output
+    # the thesis' setting uses no noise levels: a margin wider than their range is no error
+    narrow = {"reward_net": {"noise_margin": 0.5}, "noise_rollout": {"levels": [0.0, 0.2]}}
+    path = _params_file(tmp_path, "p.yaml", narrow, smoke=False)
+    assert runner.invoke(app, ["params", "--base", str(path)]).exit_code == 0
+    p = load_params(ROOT / "params.yaml")
+    assert p.reward_net.demonstrations == "checkpoints"  # the thesis
+    assert len(p.noise_rollout.levels) == 20 and p.noise_rollout.episodes_per_level == 5
+
+
+def test_train_reward_refuses_missing_and_bad_noise_demonstrations(tmp_path: Path) -> None:
+    noise_params = _params_file(tmp_path, "noise.yaml", {"reward_net": {"demonstrations": "noise"}})
+    thesis_params = _params_file(tmp_path, "thesis.yaml", {})
+    triplet_params = _params_file(
+        tmp_path, "triplet.yaml", {"reward_net": {"demonstrations": "mixed", "noise_margin": 0.6}}
+    )
+    demos = _checkpoint_demonstrations(tmp_path / "demos.npz", thesis_params)
+    good = _noise_file(tmp_path / "noise.npz", [0.0, 0.5, 1.0])
+    out, metrics = tmp_path / "net.pt", tmp_path / "m.json"
+    out.write_text("old net")
+    metrics.write_text("old metrics")
+    cases = [
+        # (params, approach, extra options, what the one line names)
+        (noise_params, "pair", [], "--noise-demonstrations: required when"),
+        (thesis_params, "pair", ["--noise-demonstrations", str(good)], "--noise-demonstrations"),
+        (noise_params, "pair", ["--noise-demonstrations", str(tmp_path / "no.npz")], "no.npz"),
+        (
+            noise_params,
+            "pair",
+            [
+                "--noise-demonstrations",
+                str(_noise_file(tmp_path / "hop.npz", [0.0, 1.0], task="Hopper-v5")),
+            ],
+            "hop.npz: trajectories of task 'Hopper-v5'",
+        ),
+        (
+            noise_params,
+            "pair",
+            ["--noise-demonstrations", str(demos)],
+            "demos.npz: 15 of 15 trajectories have no noise level",
+        ),
+        (
+            noise_params,
+            "pair",
+            ["--noise-demonstrations", str(_noise_file(tmp_path / "close.npz", [0.0, 0.1, 0.2]))],
+            "close.npz: noise levels",
+        ),
+        (
+            triplet_params,
+            "triplet",
+            ["--noise-demonstrations", str(good)],
+            "noise.npz: noise levels",
+        ),
+        (
+            noise_params,
+            "pair",
+            [
+                "--noise-demonstrations",
+                str(_noise_file(tmp_path / "short.npz", [0.0, 1.0], length=20)),
+            ],
+            "short.npz: roll-outs of 20 steps, too short for data.sub_len 20",
+        ),
+        (
+            _params_file(tmp_path, "mixed.yaml", {"reward_net": {"demonstrations": "mixed"}}),
+            "pair",
+            ["--noise-demonstrations", str(good), "--demonstrations", str(tmp_path / "none.npz")],
+            "none.npz",
+        ),
+    ]
+    for params, approach, extra, expected in cases:
+        args = ["train-reward", "--params", str(params), "--approach", approach, "--seed", "0"]
+        args += [
+            "--demonstrations",
+            str(demos),
+            *extra,
+            "--out",
+            str(out),
+            "--metrics",
+            str(metrics),
+        ]
+        result = runner.invoke(app, args)
+        assert result.exit_code == 2, (expected, result.output)
+        assert result.output.startswith("error: ") and expected in result.output, result.output
+        assert len(result.output.splitlines()) == 1 and "Traceback" not in result.output
+        assert out.read_text() == "old net" and metrics.read_text() == "old metrics"
+
+
+def test_rollout_noise_refuses_missing_and_corrupt_checkpoints(tmp_path: Path) -> None:
+    out = tmp_path / "noise.npz"
+    base = ["rollout-noise", "--params", str(ROOT / "params.yaml"), "--out", str(out)]
+    result = runner.invoke(app, [*base, "--checkpoints", str(tmp_path / "none")])
+    assert result.exit_code == 2 and "none: checkpoint directory does not exist" in result.output
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    result = runner.invoke(app, [*base, "--checkpoints", str(empty)])
+    assert result.exit_code == 2 and "no checkpoints found" in result.output
+    corrupt = tmp_path / "corrupt"
+    corrupt.mkdir()
+    (corrupt / "ckpt_00001000.zip").write_bytes(b"junk")
+    (corrupt / "ckpt_00001000.vecnormalize.pkl").write_bytes(b"junk")
+    result = runner.invoke(app, [*base, "--checkpoints", str(corrupt)])
+    assert result.exit_code == 2 and "ckpt_00001000.zip" in result.output
+    assert "Traceback" not in result.output and not out.exists()
+
+
+def test_drex_end_to_end_noise_rollouts_then_reward_nets(tmp_path: Path) -> None:
+    """`repro rollout-noise` on a tiny checkpoint directory, then `repro train-reward
+    --noise-demonstrations` with reward_net.demonstrations noise and mixed."""
+    import json
+    import math
+
+    from snake_trex.preference.prefnet import load_prefnet
+    from snake_trex.preference.trajectories import load_trajectories
+
+    ckpts = tmp_path / "checkpoints"
+    _tiny_checkpoints(ckpts)
+    settings = {
+        "rollout": {"steps": 30, "workers": 1},
+        "noise_rollout": {"levels": [0.0, 0.5, 1.0], "episodes_per_level": 2},
+        "data": {"sub_len": 10},
+        "reward_net": {"demonstrations": "noise", "epochs": 1},
+    }
+    params = _params_file(tmp_path, "noise.yaml", settings)
+    out, summary = tmp_path / "noise.npz", tmp_path / "noise.json"
+    args = ["rollout-noise", "--params", str(params), "--checkpoints", str(ckpts)]
+    result = runner.invoke(
+        app, [*args, "--out", str(out), "--summary", str(summary), "--no-progress"]
+    )
+    assert result.exit_code == 0, result.output
+    assert "6 noise roll-outs of checkpoint 2000" in result.output
+    trajs = load_trajectories(out, "snake")
+    assert [t.timestep for t in trajs] == [0, 1, 2, 3, 4, 5]
+    assert [t.noise for t in trajs] == [0.0, 0.0, 0.5, 0.5, 1.0, 1.0]
+    assert {t.length for t in trajs} == {30}
+    record = json.loads(summary.read_text())
+    assert record["checkpoint_timestep"] == 2000 and record["noise"] == [t.noise for t in trajs]
+    assert record["provenance"]["stage"] == "rollout_noise" and len(record["power_reward"]) == 6
+    again = tmp_path / "again.npz"
+    assert runner.invoke(app, [*args, "--out", str(again), "--no-progress"]).exit_code == 0
+    assert again.read_bytes() == out.read_bytes()  # same params and seed: same bytes
+
+    def train(params: Path, approach: str, name: str) -> dict:
+        cmd = ["train-reward", "--params", str(params), "--approach", approach, "--seed", "0"]
+        cmd += ["--demonstrations", str(demos), "--noise-demonstrations", str(out)]
+        cmd += ["--out", str(tmp_path / f"{name}.pt"), "--metrics", str(tmp_path / f"{name}.json")]
+        result = runner.invoke(app, [*cmd, "--no-progress"])
+        assert result.exit_code == 0, result.output
+        load_prefnet(tmp_path / f"{name}.pt", obs_dim=27)
+        return json.loads((tmp_path / f"{name}.json").read_text())
+
+    demos = tmp_path / "unused.npz"  # noise: the checkpoints' demonstrations are not read
+    noise = train(params, "pair", "noise")
+    assert noise["demonstrations"] == "noise" and noise["n_tuples_per_family"] == {"noise": 30}
+    assert noise["n_tuples"] == 30 == math.ceil(6 * 10 / 2)
+    mixed_params = _params_file(
+        tmp_path,
+        "mixed.yaml",
+        merge_overrides(settings, {"reward_net": {"demonstrations": "mixed"}}),
+    )
+    demos = _checkpoint_demonstrations(tmp_path / "demos.npz", mixed_params)
+    mixed = train(mixed_params, "triplet", "mixed")
+    assert mixed["n_tuples_per_family"] == {"checkpoints": math.ceil(10 * 10 / 3), "noise": 20}
+    assert mixed["n_tuples"] == 34 + 20 and mixed["tuple_size"] == 3

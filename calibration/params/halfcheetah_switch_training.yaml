@@ -30,6 +30,30 @@ rollout:
   deterministic: false
   seed: 0
   workers: 2
+noise_rollout:
+  levels:
+  - 0.0
+  - 0.05
+  - 0.1
+  - 0.15
+  - 0.2
+  - 0.25
+  - 0.3
+  - 0.35
+  - 0.4
+  - 0.45
+  - 0.5
+  - 0.55
+  - 0.6
+  - 0.65
+  - 0.7
+  - 0.75
+  - 0.8
+  - 0.85
+  - 0.9
+  - 0.95
+  episodes_per_level: 5
+  seed: 0
 data:
   n_train: 60
   n_test: 40
@@ -52,6 +76,8 @@ reward_net:
   matmul_precision: medium
   input_normalization: none
   weight_decay: 0.02
+  demonstrations: checkpoints
+  noise_margin: 0.3
 policy:
   total_timesteps: 1000000
   n_steps_total: 2048

@@ -37,6 +37,12 @@ rollout:
   seed: 0
   workers: 2
 
+noise_rollout:             # D-REX's noise roll-outs (beyond the thesis; no stage here runs them)
+  levels: [0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45,
+           0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95]  # D-REX's MuJoCo levels
+  episodes_per_level: 5    # D-REX's MuJoCo roll-outs per level
+  seed: 0
+
 data:
   n_train: 60              # checkpoints 5 k .. 300 k train, 305 k .. 500 k test (extrapolation)
   n_test: 40
@@ -56,6 +62,8 @@ reward_net:                # table A.3
   matmul_precision: medium
   input_normalization: none
   weight_decay: 0.0
+  demonstrations: checkpoints  # the checkpoints' demonstrations (D-REX's noise: beyond the thesis)
+  noise_margin: 0.3        # D-REX's min_noise_margin (used by noise | mixed only)
 
 policy:                    # table A.2; the wrapper as the snake pipeline has it
   total_timesteps: 1000000

@@ -147,6 +147,24 @@ class RolloutParams(_Section):
     workers: int = Field(ge=1)
 
 
+class NoiseRolloutParams(_Section):
+    """D-REX's noise roll-outs of the demonstrator's last checkpoint (beyond the thesis;
+    :mod:`snake_trex.rl.noise_rollout`), at ``rollout``'s steps and target velocity."""
+
+    levels: tuple[StrictFloat, ...] = Field(min_length=2, strict=False)
+    episodes_per_level: int = Field(ge=1)
+    seed: int = Field(ge=0, lt=2**32)
+
+    @field_validator("levels")
+    @classmethod
+    def _noise_levels(cls, value: tuple[float, ...]) -> tuple[float, ...]:
+        if not all(0.0 <= v <= 1.0 for v in value):  # NaN fails too
+            raise ValueError(f"noise levels ε must be in [0, 1], got {list(value)}")
+        if len(set(value)) != len(value):
+            raise ValueError(f"entries must be distinct, got {list(value)}")
+        return value
+
+
 class DataParams(_Section):
     """Section 4.1: split and sub-trajectories."""
 
@@ -162,6 +180,12 @@ class RewardNetParams(TrainConfig):
     approaches: tuple[StrictStr, ...] = Field(min_length=1, strict=False)
     seeds: tuple[StrictInt, ...] = Field(strict=False)
     optimizer: Literal["adam"]
+    # the training tuples: the thesis' (checkpoints), D-REX's (noise) or both
+    # (snake_trex.preference.noise_ranking)
+    demonstrations: Literal["checkpoints", "noise", "mixed"]
+    noise_margin: float = Field(
+        ge=0.0, lt=1.0, description="least |ε_a - ε_b| of a noise tuple's members (D-REX)"
+    )
 
     @field_validator("approaches")
     @classmethod
@@ -242,6 +266,7 @@ class Params(_Section):
     env: EnvParams
     demonstrator: DemonstratorParams
     rollout: RolloutParams
+    noise_rollout: NoiseRolloutParams
     data: DataParams
     reward_net: RewardNetParams
     policy: PolicyParams
@@ -276,6 +301,18 @@ class Params(_Section):
             raise ValueError(
                 f"data.sub_len = {self.data.sub_len} is longer than a roll-out "
                 f"(rollout.steps = {self.rollout.steps})"
+            )
+        return self
+
+    @model_validator(mode="after")
+    def _noise_pairs_exist(self) -> Params:
+        r = self.reward_net
+        levels = self.noise_rollout.levels
+        if r.demonstrations != "checkpoints" and max(levels) - min(levels) < r.noise_margin - 1e-9:
+            raise ValueError(
+                f"reward_net.noise_margin: {r.noise_margin} is wider than the noise levels' "
+                f"range {min(levels)}..{max(levels)} (noise_rollout.levels): no pair of them "
+                "can be labelled"
             )
         return self
 

@@ -31,35 +31,96 @@ def _params_with_registered_names(path: Path):  # type: ignore[no-untyped-def]
     return p
 
 
+def _noise_demonstrations(p, path: Path | None, approach: str):  # type: ignore[no-untyped-def]
+    """The noise roll-outs of ``path`` when ``reward_net.demonstrations`` uses them (else
+    none), or exit 2 naming the option or the file and the problem."""
+    mode = p.reward_net.demonstrations
+    if mode == "checkpoints":
+        if path is not None:
+            raise fail(
+                "--noise-demonstrations: reward_net.demonstrations is 'checkpoints', "
+                "which trains on no noise roll-outs"
+            )
+        return []
+    if path is None:
+        raise fail(f"--noise-demonstrations: required when reward_net.demonstrations is {mode!r}")
+    from snake_trex.preference.approaches import get_approach
+    from snake_trex.preference.noise_ranking import check_noise_trajectories
+    from snake_trex.preference.trajectories import TrajectoryFileError, load_trajectories
+
+    try:
+        trajectories = load_trajectories(path, p.env.task)
+        check_noise_trajectories(
+            trajectories, get_approach(approach).tuple_size, p.reward_net.noise_margin
+        )
+    except (TrajectoryFileError, ValueError) as err:
+        raise fail(str(err) if str(path) in str(err) else f"{path}: {err}") from None
+    length, sub_len = trajectories[0].length, p.data.sub_len
+    if length < sub_len + 1:
+        raise fail(f"{path}: roll-outs of {length} steps, too short for data.sub_len {sub_len}")
+    return trajectories
+
+
 def train_reward(
     params: Path = PARAMS_OPTION,
     approach: str = typer.Option(..., help="Approach: pair, triplet, naive_triplet, ..."),
     seed: int = typer.Option(
         ..., min=0, max=2**32 - 1, help="Seed of the sub-trajectories, tuples and the net."
     ),
-    demonstrations: Path = DEMOS_OPTION,
+    demonstrations: Path = typer.Option(
+        Path("data/demonstrations.npz"),
+        help="Trajectory file of the checkpoints (unused if reward_net.demonstrations is noise).",
+    ),
+    noise_demonstrations: Path | None = typer.Option(
+        None,
+        help="Noise roll-outs of repro rollout-noise; required if reward_net.demonstrations "
+        "is noise or mixed (D-REX).",
+    ),
     out: Path = typer.Option(..., help="PrefNet weights (state_dict) to write."),
     metrics: Path = typer.Option(..., help="JSON file for the dataset and training history."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
-    """Build the labelled tuples and train one PrefNet (sections 4.1-4.3, table A.3)."""
+    """Build the labelled tuples and train one PrefNet (sections 4.1-4.3, table A.3).
+
+    The tuples are the thesis' from the checkpoints' demonstrations, or (beyond the
+    thesis) D-REX's from noise roll-outs, or both: reward_net.demonstrations.
+    """
     setup_logging()
     p = _params_with_registered_names(params)
     import numpy as np
     import torch
 
-    from snake_trex.preference.approaches import build_dataset
+    from snake_trex.preference.noise_ranking import reward_dataset
     from snake_trex.preference.prefnet import save_prefnet
     from snake_trex.preference.training import train_prefnet
 
     check_approach(p, approach)
+    mode = p.reward_net.demonstrations
+    noise = _noise_demonstrations(p, noise_demonstrations, approach)
     torch.set_num_threads(1)
-    train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test, p.env.task)
+    train = []
+    if mode != "noise":
+        train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test, p.env.task)
+    if train and noise and train[0].obs_dim != noise[0].obs_dim:
+        raise fail(
+            f"{noise_demonstrations}: observations of size {noise[0].obs_dim}, but "
+            f"{demonstrations}'s are {train[0].obs_dim}"
+        )
     start = time.perf_counter()
     # One generator per seed: the same seed draws the same sub-trajectory pool for every
-    # approach (its first draws), so approaches differ only in tuples and labels.
+    # approach (its first draws), so approaches differ only in tuples and labels; with
+    # mixed, the noise tuples come after the thesis' (which stay the same).
     rng = np.random.default_rng(seed)
-    dataset = build_dataset(train, approach, n_sub=p.data.n_sub, sub_len=p.data.sub_len, rng=rng)
+    dataset, counts = reward_dataset(
+        mode,
+        approach,
+        rng,
+        train=train,
+        noise=noise,
+        margin=p.reward_net.noise_margin,
+        n_sub=p.data.n_sub,
+        sub_len=p.data.sub_len,
+    )
     net, history = train_prefnet(dataset, p.reward_net.train_config(), seed=seed, progress=progress)
     save_prefnet(out, net)
     write_metrics(
@@ -67,7 +128,9 @@ def train_reward(
         {
             "approach": approach,
             "seed": seed,
+            "demonstrations": mode,
             "n_tuples": len(dataset),
+            "n_tuples_per_family": counts,
             "tuple_size": dataset.tuple_size,
             "history": history.to_dict(),
         },
@@ -75,7 +138,7 @@ def train_reward(
         "reward_net",
         start,
     )
-    typer.echo(f"{approach} seed {seed}: {len(dataset)} tuples -> {out}")
+    typer.echo(f"{approach} seed {seed}: {len(dataset)} tuples ({mode}) -> {out}")
 
 
 def evaluate_ranking(

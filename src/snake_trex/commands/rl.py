@@ -120,20 +120,81 @@ def rollout(
         raise fail(str(err)) from None
     save_trajectories(out, trajectories, task=p.env.task)
     if summary is not None:
-        totals = {
-            "timestep": [t.timestep for t in trajectories],
-            "distance": [t.cumulative_distance for t in trajectories],
-            "return": [t.cumulative_reward for t in trajectories],
-        }
-        if p.env.is_snake:
-            totals["power_reward"] = [t.cumulative_power_reward for t in trajectories]
-        else:  # a task whose episodes can end early (the snake's never do)
-            totals["episode_steps"] = [t.episode_length for t in trajectories]
-            totals["terminations"] = [t.n_terminations for t in trajectories]
-        write_metrics(summary, totals, params, "rollout", start)
+        write_metrics(summary, _totals(p, trajectories), params, "rollout", start)
     if curve is not None:
         _publish_curve(checkpoints / CURVE_NAME, curve)
     typer.echo(f"{len(trajectories)} trajectories -> {out} ({time.perf_counter() - start:.0f} s)")
+
+
+def _totals(p, trajectories) -> dict[str, list]:  # type: ignore[no-untyped-def]
+    """Per-trajectory timesteps, distances, returns and the task's own measures."""
+    totals: dict[str, list] = {
+        "timestep": [t.timestep for t in trajectories],
+        "distance": [t.cumulative_distance for t in trajectories],
+        "return": [t.cumulative_reward for t in trajectories],
+    }
+    if p.env.is_snake:
+        totals["power_reward"] = [t.cumulative_power_reward for t in trajectories]
+    else:  # a task whose episodes can end early (the snake's never do)
+        totals["episode_steps"] = [t.episode_length for t in trajectories]
+        totals["terminations"] = [t.n_terminations for t in trajectories]
+    return totals
+
+
+def rollout_noise(
+    params: Path = PARAMS_OPTION,
+    checkpoints: Path = typer.Option(
+        Path("data/checkpoints"), help="Checkpoint directory; its last checkpoint acts."
+    ),
+    out: Path = typer.Option(
+        Path("data/noise_demonstrations.npz"), help="Trajectory file with noise levels."
+    ),
+    summary: Path | None = typer.Option(
+        None, help="Write the checkpoint and per-trajectory noise and totals as JSON."
+    ),
+    progress: bool = typer.Option(True, help="Show a progress bar."),
+) -> None:
+    """D-REX's noise roll-outs (beyond the thesis): the last checkpoint, ε-greedy.
+
+    For every ε of noise_rollout.levels, noise_rollout.episodes_per_level roll-outs of
+    rollout.steps steps at rollout.target_velocity; at each step a uniformly random
+    action replaces the policy's with probability ε. The file's timesteps are the
+    roll-outs' running index (docs/preference.md, "D-REX").
+    """
+    setup_logging()
+    p = load_params_or_exit(params)
+    _task_obs_dim(p)  # an unmeasurable task (no x position) stops here, exit 2
+    from snake_trex.preference.trajectories import save_trajectories
+    from snake_trex.rl.checkpoints import CheckpointFileError
+    from snake_trex.rl.noise_rollout import NoiseSchedule, last_checkpoint, rollout_noise
+
+    ckpt = last_checkpoint(_checkpoints(checkpoints))
+    n = p.noise_rollout
+    schedule = NoiseSchedule(n.levels, n.episodes_per_level)
+    start = time.perf_counter()
+    try:
+        trajectories = rollout_noise(
+            ckpt,
+            schedule,
+            _rollout_settings(p, n.seed),
+            p.env.kwargs(),
+            progress=progress,
+            workers=p.rollout.workers,
+        )
+    except CheckpointFileError as err:
+        raise fail(str(err)) from None
+    save_trajectories(out, trajectories, task=p.env.task)
+    if summary is not None:
+        totals = {
+            "checkpoint_timestep": ckpt.timestep,
+            "noise": [t.noise for t in trajectories],
+            **_totals(p, trajectories),
+        }
+        write_metrics(summary, totals, params, "rollout_noise", start)
+    typer.echo(
+        f"{len(trajectories)} noise roll-outs of checkpoint {ckpt.timestep} "
+        f"({len(schedule.levels)} levels) -> {out} ({time.perf_counter() - start:.0f} s)"
+    )
 
 
 def _load_net(path: Path, obs_dim: int | None = None):  # type: ignore[no-untyped-def]
@@ -337,6 +398,7 @@ def evaluate_policy(
 def register(app: typer.Typer) -> None:
     app.command("demonstrate")(demonstrate)
     app.command("rollout")(rollout)
+    app.command("rollout-noise")(rollout_noise)
     app.command("train-policy")(train_policy)
     app.command("train-control")(train_control)
     app.command("evaluate-policy")(evaluate_policy)
