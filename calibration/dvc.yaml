@@ -124,6 +124,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
@@ -217,6 +218,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
     - ../src/snake_trex/preference/subtrajectories.py
@@ -330,6 +332,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
@@ -420,6 +423,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
     - ../src/snake_trex/preference/subtrajectories.py
@@ -532,6 +536,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
@@ -622,6 +627,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
     - ../src/snake_trex/preference/subtrajectories.py
@@ -734,6 +740,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
@@ -824,6 +831,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
     - ../src/snake_trex/preference/subtrajectories.py
@@ -936,6 +944,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
@@ -1026,6 +1035,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
     - ../src/snake_trex/preference/subtrajectories.py
@@ -1138,6 +1148,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
@@ -1228,6 +1239,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
     - ../src/snake_trex/preference/subtrajectories.py
@@ -1572,6 +1584,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
@@ -1665,6 +1678,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
     - ../src/snake_trex/preference/subtrajectories.py
@@ -1778,6 +1792,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
@@ -1868,6 +1883,7 @@ stages:
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
     - ../src/snake_trex/preference/subtrajectories.py

@@ -17,7 +17,7 @@ from snake_trex.preference.approaches import build_dataset
 from snake_trex.preference.prefnet import PrefNet
 from snake_trex.preference.relabel import (
     agent_preferred_share,
-    concatenate,
+    is_agent,
     teacher_labels,
     teacher_pairs,
 )
@@ -53,37 +53,24 @@ def test_teacher_pairs_put_one_agent_snippet_against_one_demonstration() -> None
     agent, demos = _trajectories(1, 2), _trajectories(2)
     dataset, returns = teacher_pairs(agent, demos, 200, SUB_LEN, np.random.default_rng(0))
     assert dataset.states.shape == (200, 2, SUB_LEN, 27) and len(dataset) == 200
-    assert (dataset.members.sum(axis=1) == 1).all()  # one agent member (1), one demonstration (0)
-    assert 0 < (dataset.members[:, 0] == 1).mean() < 1  # the agent's member in both places
+    agent_member = is_agent(dataset)
+    assert (agent_member.sum(axis=1) == 1).all()  # one agent snippet, one demonstration's
+    assert 0 < agent_member[:, 0].mean() < 1  # the agent's member in both places
+    assert sorted(dataset.members.ravel()) == list(range(400))  # the round's pool of snippets
     # every member's return is the sum of its source's true rewards over its λ steps
     for i in range(0, 200, 17):
         for j in range(2):
-            pool = agent if dataset.members[i, j] == 1 else demos
+            pool = agent if agent_member[i, j] else demos
             start = dataset.starts[i, j]
             source = next(t for t in pool if t.timestep == dataset.total_timesteps[i, j] - start)
             assert np.array_equal(dataset.states[i, j], source.states[start : start + SUB_LEN])
             assert returns[i, j] == pytest.approx(source.reward[start : start + SUB_LEN].sum())
     assert (returns[dataset.labels == 1] > returns[dataset.labels == 0]).all()
     share = agent_preferred_share(dataset)
-    assert share == pytest.approx(dataset.labels[dataset.members == 1].mean())
+    assert share == pytest.approx(dataset.labels[agent_member].mean())
     again, _ = teacher_pairs(agent, demos, 200, SUB_LEN, np.random.default_rng(0))
     assert np.array_equal(again.states, dataset.states)
     assert np.array_equal(again.labels, dataset.labels)
-
-
-def test_concatenate_keeps_every_tuple_in_order() -> None:
-    demos = _trajectories(3)
-    a = build_dataset(demos, "pair", n_sub=5, sub_len=SUB_LEN, rng=np.random.default_rng(0))
-    b, _ = teacher_pairs(demos[:2], demos, 7, SUB_LEN, np.random.default_rng(1))
-    both = concatenate([a, b])
-    assert len(both) == len(a) + 7 and both.approach == "pair+teacher_pair"
-    assert np.array_equal(both.states[len(a) :], b.states)
-    assert np.array_equal(both.labels[: len(a)], a.labels)
-    triplets = build_dataset(
-        demos, "triplet", n_sub=5, sub_len=SUB_LEN, rng=np.random.default_rng(0)
-    )
-    with pytest.raises(ValueError, match="tuple shapes"):
-        concatenate([a, triplets])
 
 
 def test_fine_tuning_moves_the_net_towards_the_teacher_and_is_seeded() -> None:

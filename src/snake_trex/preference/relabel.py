@@ -74,9 +74,10 @@ def teacher_pairs(
 ) -> tuple[PreferenceDataset, np.ndarray]:
     """One round's labelled pairs (module docstring) and their (M, 2) true snippet returns.
 
-    ``members`` of the dataset is the role of each member: 1 for the agent's snippet, 0
-    for the demonstration's. ``total_timesteps`` holds the source's timestep plus the
-    start (the agent's timestep is its training timestep when it was rolled out).
+    The round's pool of snippets is the M agent snippets followed by the M demonstration
+    snippets, so a member index (``members``) below M is the agent's (:func:`is_agent`).
+    ``total_timesteps`` holds the source's timestep plus the start (the agent's timestep
+    is its training timestep when it was rolled out).
     """
     if n_pairs < 1:
         raise ValueError(f"n_pairs must be >= 1, got {n_pairs}")
@@ -108,28 +109,17 @@ def teacher_pairs(
         labels=teacher_labels(returns),
         total_timesteps=arrange(a_stamp, d_stamp),
         starts=arrange(a_start, d_start),
-        members=arrange(np.ones(n_pairs, np.int64), np.zeros(n_pairs, np.int64)),
+        members=arrange(np.arange(n_pairs), np.arange(n_pairs, 2 * n_pairs)),
         approach=RELABEL_APPROACH,
     )
     return dataset, returns
 
 
-def concatenate(datasets: Sequence[PreferenceDataset]) -> PreferenceDataset:
-    """The tuples of ``datasets`` one after the other (all of the same tuple size and λ)."""
-    if not datasets:
-        raise ValueError("concatenate needs at least one dataset")
-    shapes = {d.states.shape[1:] for d in datasets}
-    if len(shapes) != 1:
-        raise ValueError(f"datasets of different tuple shapes {sorted(shapes)}")
-    fields = ("labels", "total_timesteps", "starts", "members")
-    return PreferenceDataset(
-        states=np.concatenate([d.states for d in datasets]),
-        **{f: np.concatenate([getattr(d, f) for d in datasets]) for f in fields},
-        approach="+".join(dict.fromkeys(d.approach for d in datasets)),
-    )
+def is_agent(dataset: PreferenceDataset) -> np.ndarray:
+    """(M, 2) bool: which members of :func:`teacher_pairs`' tuples are the agent's snippets."""
+    return dataset.members < len(dataset)
 
 
 def agent_preferred_share(dataset: PreferenceDataset) -> float:
     """Share of the teacher's pairs in which the agent's snippet is the preferred one."""
-    agent = dataset.members == 1
-    return float(dataset.labels[agent].mean())
+    return float(dataset.labels[is_agent(dataset)].mean())

@@ -40,7 +40,8 @@ from stable_baselines3.common.callbacks import BaseCallback
 from snake_trex.envs.tasks import make_task_env
 from snake_trex.preference.approaches import PreferenceDataset
 from snake_trex.preference.losses import tuple_correct
-from snake_trex.preference.relabel import agent_preferred_share, concatenate, teacher_pairs
+from snake_trex.preference.noise_ranking import concatenate
+from snake_trex.preference.relabel import agent_preferred_share, is_agent, teacher_pairs
 from snake_trex.preference.train_config import TrainConfig
 from snake_trex.preference.training import fine_tune_prefnet
 from snake_trex.preference.trajectories import Trajectory
@@ -138,17 +139,21 @@ class RelabelCallback(BaseCallback):
         pairs, returns = teacher_pairs(
             agent, self.demonstrations, self.settings.pairs_per_round, self.sub_len, self.rng
         )
-        is_agent = pairs.members == 1
+        agent_member = is_agent(pairs)
         flat = pairs.states.reshape(-1, pairs.states.shape[-1])
-        outputs = self.reward.net_outputs(flat).reshape(len(self.reward.nets), *is_agent.shape, -1)
+        outputs = self.reward.net_outputs(flat).reshape(
+            len(self.reward.nets), *agent_member.shape, -1
+        )
         advantage = [
-            float(o[is_agent].mean() - o[~is_agent].mean()) for o in outputs
+            float(o[agent_member].mean() - o[~agent_member].mean()) for o in outputs
         ]  # r̂ per state: agent's snippets minus the demonstrations'
         agreement = [_agreement(net, pairs) for net in self.reward.nets]
         self.labels.append(pairs)
         histories = []
         for net, offline in zip(self.reward.nets, self.offline, strict=True):
-            data = concatenate([offline, *self.labels])
+            data = offline
+            for labels in self.labels:  # pools: the net's offline pool, then each round's
+                data = concatenate(data, labels, int(data.members.max()) + 1)
             seed = int(self.rng.integers(0, 2**31))
             histories.append(
                 fine_tune_prefnet(net, data, self.train_config, self.settings.epochs, seed)
@@ -160,8 +165,8 @@ class RelabelCallback(BaseCallback):
             "labels_total": int(sum(len(d) for d in self.labels)),
             "agent_distance_mean": float(np.mean([t.cumulative_distance for t in agent])),
             "agent_return_mean": float(np.mean([t.cumulative_reward for t in agent])),
-            "agent_snippet_return_mean": float(returns[is_agent].mean()),
-            "demonstration_snippet_return_mean": float(returns[~is_agent].mean()),
+            "agent_snippet_return_mean": float(returns[agent_member].mean()),
+            "demonstration_snippet_return_mean": float(returns[~agent_member].mean()),
             "agent_preferred_share": agent_preferred_share(pairs),
             "teacher_agreement_before": agreement,
             "learned_advantage_before": advantage,
