@@ -52,21 +52,23 @@ calibrate-smoke: $(STAMP)
 		&& repro run-pipeline --jobs 2 --root calibration --timing results/timing.json \
 		--logs results/logs && cd calibration && dvc repro
 
-## Study 2 (docs/rl.md "Study 2"): queue every declared variant of
-## studies/paper_scale/study.yaml as a DVC experiment and run them two at a time in the
-## background (`dvc queue status`, `dvc exp show`). Commit first: the queue runs the
-## checkout's code, so do not edit src/ while it runs (or queue from a clone).
+## A study (docs/rl.md "Study 2", "Study 3"): queue every declared variant of
+## studies/$(STUDY)/study.yaml as a DVC experiment and run them two at a time in the
+## background (`dvc queue status`, `dvc exp show`). STUDY=paper_scale (study 2, default)
+## or remedies (study 3). Commit first: the queue runs the checkout's code, so do not
+## edit src/ while it runs (or queue from a clone).
+STUDY ?= paper_scale
 study: $(STAMP)
-	$(BIN)/python studies/paper_scale/queue_variants.py
+	$(BIN)/python studies/$(STUDY)/queue_variants.py
 	$(BIN)/dvc queue start --jobs 2
 
 ## The study table from the finished experiments (every declared variant, the losers and
-## the not-yet-run included) into studies/paper_scale/results/.
+## the not-yet-run included) into studies/$(STUDY)/results/.
 STUDY_SHOW := $(or $(TMPDIR),/tmp)/snake-trex-exp-show.json
 study-table: $(STAMP)
 	$(BIN)/dvc exp show --json > $(STUDY_SHOW)
-	$(BIN)/repro study-table --study studies/paper_scale/study.yaml --exp-json $(STUDY_SHOW) \
-		--out-dir studies/paper_scale/results
+	$(BIN)/repro study-table --study studies/$(STUDY)/study.yaml --exp-json $(STUDY_SHOW) \
+		--out-dir studies/$(STUDY)/results
 
 ## Run the whole test suite (lint included).
 test: $(STAMP)

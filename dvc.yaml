@@ -166,6 +166,7 @@ stages:
       - src/snake_trex/preference/approaches.py
       - src/snake_trex/preference/labels.py
       - src/snake_trex/preference/losses.py
+      - src/snake_trex/preference/noise_ranking.py
       - src/snake_trex/preference/prefnet.py
       - src/snake_trex/preference/relabel.py
       - src/snake_trex/preference/subtrajectories.py

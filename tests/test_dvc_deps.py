@@ -18,11 +18,14 @@ CALIBRATION = ROOT / "calibration"  # the calibration pipeline, its paths relati
 CALIBRATION_STAGES = yaml.safe_load((CALIBRATION / "dvc.yaml").read_text())["stages"]
 STUDY = ROOT / "studies" / "paper_scale"  # study 2 (issue 20), its paths relative to it
 STUDY_STAGES = yaml.safe_load((STUDY / "dvc.yaml").read_text())["stages"]
+REMEDIES = ROOT / "studies" / "remedies"  # study 3 (issue 20)
+REMEDIES_STAGES = yaml.safe_load((REMEDIES / "dvc.yaml").read_text())["stages"]
 COMMANDS = {c.name: c.callback for c in app.registered_commands}
 ALL_STAGES = (
     [(ROOT, name, spec) for name, spec in STAGES.items()]
     + [(CALIBRATION, name, spec) for name, spec in CALIBRATION_STAGES.items()]
     + [(STUDY, name, spec) for name, spec in STUDY_STAGES.items()]
+    + [(REMEDIES, name, spec) for name, spec in REMEDIES_STAGES.items()]
 )
 
 
@@ -88,11 +91,11 @@ def test_every_output_lies_under_the_outputs_provenance_ignores() -> None:
     # an output elsewhere would make every later stage's record "-dirty" in a run.
     from snake_trex.pipeline.provenance import PIPELINE_OUTPUTS
 
-    # Study 2 is not in the list: it runs as DVC experiments, whose workspace differs from
+    # Studies 2 and 3 are not in the list: they run as DVC experiments, whose workspace differs from
     # HEAD by design (a variant's -S params), so their records say "-dirty" and the
     # experiment's params (dvc exp show) say what differs.
     for root, name, stage in ALL_STAGES:
-        if root == STUDY:
+        if root in (STUDY, REMEDIES):
             continue
         spec = stage.get("do", stage)
         for kind in ("outs", "metrics", "plots"):
@@ -105,7 +108,9 @@ def test_every_output_lies_under_the_outputs_provenance_ignores() -> None:
                 )
 
 
-@pytest.mark.parametrize("pipeline", [CALIBRATION, STUDY], ids=["calibration", "study"])
+@pytest.mark.parametrize(
+    "pipeline", [CALIBRATION, STUDY, REMEDIES], ids=["calibration", "study", "remedies"]
+)
 def test_generated_pipelines_are_what_their_generator_writes(pipeline) -> None:  # type: ignore[no-untyped-def]
     import subprocess
     import sys

@@ -32,15 +32,11 @@ def _params_with_registered_names(path: Path):  # type: ignore[no-untyped-def]
 
 
 def _noise_demonstrations(p, path: Path | None, approach: str):  # type: ignore[no-untyped-def]
-    """The noise roll-outs of ``path`` when ``reward_net.demonstrations`` uses them (else
-    none), or exit 2 naming the option or the file and the problem."""
+    """The noise roll-outs of ``path`` when ``reward_net.demonstrations`` uses them, or exit
+    2 naming the option or the file and the problem. With ``checkpoints`` the file is not
+    read (a study's pipeline passes it to every variant: studies/remedies/)."""
     mode = p.reward_net.demonstrations
     if mode == "checkpoints":
-        if path is not None:
-            raise fail(
-                "--noise-demonstrations: reward_net.demonstrations is 'checkpoints', "
-                "which trains on no noise roll-outs"
-            )
         return []
     if path is None:
         raise fail(f"--noise-demonstrations: required when reward_net.demonstrations is {mode!r}")
@@ -87,6 +83,7 @@ def train_reward(
     """
     setup_logging()
     p = _params_with_registered_names(params)
+    import numpy as np
     import torch
 
     from snake_trex.preference.noise_ranking import reward_dataset
