@@ -4,7 +4,6 @@ pipeline run as DVC experiments in a scratch copy."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import math
 import os
@@ -21,6 +20,7 @@ from conftest import ROOT, tracked_files
 from snake_trex.cli import app
 from snake_trex.config import merge_overrides, parse_params
 from snake_trex.evaluation.controls import Stat
+from snake_trex.pipeline import study_queue
 from snake_trex.report.study import (
     experiment_records,
     experiment_summary,
@@ -33,15 +33,9 @@ STUDY = ROOT / "studies" / "paper_scale"
 DECLARATION = yaml.safe_load((STUDY / "study.yaml").read_text())
 
 
-def _module(name: str, study: Path = STUDY):  # type: ignore[no-untyped-def]
-    spec = importlib.util.spec_from_file_location(f"{study.name}_{name}", study / f"{name}.py")
-    assert spec and spec.loader
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-queue_variants = _module("queue_variants")
+def queue_commands(declaration: dict, names: list[str], stage_b: bool, study: Path = STUDY):  # type: ignore[no-untyped-def]
+    """The study's ``dvc exp run --queue`` commands, as its queue_variants.py runs them."""
+    return study_queue.queue_commands(declaration, names, stage_b, study.relative_to(ROOT))
 
 
 def _row(distance: float, true_return: float) -> dict:
@@ -170,9 +164,8 @@ def test_every_declared_variant_is_valid_params(study: Path) -> None:
 
 
 def test_study_3_queues_its_variants_and_rolls_out_drex_demonstrations_for_every_net() -> None:
-    remedies = _module("queue_variants", REMEDIES)
     declaration = yaml.safe_load((REMEDIES / "study.yaml").read_text())
-    (cmd,) = remedies.queue_commands(declaration, ["relabel"], stage_b=False)
+    (cmd,) = queue_commands(declaration, ["relabel"], stage_b=False, study=REMEDIES)
     assert cmd[-1] == "studies/remedies/dvc.yaml" and cmd[5] == "relabel"
     assert "studies/remedies/params.yaml:relabel.rounds=9" in cmd
     base = yaml.safe_load((REMEDIES / "params.yaml").read_text())
@@ -192,26 +185,26 @@ def test_study_3_queues_its_variants_and_rolls_out_drex_demonstrations_for_every
 
 
 def test_a_variant_is_one_queued_dvc_experiment_with_its_keys_set() -> None:
-    (cmd,) = queue_variants.queue_commands(DECLARATION, ["trex_wrapper"], stage_b=False)
+    (cmd,) = queue_commands(DECLARATION, ["trex_wrapper"], stage_b=False)
     assert cmd[:6] == ["dvc", "exp", "run", "--queue", "-n", "trex_wrapper"]
     assert cmd[-1] == "studies/paper_scale/dvc.yaml"
     sets = [cmd[i + 1] for i, word in enumerate(cmd) if word == "-S"]
     assert 'studies/paper_scale/params.yaml:policy.reward_ensemble="mean"' in sets
     assert "studies/paper_scale/params.yaml:policy.ctrl_cost=0.1" in sets
-    (cmd,) = queue_variants.queue_commands(DECLARATION, ["baseline"], stage_b=True)
+    (cmd,) = queue_commands(DECLARATION, ["baseline"], stage_b=True)
     assert cmd[5] == "baseline-b"
     assert "studies/paper_scale/params.yaml:policy.agents=[0, 1, 2, 3, 4]" in cmd
-    every = queue_variants.queue_commands(DECLARATION, [], stage_b=False)
+    every = queue_commands(DECLARATION, [], stage_b=False)
     assert [c[5] for c in every] == list(DECLARATION["variants"])
 
 
 def test_an_unknown_variant_or_option_exits_2_with_one_line(
     capsys: pytest.CaptureFixture[str],
 ) -> None:
-    assert queue_variants.main(["--dry-run", "nonsense"]) == 2
+    assert study_queue.main(STUDY, ["--dry-run", "nonsense"]) == 2
     err = capsys.readouterr().err
     assert len(err.strip().splitlines()) == 1 and "nonsense" in err
-    assert queue_variants.main(["--jobs"]) == 2
+    assert study_queue.main(STUDY, ["--jobs"]) == 2
     assert "--jobs" in capsys.readouterr().err
 
 
@@ -276,11 +269,10 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
     run("git", "init", "-q")
     run("git", "add", "-A")
     run("git", "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "smoke")
-    remedies = _module("queue_variants", REMEDIES)
     declaration = yaml.safe_load((REMEDIES / "study.yaml").read_text())
     logs = {}
     for name in ("baseline", "relabel"):
-        (cmd,) = remedies.queue_commands(declaration, [name], stage_b=False)
+        (cmd,) = queue_commands(declaration, [name], stage_b=False, study=REMEDIES)
         cmd = [c for c in cmd if c != "--queue"]
         logs[name] = run(*cmd[:3], "--temp", *cmd[3:])
     cached = (

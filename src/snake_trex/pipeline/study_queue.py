@@ -63,8 +63,10 @@ def queue_commands(
     return commands
 
 
-def main(study_dir: Path, root: Path, argv: list[str]) -> int:
-    """``queue_variants.py [--dry-run] [--stage-b] [VARIANT ...]``; exit 2 on bad input."""
+def main(study_dir: Path, argv: list[str]) -> int:
+    """``studies/<study>/queue_variants.py [--dry-run] [--stage-b] [VARIANT ...]`` for the
+    study in ``study_dir`` (two levels below the repository's root); exit 2 on bad input."""
+    root = study_dir.parents[1]
     dry = "--dry-run" in argv
     stage_b = "--stage-b" in argv
     names = [a for a in argv if not a.startswith("--")]
