@@ -22,11 +22,14 @@ REGENERATED = [n for n in TABLE_SPECS if n not in ("table_A_1", "table_A_2", "ta
 def smoke_repo(tmp_path_factory: pytest.TempPathFactory) -> Path:
     repo = tmp_path_factory.mktemp("smoke")
     for name in tracked_files():
-        if name in ("dvc.lock", "studies/paper_scale/dvc.yaml") or name.startswith(
-            ("repro/", "data/", "models/", "calibration/")
+        study_pipeline = name.startswith("studies/") and name.endswith("/dvc.yaml")
+        if (
+            name == "dvc.lock"
+            or study_pipeline
+            or name.startswith(("repro/", "data/", "models/", "calibration/"))
         ):
             continue  # the paper-scale run's lock and results: the smoke run makes its own;
-            # the calibration pipeline and study 2 have their own smoke tests
+            # the calibration pipeline and the studies have their own smoke tests
             # (test_calibration_pipeline.py, test_study.py), and `dvc status` would list them
         target = repo / name
         target.parent.mkdir(parents=True, exist_ok=True)
