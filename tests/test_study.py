@@ -319,6 +319,9 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
     assert [r["round"] for r in metrics["relabel"]["rounds"]] == list(range(9))
     assert metrics["relabel"]["rounds"][-1]["labels_total"] == 900
     assert metrics["reward"]["n_nets"] == 1
+    # the study table's relabel.csv: one row per round of the relabelled agent
+    rounds = (repo / "results" / "relabel.csv").read_text().splitlines()
+    assert len(rounds) == 1 + 9 and all(line.startswith("relabel,pair_0,") for line in rounds[1:])
 
 
 def _exp_rev(shown: list, name: str) -> str:
@@ -390,3 +393,14 @@ def test_what_the_training_demonstrations_carry() -> None:
     assert s["spearman_checkpoint_power"] == pytest.approx(-1.0)
     with pytest.raises(ValueError):
         demonstration_summary([1], [1.0], [1.0], n_train=1)
+
+
+def test_relabel_rows_average_the_per_net_lists_of_each_round() -> None:
+    from snake_trex.report.study import RELABEL_COLUMNS, relabel_rows
+
+    record = {"round": 0, "timestep": 100, "teacher_agreement_before": [0.2, 0.4]}
+    rows = relabel_rows("relabel", "pair_0", {"relabel": {"rounds": [record, {"round": 1}]}})
+    assert [r["round"] for r in rows] == [0, 1] and set(rows[0]) == set(RELABEL_COLUMNS)
+    assert rows[0]["teacher_agreement_before"] == pytest.approx(0.3)
+    assert rows[1]["timestep"] is None
+    assert relabel_rows("baseline", "pair_0", {"agent": 0}) == []  # no rounds, no rows

@@ -93,12 +93,14 @@ def study_table(
     from snake_trex.report.study import (
         MARKDOWN_COLUMNS,
         PROTOCOL_COLUMNS,
+        RELABEL_COLUMNS,
         STUDY_COLUMNS,
         agent_rows,
         experiment_records,
         markdown_table,
         protocol_rows,
         record_demonstrations,
+        relabel_rows,
         study_rows,
     )
 
@@ -131,6 +133,20 @@ def study_table(
         "study.md": markdown_table(rows, MARKDOWN_COLUMNS),
         "experiments.json": json.dumps(records, indent=2, sort_keys=True) + "\n",
     }
+    relabel = [
+        row
+        for r in rows
+        if r["status"] == "done"
+        for agent in (records[r["variant"]].get("summary") or {}).get("agents", {})
+        for row in relabel_rows(
+            r["variant"],
+            agent,
+            _at_rev(study.parent, records[r["variant"]].get("rev"), f"metrics/policy/{agent}.json")
+            or {},
+        )
+    ]
+    if relabel:
+        texts["relabel.csv"] = _csv(relabel, list(RELABEL_COLUMNS))
     curves = {
         r["variant"]: c
         for r in rows

@@ -334,6 +334,36 @@ def agent_rows(records: Mapping[str, Mapping[str, Any]], variants: Iterable[str]
     return out
 
 
+RELABEL_COLUMNS = (
+    "variant",
+    "agent",
+    "round",
+    "timestep",
+    "labels_total",
+    "agent_distance_mean",
+    "agent_return_mean",
+    "agent_preferred_share",
+    "teacher_agreement_before",
+    "learned_advantage_before",
+    "fine_tune_val_accuracy",
+)
+"""relabel.csv: one row per relabelling round of every agent (issue 20 (h))."""
+
+
+def relabel_rows(variant: str, agent: str, agent_metrics: Mapping[str, Any]) -> list[dict]:
+    """The rounds an agent's evaluation metrics carry (``relabel.rounds``, from its
+    ``agent.json``), one row each; the per-net lists as their mean over the nets."""
+    rounds = (agent_metrics.get("relabel") or {}).get("rounds") or []
+    rows = []
+    for record in rounds:
+        row = {"variant": variant, "agent": agent}
+        for key in RELABEL_COLUMNS[2:]:
+            value = record.get(key)
+            row[key] = float(np.mean(value)) if isinstance(value, list) else value
+        rows.append(row)
+    return rows
+
+
 def _fmt(value: object) -> str:
     if isinstance(value, bool):
         return "yes" if value else "no"
