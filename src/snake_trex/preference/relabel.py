@@ -23,6 +23,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from snake_trex.preference.approaches import PreferenceDataset
+from snake_trex.preference.subtrajectories import sample_starts
 from snake_trex.preference.trajectories import Trajectory
 
 RELABEL_APPROACH = "teacher_pair"
@@ -36,10 +37,8 @@ def _snippets(
     length = trajectories[0].length
     if any(t.length != length for t in trajectories):
         raise ValueError("trajectories of different lengths")
-    if length < sub_len + 1:
-        raise ValueError(f"a trajectory of {length} steps is too short for snippets of {sub_len}")
     which = rng.integers(0, len(trajectories), size=n)
-    starts = rng.integers(0, length - sub_len, size=n, dtype=np.int64)
+    starts = sample_starts(length, n, sub_len, rng)  # section 4.1's l ~ U[0, Λ - λ - 1]
     offsets = np.arange(sub_len)
     states = np.stack(
         [trajectories[w].states[s + offsets] for w, s in zip(which, starts, strict=True)]
