@@ -63,12 +63,15 @@ study: $(STAMP)
 	$(BIN)/dvc queue start --jobs 2
 
 ## The study table from the finished experiments (every declared variant, the losers and
-## the not-yet-run included) into studies/$(STUDY)/results/.
+## the not-yet-run included) into studies/$(STUDY)/results/; a variant this clone has no
+## result for is carried from the committed table (column carried_from), if it has one.
 STUDY_SHOW := $(or $(TMPDIR),/tmp)/snake-trex-exp-show.json
+STUDY_RESULTS = studies/$(STUDY)/results
 study-table: $(STAMP)
 	$(BIN)/dvc exp show --json > $(STUDY_SHOW)
 	$(BIN)/repro study-table --study studies/$(STUDY)/study.yaml --exp-json $(STUDY_SHOW) \
-		--out-dir studies/$(STUDY)/results
+		--out-dir $(STUDY_RESULTS) \
+		$(if $(wildcard $(STUDY_RESULTS)/experiments.json),--previous $(STUDY_RESULTS))
 
 ## Run the whole test suite (lint included).
 test: $(STAMP)

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from snake_trex.pipeline.parallel import Stop, schedule, topological_order
+from snake_trex.pipeline.parallel import Stop, critical_path_order, schedule, topological_order
 
 GRAPH = {"a": set(), "b": {"a"}, "c": {"a"}, "d": {"b", "c"}}
 
@@ -39,6 +39,22 @@ def test_schedule_respects_dependencies_and_jobs() -> None:
     assert by["c"].start < by["b"].end and by["b"].start < by["c"].end
     with pytest.raises(ValueError, match="jobs"):
         schedule(GRAPH, _sleeper(0, []), jobs=0)
+
+
+def test_ready_stages_start_by_the_longest_chain_behind_them() -> None:
+    # the study pipeline's shape: controls sort before the demonstrator by name, but the
+    # demonstrator heads the long chain (roll-out, reward net, agent, summary)
+    graph = {
+        "control-0": set(), "control-1": set(), "demonstrate": set(),
+        "rollout": {"demonstrate"}, "reward_net": {"rollout"}, "policy": {"reward_net"},
+        "summary": {"policy", "control-0", "control-1"},
+    }  # fmt: skip
+    order = critical_path_order(graph)
+    assert order[0] == "demonstrate"
+    assert all(order.index(u) < order.index(s) for s, ups in graph.items() for u in ups)
+    started: list[str] = []
+    schedule(graph, _sleeper(0.05, started), jobs=2, poll_interval=0.01)
+    assert started[:2] == ["demonstrate", "control-0"]
 
 
 def test_stop_forwards_the_signal_and_waits() -> None:

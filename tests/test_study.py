@@ -22,6 +22,7 @@ from snake_trex.config import merge_overrides, parse_params
 from snake_trex.evaluation.controls import Stat
 from snake_trex.pipeline import study_queue
 from snake_trex.report.study import (
+    carry_records,
     experiment_records,
     experiment_summary,
     pooled_stat,
@@ -226,7 +227,28 @@ def test_study_commands_name_a_bad_input_and_write_nothing(tmp_path: Path) -> No
          "--out-dir", str(out)],
     )  # fmt: skip
     assert result.exit_code == 2 and "exp.json: not the output" in result.output
+    bad.write_text("[]")
+    result = runner.invoke(
+        app,
+        ["study-table", "--study", str(STUDY / "study.yaml"), "--exp-json", str(bad),
+         "--out-dir", str(out), "--previous", str(tmp_path)],
+    )  # fmt: skip
+    assert result.exit_code == 2 and "experiments.json: file is missing" in result.output
     assert not out.exists()
+
+
+def test_a_variant_without_a_result_is_carried_from_the_earlier_table() -> None:
+    fresh = {"summary": {"walking": 0}, "rev": "b" * 40, "status": "success"}
+    earlier = {"summary": {"walking": 1}, "rev": "a" * 40, "status": "success"}
+    current = {"baseline": fresh, "std1": {"summary": None, "status": "failed"}}
+    previous = {"baseline": earlier, "std1": earlier, "bradley_terry": {"summary": None},
+                "undeclared": earlier}  # fmt: skip
+    records = carry_records(current, previous, ["baseline", "std1", "bradley_terry"])
+    assert records["baseline"] == fresh  # a result of this session always wins
+    assert records["std1"] == {**earlier, "carried": True}
+    assert "bradley_terry" not in records and "undeclared" not in records
+    rows = {r["variant"]: r for r in study_rows(DECLARATION["variants"], records)}
+    assert rows["std1"]["carried_from"] == "aaaaaaa" and "carried_from" not in rows["baseline"]
 
 
 @pytest.mark.slow
@@ -322,6 +344,23 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
     # the study table's relabel.csv: one row per round of the relabelled agent
     rounds = (repo / "results" / "relabel.csv").read_text().splitlines()
     assert len(rounds) == 1 + 9 and all(line.startswith("relabel,pair_0,") for line in rounds[1:])
+    # a later session on a new machine (no experiment refs): the table carried from results/
+    (repo / "none.json").write_text("[]")
+    run("repro", "study-table", "--study", "studies/remedies/study.yaml",
+        "--exp-json", "none.json", "--out-dir", "later", "--previous", "results")  # fmt: skip
+    later = (repo / "later" / "study.csv").read_text().splitlines()
+    header = later[0].split(",")
+    by = {line.split(",")[1]: dict(zip(header, line.split(","), strict=True)) for line in later[1:]}
+    for name in ("baseline", "relabel"):
+        assert by[name]["status"] == "done"
+        assert by[name]["carried_from"] == _exp_rev(shown, name)[:7]
+    assert (repo / "later" / "relabel.csv").read_text().splitlines() == rounds
+    for name in ("pair_0", "ground_truth_0"):
+        kept = repo / "results" / "curves" / "relabel" / f"{name}.tsv"
+        assert (repo / "later" / "curves" / "relabel" / f"{name}.tsv").read_text() == (
+            kept.read_text()
+        )
+    assert (repo / "later" / "curves.png").stat().st_size > 0
 
 
 def _exp_rev(shown: list, name: str) -> str:

@@ -21,6 +21,7 @@ from snake_trex.commands._common import (
 )
 
 SUMMARY_NAME = "summary.json"
+RELABEL_HEADER = ("variant", "agent", "round")  # the columns relabel.csv must have
 
 
 def _evaluation(metrics: Path, name: str) -> dict:
@@ -83,11 +84,19 @@ def study_table(
     out_dir: Path = typer.Option(
         ..., help="Directory for study.md, study.csv, agents.csv, protocols.csv."
     ),
+    previous: Path | None = typer.Option(
+        None,
+        help="An earlier session's --out-dir of this study (experiments.json, relabel.csv, "
+        "curves/): variants with no result in --exp-json are carried from it.",
+    ),
 ) -> None:
     """The study table: every declared variant in the declared order, the losers included.
 
-    Everything is read and checked first; on bad input the command exits 2 naming the
-    file and writes nothing.
+    Each finished experiment's learning curves are kept in ``curves/<variant>/`` beside
+    the table, so that a later session on another machine (DVC's experiment refs stay in
+    the clone that ran them) can carry the variant with ``--previous``. Everything is
+    read and checked first; on bad input the command exits 2 naming the file and writes
+    nothing.
     """
     from snake_trex.io import YamlError, atomic_write_text, read_yaml
     from snake_trex.report.study import (
@@ -96,6 +105,7 @@ def study_table(
         RELABEL_COLUMNS,
         STUDY_COLUMNS,
         agent_rows,
+        carry_records,
         experiment_records,
         markdown_table,
         protocol_rows,
@@ -116,6 +126,7 @@ def study_table(
         raise fail(f"{exp_json}: not the output of `dvc exp show --json` (a list)")
     base = study.parent.name
     records = experiment_records(shown, f"{base}/params.yaml", f"{base}/metrics/{SUMMARY_NAME}")
+    earlier = _previous_table(previous) if previous is not None else ({}, [])
     for record in records.values():
         demos = _at_rev(study.parent, record.get("rev"), "metrics/demonstrations.json")
         if demos is not None and record["params"]:
@@ -123,6 +134,7 @@ def study_table(
                 record["demonstrations"] = record_demonstrations(record, demos)
             except (KeyError, TypeError, ValueError) as err:
                 raise fail(f"{record['rev']}: metrics/demonstrations.json: {err}") from None
+    records = carry_records(records, earlier[0], variants)
     rows = study_rows(variants, records)
     agents = agent_rows(records, variants)
     columns = ["rank", *STUDY_COLUMNS]
@@ -133,33 +145,58 @@ def study_table(
         "study.md": markdown_table(rows, MARKDOWN_COLUMNS),
         "experiments.json": json.dumps(records, indent=2, sort_keys=True) + "\n",
     }
-    relabel = [
-        row
-        for r in rows
-        if r["status"] == "done"
-        for agent in (records[r["variant"]].get("summary") or {}).get("agents", {})
-        for row in relabel_rows(
-            r["variant"],
-            agent,
-            _at_rev(study.parent, records[r["variant"]].get("rev"), f"metrics/policy/{agent}.json")
-            or {},
-        )
-    ]
+    done = [r["variant"] for r in rows if r["status"] == "done"]
+    relabel = []
+    for variant in done:
+        record = records[variant]
+        if record.get("carried"):
+            relabel += [row for row in earlier[1] if row.get("variant") == variant]
+            continue
+        for agent in (record.get("summary") or {}).get("agents", {}):
+            metrics = _at_rev(study.parent, record.get("rev"), f"metrics/policy/{agent}.json")
+            relabel += relabel_rows(variant, agent, metrics or {})
     if relabel:
         texts["relabel.csv"] = _csv(relabel, list(RELABEL_COLUMNS))
-    curves = {
-        r["variant"]: c
-        for r in rows
-        if r["status"] == "done" and (c := _curves_at_rev(study.parent, records[r["variant"]]))
+    curve_texts = {
+        variant: (
+            _stored_curves(previous / "curves" / variant)
+            if records[variant].get("carried") and previous is not None
+            else _curve_texts_at_rev(study.parent, records[variant])
+        )
+        for variant in done
     }
+    curves = {v: _parse_curves(v, t) for v, t in curve_texts.items() if t}
+    for variant, named in curve_texts.items():
+        for name, text in named.items():
+            texts[f"curves/{variant}/{name}.tsv"] = text
     for name, text in texts.items():
         atomic_write_text(out_dir / name, text)
     if curves:
         from snake_trex.report.figures import figure_study_curves
 
         figure_study_curves(curves, out_dir / "curves.png")
-    done = sum(r["status"] == "done" for r in rows)
-    typer.echo(f"{done} of {len(rows)} variants have results -> {out_dir}")
+    carried = [v for v in done if records[v].get("carried")]
+    note = f" ({len(carried)} carried from {previous}: {', '.join(carried)})" if carried else ""
+    typer.echo(f"{len(done)} of {len(rows)} variants have results{note} -> {out_dir}")
+
+
+def _previous_table(previous: Path) -> tuple[dict, list[dict]]:
+    """An earlier study table's records (``experiments.json``) and relabelling rounds
+    (``relabel.csv``, empty where it has none); exit 2 naming a bad file."""
+    records = read_json(previous / "experiments.json")
+    if not isinstance(records, dict) or not all(isinstance(r, dict) for r in records.values()):
+        raise fail(f"{previous / 'experiments.json'}: not a study table's experiments.json")
+    path = previous / "relabel.csv"
+    if not path.is_file():
+        return records, []
+    try:
+        with path.open(encoding="utf-8", newline="") as handle:
+            rows = list(csv.DictReader(handle))
+    except (OSError, UnicodeDecodeError, csv.Error) as err:
+        raise fail(f"{path}: cannot read relabelling rounds ({err})") from None
+    if rows and not set(RELABEL_HEADER) <= set(rows[0]):
+        raise fail(f"{path}: not a study table's relabel.csv")
+    return records, rows
 
 
 @functools.cache
@@ -197,26 +234,46 @@ def _at_rev(study_dir: Path, rev: str | None, name: str) -> dict | None:
         return None
 
 
-def _curves_at_rev(study_dir: Path, record: dict) -> dict:
-    """Every agent's and ground-truth control's learning curve of a finished experiment."""
+def _curve_texts_at_rev(study_dir: Path, record: dict) -> dict[str, str]:
+    """Every agent's and ground-truth control's learning curve (TSV text) of a finished
+    experiment, by agent or control name."""
+    names = [f"policy/{n}" for n in (record.get("summary") or {}).get("agents", {})]
+    names += [f"control/{n}" for n in (record.get("summary") or {}).get("ground_truth", {})]
+    texts = {}
+    for name in names:
+        text = _text_at_rev(study_dir, record.get("rev"), f"curves/{name}.tsv")
+        if text is not None:
+            texts[name.split("/", 1)[1]] = text
+    return texts
+
+
+def _stored_curves(directory: Path) -> dict[str, str]:
+    """The curves an earlier study table kept for one variant (``curves/<variant>/``)."""
+    if not directory.is_dir():
+        return {}
+    try:
+        return {
+            path.stem: path.read_text(encoding="utf-8") for path in sorted(directory.glob("*.tsv"))
+        }
+    except (OSError, UnicodeDecodeError) as err:
+        raise fail(f"{directory}: cannot read learning curves ({err})") from None
+
+
+def _parse_curves(variant: str, texts: dict[str, str]) -> dict:
+    """Learning curves (:func:`snake_trex.rl.curves.read_curve`) from their TSV texts."""
     import tempfile
 
     from snake_trex.rl.curves import read_curve
 
     curves = {}
-    names = [f"policy/{n}" for n in (record.get("summary") or {}).get("agents", {})]
-    names += [f"control/{n}" for n in (record.get("summary") or {}).get("ground_truth", {})]
     with tempfile.TemporaryDirectory() as tmp:
-        for name in names:
-            text = _text_at_rev(study_dir, record.get("rev"), f"curves/{name}.tsv")
-            if text is None:
-                continue
-            path = Path(tmp) / "curve.tsv"
-            path.write_text(text)
+        for name, text in texts.items():
+            path = Path(tmp) / f"{name}.tsv"
+            path.write_text(text, encoding="utf-8")
             try:
-                curves[name.split("/", 1)[1]] = read_curve(path)
+                curves[name] = read_curve(path)
             except ValueError as err:
-                raise fail(f"{record['rev']}: curves/{name}.tsv: {err}") from None
+                raise fail(f"{variant}: curves/{name}.tsv: {str(err).split(': ', 1)[-1]}") from None
     return curves
 
 

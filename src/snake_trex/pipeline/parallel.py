@@ -75,6 +75,19 @@ def topological_order(upstream: Mapping[str, set[str]]) -> list[str]:
     return done
 
 
+def critical_path_order(upstream: Mapping[str, set[str]]) -> list[str]:
+    """:func:`topological_order`, with the stages that head the longest chain of stages
+    still to come first: a scheduler that starts ready stages in this order starts the
+    demonstrator before a control that nothing long waits for."""
+    order = topological_order(upstream)
+    height = dict.fromkeys(order, 1)
+    for stage in reversed(order):  # every downstream stage comes later in ``order``
+        for u in upstream[stage]:
+            height[u] = max(height[u], height[stage] + 1)
+    index = {s: i for i, s in enumerate(order)}
+    return sorted(order, key=lambda s: (-height[s], index[s]))
+
+
 class Stop:
     """Set by a signal handler: which signal asked the scheduler to stop."""
 
@@ -97,7 +110,8 @@ def schedule(
     poll_interval: float = 0.2,
     stop: Stop | None = None,
 ) -> list[StageRun]:
-    """Run every stage once its upstream stages are done, at most ``jobs`` at a time.
+    """Run every stage once its upstream stages are done, at most ``jobs`` at a time,
+    ready stages in :func:`critical_path_order`.
 
     ``launch(stage)`` starts the stage's process (in its own process group). After a
     failure no new stage starts; running ones finish. When ``stop`` is set, the signal is
@@ -107,8 +121,7 @@ def schedule(
     """
     if jobs < 1:
         raise ValueError(f"jobs: must be >= 1, got {jobs}")
-    order = topological_order(upstream)
-    pending = list(order)
+    pending = critical_path_order(upstream)
     running: dict[str, tuple[subprocess.Popen, float]] = {}
     finished: dict[str, StageRun] = {}
     failed = forwarded = False

@@ -206,6 +206,26 @@ def experiment_records(
     return out
 
 
+def carry_records(
+    current: Mapping[str, Mapping[str, Any]],
+    previous: Mapping[str, Mapping[str, Any]],
+    variants: Iterable[str],
+) -> dict[str, dict]:
+    """``current`` with every declared variant that has no result there taken from
+    ``previous`` (an earlier study table's ``experiments.json``) where that has one, marked
+    ``carried``. DVC's experiment refs live in the clone that ran them, so a study that
+    spans sessions on machines that are not kept keeps its finished variants this way; a
+    result of ``current`` always wins."""
+    out = {name: dict(rec) for name, rec in current.items()}
+    for name in variants:
+        if (out.get(name) or {}).get("summary") is not None:
+            continue
+        old = previous.get(name)
+        if isinstance(old, Mapping) and old.get("summary") is not None:
+            out[name] = {**old, "carried": True}
+    return out
+
+
 PROTOCOL_COLUMNS = (
     "variant",
     "initial_std",
@@ -276,6 +296,7 @@ STUDY_COLUMNS = (
     "gt_mean_true_return",
     "true_return_threshold",
     "yardstick_passes",
+    "carried_from",
 )
 
 
@@ -283,7 +304,7 @@ MARKDOWN_COLUMNS = (
     "rank", "variant", "within_thesis", "status", "walking", "n_agents", "mean_distance",
     "mean_true_return", "mean_distance_sampled", "mean_learned_return_end",
     "demo_mean_distance", "spearman_checkpoint_distance", "gt_walking", "gt_mean_distance",
-    "gt_mean_true_return", "true_return_threshold", "yardstick_passes",
+    "gt_mean_true_return", "true_return_threshold", "yardstick_passes", "carried_from",
 )  # fmt: skip
 """The study table's columns in study.md (study.csv has every column)."""
 
@@ -312,6 +333,8 @@ def study_rows(
             row["status"] = "done"
             row.update({c: summary.get(c) for c in STUDY_COLUMNS if c in summary})
             row.update(rec.get("demonstrations") or {})
+            if rec.get("carried"):  # from an earlier session's table: its experiment's commit
+                row["carried_from"] = (rec.get("rev") or "")[:7]
         rows.append(row)
     # a result counts only where its yardstick passes (study.yaml): the others get no rank
     done = [r for r in rows if r["status"] == "done" and r.get("yardstick_passes")]
