@@ -438,11 +438,11 @@ def test_probe_can_skip_the_agents(tmp_path: Path) -> None:
     help_text = runner.invoke(app, ["probe", "--help"]).output
     assert "--skip-agents" in help_text and "skip: none" not in help_text
     smoke = read_yaml(ROOT / "params" / "smoke.yaml")
-    params = _params_with(tmp_path, merge_overrides(smoke, {"rollout": {"steps": 20}}))
+    params = _params_with(tmp_path, merge_overrides(smoke, {"rollout": {"steps": 21}}))
     p = load_params(params)
     demos = tmp_path / "demos.npz"
     n = p.data.n_train + p.data.n_test
-    config = SyntheticConfig(n_trajectories=n, length=20)
+    config = SyntheticConfig(n_trajectories=n, length=21)
     save_trajectories(demos, make_trajectories(config, np.random.default_rng(0)))
     nets = tmp_path / "nets"
     for approach in p.reward_net.approaches:

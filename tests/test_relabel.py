@@ -24,7 +24,7 @@ from snake_trex.preference.relabel import (
 from snake_trex.preference.training import fine_tune_prefnet, train_prefnet
 from snake_trex.rl.learned_reward import LearnedReward
 from snake_trex.rl.policy import train_policy
-from snake_trex.rl.relabel import RelabelCallback, RelabelSettings
+from snake_trex.rl.relabel import RelabelCallback, RelabelSettings, teacher_agreement
 from snake_trex.rl.rollout import RolloutSettings
 from snake_trex.testing.params import PARAMS_PATH, paper_params, ppo_config, train_config
 from snake_trex.testing.synthetic import SyntheticConfig, make_trajectories
@@ -112,6 +112,23 @@ def test_learned_reward_refresh_takes_up_new_weights_in_numpy_inference() -> Non
     assert not any(p.requires_grad for p in net.parameters())
 
 
+def test_teacher_agreement_from_the_round_outputs_is_the_nets_pair_accuracy() -> None:
+    agent, demos = _trajectories(1, 2), _trajectories(2)
+    pairs, _ = teacher_pairs(agent, demos, 50, SUB_LEN, np.random.default_rng(0))
+    torch.manual_seed(0)
+    net = PrefNet()
+    outputs = (
+        LearnedReward((net,), inference="numpy")
+        .net_outputs(pairs.states.reshape(-1, 27))
+        .reshape(1, 50, 2, SUB_LEN)
+    )
+    with torch.no_grad():
+        g_hat = net.returns(torch.from_numpy(pairs.states))
+    expected = float((g_hat.argmax(dim=1).numpy() == pairs.labels.argmax(axis=1)).mean())
+    assert 0.0 < expected < 1.0  # an untrained net: the test can tell
+    assert teacher_agreement(outputs[0].sum(-1), pairs.labels) == pytest.approx(expected)
+
+
 def test_relabel_params_are_validated_against_the_rest() -> None:
     data = paper_params().model_dump()
     data["relabel"] = {**data["relabel"], "rounds": 5}
@@ -125,6 +142,14 @@ def test_relabel_params_are_validated_against_the_rest() -> None:
     with pytest.raises(ConfigError, match=r"relabel\.pairs_per_round"):
         parse_params({**data, "relabel": {**data["relabel"], "pairs_per_round": 0}})
     assert parse_params(data).relabel.label_budget == 5 * data["relabel"]["pairs_per_round"]
+    # snippets of a whole roll-out leave no start to draw (section 4.1: Λ >= λ + 1), with
+    # or without relabelling
+    steps = data["rollout"]["steps"]
+    for rounds in (0, 5):
+        whole = {**data, "data": {**data["data"], "sub_len": steps}}
+        whole["relabel"] = {**data["relabel"], "rounds": rounds}
+        with pytest.raises(ConfigError, match=r"data\.sub_len = \d+ must be shorter"):
+            parse_params(whole)
 
 
 def _relabelled_agent(tmp_path: Path, name: str) -> tuple[RelabelCallback, PrefNet]:

@@ -327,8 +327,6 @@ class Params(_Section):
                 f"relabel.rounds: {self.relabel.rounds} rounds need more PPO batches than "
                 f"policy.total_timesteps / policy.n_steps_total gives"
             )
-        if self.data.sub_len >= self.rollout.steps:
-            raise ValueError("relabel.rounds: data.sub_len must be shorter than rollout.steps")
         return self
 
     @model_validator(mode="after")
@@ -342,10 +340,10 @@ class Params(_Section):
                 f"saves only {n_checkpoints} checkpoints (demonstrator.total_timesteps / "
                 "demonstrator.checkpoint_every)"
             )
-        if self.data.sub_len > self.rollout.steps:
+        if self.data.sub_len >= self.rollout.steps:  # starts l ~ U[0, Λ - λ - 1] (4.1)
             raise ValueError(
-                f"data.sub_len = {self.data.sub_len} is longer than a roll-out "
-                f"(rollout.steps = {self.rollout.steps})"
+                f"data.sub_len = {self.data.sub_len} must be shorter than a roll-out "
+                f"(rollout.steps = {self.rollout.steps}): section 4.1 needs Λ >= λ + 1"
             )
         return self
 

@@ -83,10 +83,9 @@ def train_reward(
     """
     setup_logging()
     p = _params_with_registered_names(params)
-    import numpy as np
     import torch
 
-    from snake_trex.preference.noise_ranking import reward_dataset
+    from snake_trex.preference.noise_ranking import net_tuples
     from snake_trex.preference.prefnet import save_prefnet
     from snake_trex.preference.training import train_prefnet
 
@@ -103,20 +102,7 @@ def train_reward(
             f"{demonstrations}'s are {train[0].obs_dim}"
         )
     start = time.perf_counter()
-    # One generator per seed: the same seed draws the same sub-trajectory pool for every
-    # approach (its first draws), so approaches differ only in tuples and labels; with
-    # mixed, the noise tuples come after the thesis' (which stay the same).
-    rng = np.random.default_rng(seed)
-    dataset, counts = reward_dataset(
-        mode,
-        approach,
-        rng,
-        train=train,
-        noise=noise,
-        margin=p.reward_net.noise_margin,
-        n_sub=p.data.n_sub,
-        sub_len=p.data.sub_len,
-    )
+    dataset, counts = net_tuples(p, approach, seed, train=train, noise=noise)
     net, history = train_prefnet(dataset, p.reward_net.train_config(), seed=seed, progress=progress)
     save_prefnet(out, net)
     write_metrics(

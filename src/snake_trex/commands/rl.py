@@ -245,10 +245,8 @@ def _learned_reward(p, approach: str, agent: int, reward_dir: Path, demonstratio
 
 def _relabel_callback(p, approach: str, reward, seeds: list[int], demonstrations: Path):  # type: ignore[no-untyped-def]
     """The relabelling rounds of ``relabel.*`` (issue 20 (h)) for an agent on ``reward``."""
-    import numpy as np
-
     from snake_trex.preference.approaches import get_approach
-    from snake_trex.preference.noise_ranking import reward_dataset
+    from snake_trex.preference.noise_ranking import net_tuples
     from snake_trex.rl.relabel import RelabelCallback, RelabelSettings
 
     k = get_approach(approach).tuple_size
@@ -257,27 +255,16 @@ def _relabel_callback(p, approach: str, reward, seeds: list[int], demonstrations
             f"relabel.rounds: the teacher labels pairs; --approach {approach} has {k}-tuples"
         )
     train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test, p.env.task)
-    d = p.data
     # each net's offline tuples as train-reward drew them (reward_net.demonstrations is
     # checkpoints, config.Params checks): the same generator per seed, the same bytes
-    offline = [
-        reward_dataset(
-            "checkpoints",
-            approach,
-            np.random.default_rng(seed),
-            train=train,
-            n_sub=d.n_sub,
-            sub_len=d.sub_len,
-        )[0]
-        for seed in seeds
-    ]
+    offline = [net_tuples(p, approach, seed, train=train)[0] for seed in seeds]
     return RelabelCallback(
         reward,
         offline,
         train,
         RelabelSettings(**p.relabel.model_dump()),
         p.reward_net.train_config(),
-        d.sub_len,
+        p.data.sub_len,
         _rollout_settings(p, None),
         p.policy.total_timesteps,
         p.env.kwargs(),

@@ -204,12 +204,39 @@ def reward_dataset(
     return parts[demonstrations], counts
 
 
+def net_tuples(  # type: ignore[no-untyped-def]
+    params,
+    approach: str,
+    seed: int,
+    train: Sequence[Trajectory] = (),
+    noise: Sequence[Trajectory] = (),
+) -> tuple[PreferenceDataset, dict[str, int]]:
+    """The training tuples of reward net ``seed`` and their count per family:
+    :func:`reward_dataset` of ``params.reward_net.demonstrations`` (``params``: a
+    :class:`snake_trex.config.Params`). What train-reward fits, and the offline pool the
+    relabelling rounds extend. One generator per seed, so the same seed draws the same
+    sub-trajectory pool for every approach (its first draws) and approaches differ only
+    in tuples and labels; with ``mixed`` the noise tuples come after the thesis' (which
+    stay the same)."""
+    return reward_dataset(
+        params.reward_net.demonstrations,
+        approach,
+        np.random.default_rng(seed),
+        train=train,
+        noise=noise,
+        margin=params.reward_net.noise_margin,
+        n_sub=params.data.n_sub,
+        sub_len=params.data.sub_len,
+    )
+
+
 __all__ = [
     "DEMONSTRATIONS",
     "by_noise",
     "check_noise_trajectories",
     "concatenate",
     "max_separated_levels",
+    "net_tuples",
     "noise_dataset",
     "noise_levels",
     "reward_dataset",

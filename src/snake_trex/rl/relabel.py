@@ -67,11 +67,11 @@ class RelabelSettings:
         return [total_timesteps * (i + 1) // (self.rounds + 1) for i in range(self.rounds)]
 
 
-@torch.no_grad()
-def _agreement(net: torch.nn.Module, dataset: PreferenceDataset) -> float:
-    """Share of the teacher's pairs the net already orders as the teacher does."""
-    g_hat = net.returns(torch.from_numpy(dataset.states))
-    return float(tuple_correct(g_hat, torch.from_numpy(dataset.labels)).float().mean())
+def teacher_agreement(snippet_returns: np.ndarray, labels: np.ndarray) -> float:
+    """Share of the teacher's pairs a net already orders as the teacher does, from the
+    net's ĝ of every member (:func:`~snake_trex.preference.losses.tuple_correct`)."""
+    correct = tuple_correct(torch.from_numpy(snippet_returns), torch.from_numpy(labels))
+    return float(correct.double().mean())
 
 
 class RelabelCallback(BaseCallback):
@@ -147,7 +147,7 @@ class RelabelCallback(BaseCallback):
         advantage = [
             float(o[agent_member].mean() - o[~agent_member].mean()) for o in outputs
         ]  # r̂ per state: agent's snippets minus the demonstrations'
-        agreement = [_agreement(net, pairs) for net in self.reward.nets]
+        agreement = [teacher_agreement(o.sum(-1), pairs.labels) for o in outputs]  # ĝ = Σ r̂
         self.labels.append(pairs)
         histories = []
         for net, offline in zip(self.reward.nets, self.offline, strict=True):
