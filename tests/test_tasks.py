@@ -12,6 +12,7 @@ import torch
 from hypothesis import given
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
+from stable_baselines3.common.running_mean_std import RunningMeanStd
 
 from snake_trex.config import ConfigError, parse_params
 from snake_trex.envs.tasks import TaskError, XDistance, check_task_id, make_task_env
@@ -21,7 +22,7 @@ from snake_trex.preference.subtrajectories import sample_subtrajectories
 from snake_trex.preference.trajectories import Trajectory
 from snake_trex.rl.actor import NumpyGaussianActor
 from snake_trex.rl.checkpoints import CheckpointFileError, list_checkpoints, load_checkpoint
-from snake_trex.rl.learned_reward import LearnedReward, RunningVariance, normalize_by_running_std
+from snake_trex.rl.learned_reward import LearnedReward, normalize_by_running_std
 from snake_trex.rl.policy import evaluate_agent, train_policy
 from snake_trex.rl.ppo import make_vec_env
 from snake_trex.rl.reward_wrapper import LearnedRewardVecEnv
@@ -215,8 +216,8 @@ def test_trex_pairs_prefer_the_trajectory_with_the_higher_return() -> None:
         max_size=6,
     )
 )
-def test_running_variance_is_the_variance_of_everything_seen(batches: list[np.ndarray]) -> None:
-    rms = RunningVariance()
+def test_the_running_variance_is_the_variance_of_everything_seen(batches: list[np.ndarray]) -> None:
+    rms = RunningMeanStd(shape=())
     for batch in batches:
         rms.update(batch)
     seen = np.concatenate(batches)
@@ -228,16 +229,19 @@ def test_running_variance_is_the_variance_of_everything_seen(batches: list[np.nd
     assert rms.var == pytest.approx(var, rel=1e-6, abs=1e-9)
 
 
+def _stats(k: int) -> list[RunningMeanStd]:
+    """One running variance per net, as LearnedReward keeps them."""
+    return [RunningMeanStd(shape=()) for _ in range(k)]
+
+
 def test_per_net_normalisation_divides_each_net_by_its_own_std_and_clips() -> None:
-    stats = [RunningVariance(), RunningVariance()]
+    stats = _stats(2)
     outputs = np.array([[1.0, -1.0, 1.0, -1.0], [100.0, -100.0, 100.0, 5000.0]])
     normalized = normalize_by_running_std(outputs, stats, clip=10.0)
     np.testing.assert_allclose(normalized[0], outputs[0] / np.sqrt(stats[0].var + 1e-8))
     assert np.abs(normalized).max() <= 10.0
     # a net's scale does not matter: scaled outputs give the same normalised reward
-    again = normalize_by_running_std(
-        outputs * [[3.0], [0.01]], [RunningVariance(), RunningVariance()], clip=10.0
-    )
+    again = normalize_by_running_std(outputs * [[3.0], [0.01]], _stats(2), clip=10.0)
     np.testing.assert_allclose(again, normalized, rtol=1e-3)
 
 
@@ -253,11 +257,11 @@ def test_learned_reward_with_trex_normalisation() -> None:
     actions = np.full((64, 3), 0.5)
     r = reward(states, actions)
     raw = reward.net_outputs(states)
-    stats = [RunningVariance(), RunningVariance()]
+    stats = _stats(2)
     expected = normalize_by_running_std(raw, stats, 10.0).mean(axis=0) - 0.1 * 0.75
     np.testing.assert_allclose(r, expected, rtol=1e-5, atol=1e-6)
     # the big net does not dominate: after normalisation both have the same scale
-    normalized = normalize_by_running_std(raw, [RunningVariance(), RunningVariance()], 10.0)
+    normalized = normalize_by_running_std(raw, _stats(2), 10.0)
     assert normalized.std(axis=1) == pytest.approx([1.0, 1.0], rel=0.05)
     assert reward.describe()["net_normalization"] == "running_std"
     with pytest.raises(ValueError, match="bound"):

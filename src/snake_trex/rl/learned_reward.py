@@ -32,6 +32,7 @@ from typing import Any, Literal
 
 import numpy as np
 import torch
+from stable_baselines3.common.running_mean_std import RunningMeanStd
 
 Ensemble = Literal["single", "mean", "lower_bound"]
 Inference = Literal["torch", "numpy"]
@@ -67,32 +68,11 @@ def control_cost(actions: np.ndarray, coefficient: float) -> np.ndarray:
     return coefficient * np.square(np.asarray(actions, dtype=np.float64)).sum(axis=-1)
 
 
-@dataclass
-class RunningVariance:
-    """Running mean and variance of a stream of batches (Chan et al.'s parallel update, as
-    the RunningMeanStd of OpenAI baselines and SB3 with its initial count of 1e-4)."""
-
-    mean: float = 0.0
-    var: float = 1.0
-    count: float = 1e-4
-
-    def update(self, batch: np.ndarray) -> None:
-        batch = np.asarray(batch, dtype=np.float64).reshape(-1)
-        if batch.size == 0:
-            return
-        b_mean, b_var, b_count = float(batch.mean()), float(batch.var()), batch.size
-        delta = b_mean - self.mean
-        total = self.count + b_count
-        m2 = self.var * self.count + b_var * b_count + delta**2 * self.count * b_count / total
-        self.mean = self.mean + delta * b_count / total
-        self.var = m2 / total
-        self.count = total
-
-
 def normalize_by_running_std(
-    outputs: np.ndarray, stats: Sequence[RunningVariance], clip: float, epsilon: float = 1e-8
+    outputs: np.ndarray, stats: Sequence[RunningMeanStd], clip: float, epsilon: float = 1e-8
 ) -> np.ndarray:
-    """T-REX's per-net normalisation: update each net's running variance with its row of
+    """T-REX's per-net normalisation: update each net's running variance (SB3's
+    ``RunningMeanStd(shape=())``, OpenAI baselines' as T-REX used it) with its row of
     ``outputs`` (k, n), then divide the row by the running std and clip to ``+-clip``."""
     outputs = np.asarray(outputs, dtype=np.float64)
     if outputs.ndim != 2 or outputs.shape[0] != len(stats):
@@ -100,6 +80,8 @@ def normalize_by_running_std(
     if not clip > 0:
         raise ValueError(f"clip: must be positive, got {clip}")
     result = np.empty_like(outputs)
+    if outputs.shape[1] == 0:
+        return result
     for i, rms in enumerate(stats):
         rms.update(outputs[i])
         result[i] = np.clip(outputs[i] / np.sqrt(rms.var + epsilon), -clip, clip)
@@ -176,7 +158,7 @@ class LearnedReward:
             raise ValueError(f"net_normalization: unknown {self.net_normalization!r}")
         if self.net_normalization != "none" and self.bound is not None:
             raise ValueError("net_normalization: a bound in r̂'s units cannot be combined with it")
-        stats = tuple(RunningVariance() for _ in self.nets)
+        stats = tuple(RunningMeanStd(shape=()) for _ in self.nets)
         object.__setattr__(self, "_stats", stats)
         object.__setattr__(self, "_numpy_nets", ())
         self.refresh()
