@@ -319,6 +319,7 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
     # what dvc exp show leaves out is read from each experiment's commit
     demos = records["baseline"]["demonstrations"]
     assert demos["demo_best_distance"] >= demos["demo_mean_distance"]
+    assert "noise_demo_mean_distance" not in demos  # R̂ of the baseline never saw them
     assert -1.0 <= demos["spearman_checkpoint_power"] <= 1.0
     assert (repo / "results" / "curves.png").stat().st_size > 0
     table = (repo / "results" / "study.csv").read_text().splitlines()
@@ -432,6 +433,21 @@ def test_what_the_training_demonstrations_carry() -> None:
     assert s["spearman_checkpoint_power"] == pytest.approx(-1.0)
     with pytest.raises(ValueError):
         demonstration_summary([1], [1.0], [1.0], n_train=1)
+
+
+def test_what_drex_noise_rollouts_carry() -> None:
+    from snake_trex.report.study import noise_demonstration_summary
+
+    noise = [0.0, 0.0, 0.5, 0.5, 1.0, 1.0]  # less noise is ranked higher
+    distance = [4.0, 3.0, 2.0, 2.5, 1.0, 0.5]
+    power = [950.0, 960.0, 700.0, 720.0, 500.0, 510.0]
+    s = noise_demonstration_summary(noise, distance, power)
+    assert s["noise_demo_mean_distance"] == pytest.approx(13.0 / 6)
+    assert s["noise_demo_best_distance"] == 4.0
+    assert s["spearman_noise_distance"] > 0.9  # the ranking carries distance here
+    assert s["spearman_noise_power"] > 0.9
+    with pytest.raises(ValueError):
+        noise_demonstration_summary([0.0, 1.0], [1.0], [1.0, 2.0])
 
 
 def test_relabel_rows_average_the_per_net_lists_of_each_round() -> None:

@@ -108,6 +108,7 @@ def study_table(
         carry_records,
         experiment_records,
         markdown_table,
+        noise_demonstration_summary,
         protocol_rows,
         record_demonstrations,
         relabel_rows,
@@ -134,6 +135,18 @@ def study_table(
                 record["demonstrations"] = record_demonstrations(record, demos)
             except (KeyError, TypeError, ValueError) as err:
                 raise fail(f"{record['rev']}: metrics/demonstrations.json: {err}") from None
+        mode = ((record.get("params") or {}).get("reward_net") or {}).get("demonstrations")
+        noise = "metrics/noise_demonstrations.json"
+        if mode in ("noise", "mixed") and (rollouts := _at_rev(study.parent, record["rev"], noise)):
+            try:  # what R̂ was trained on beside (mixed) or instead of (noise) the checkpoints
+                record["demonstrations"] = {
+                    **(record.get("demonstrations") or {}),
+                    **noise_demonstration_summary(
+                        rollouts["noise"], rollouts["distance"], rollouts["power_reward"]
+                    ),
+                }
+            except (KeyError, TypeError, ValueError) as err:
+                raise fail(f"{record['rev']}: {noise}: {err}") from None
     records = carry_records(records, earlier[0], variants)
     rows = study_rows(variants, records)
     agents = agent_rows(records, variants)

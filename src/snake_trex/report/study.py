@@ -162,6 +162,27 @@ def demonstration_summary(
     }
 
 
+def noise_demonstration_summary(
+    noise: Sequence[float], distance: Sequence[float], power: Sequence[float]
+) -> dict[str, float]:
+    """D-REX's noise roll-outs (issue 20 (e)): their mean and best distance, and what a
+    ranking by noise level carries: Spearman's rank correlation of the ranking (less
+    noise ranked higher, i.e. of -ε) with distance and with power return."""
+    from scipy.stats import spearmanr
+
+    rank = -np.asarray(noise, float)
+    d = np.asarray(distance, float)
+    pr = np.asarray(power, float)
+    if rank.size < 2 or d.shape != rank.shape or pr.shape != rank.shape:
+        raise ValueError("need at least two noise roll-outs, each with distance and power")
+    return {
+        "noise_demo_mean_distance": float(d.mean()),
+        "noise_demo_best_distance": float(d.max()),
+        "spearman_noise_distance": float(spearmanr(rank, d).statistic),
+        "spearman_noise_power": float(spearmanr(rank, pr).statistic),
+    }
+
+
 def record_demonstrations(record: Mapping[str, Any], metrics: Mapping[str, Any]) -> dict:
     """:func:`demonstration_summary` of an experiment's ``metrics/demonstrations.json``
     (its per-checkpoint lists, which ``dvc exp show`` leaves out), with its n_train."""
@@ -291,6 +312,10 @@ STUDY_COLUMNS = (
     "demo_best_distance",
     "spearman_checkpoint_distance",
     "spearman_checkpoint_power",
+    "noise_demo_mean_distance",
+    "noise_demo_best_distance",
+    "spearman_noise_distance",
+    "spearman_noise_power",
     "gt_walking",
     "gt_mean_distance",
     "gt_mean_true_return",
@@ -303,7 +328,8 @@ STUDY_COLUMNS = (
 MARKDOWN_COLUMNS = (
     "rank", "variant", "within_thesis", "status", "walking", "n_agents", "mean_distance",
     "mean_true_return", "mean_distance_sampled", "mean_learned_return_end",
-    "demo_mean_distance", "spearman_checkpoint_distance", "gt_walking", "gt_mean_distance",
+    "demo_mean_distance", "spearman_checkpoint_distance", "noise_demo_mean_distance",
+    "spearman_noise_distance", "gt_walking", "gt_mean_distance",
     "gt_mean_true_return", "true_return_threshold", "yardstick_passes", "carried_from",
 )  # fmt: skip
 """The study table's columns in study.md (study.csv has every column)."""
