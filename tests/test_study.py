@@ -362,6 +362,9 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
             kept.read_text()
         )
     assert (repo / "later" / "curves.png").stat().st_size > 0
+    for name in ("probe.csv", "attribution.csv"):  # the probe stage's tables, kept and carried
+        kept = (repo / "results" / "relabel" / name).read_text()
+        assert kept.startswith("net,") and (repo / "later" / "relabel" / name).read_text() == kept
 
 
 def _exp_rev(shown: list, name: str) -> str:

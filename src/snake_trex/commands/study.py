@@ -22,6 +22,7 @@ from snake_trex.commands._common import (
 
 SUMMARY_NAME = "summary.json"
 RELABEL_HEADER = ("variant", "agent", "round")  # the columns relabel.csv must have
+PROBE_FILES = ("probe.csv", "attribution.csv")  # the probe stage's outs (probe/), if any
 
 
 def _evaluation(metrics: Path, name: str) -> dict:
@@ -87,16 +88,16 @@ def study_table(
     previous: Path | None = typer.Option(
         None,
         help="An earlier session's --out-dir of this study (experiments.json, relabel.csv, "
-        "curves/): variants with no result in --exp-json are carried from it.",
+        "curves/, <variant>/): variants with no result in --exp-json are carried from it.",
     ),
 ) -> None:
     """The study table: every declared variant in the declared order, the losers included.
 
     Each finished experiment's learning curves are kept in ``curves/<variant>/`` beside
-    the table, so that a later session on another machine (DVC's experiment refs stay in
-    the clone that ran them) can carry the variant with ``--previous``. Everything is
-    read and checked first; on bad input the command exits 2 naming the file and writes
-    nothing.
+    the table, and its probe stage's tables (if the pipeline has one) in ``<variant>/``,
+    so that a later session on another machine (DVC's experiment refs stay in the clone
+    that ran them) can carry the variant with ``--previous``. Everything is read and
+    checked first; on bad input the command exits 2 naming the file and writes nothing.
     """
     from snake_trex.io import YamlError, atomic_write_text, read_yaml
     from snake_trex.report.study import (
@@ -182,6 +183,15 @@ def study_table(
     for variant, named in curve_texts.items():
         for name, text in named.items():
             texts[f"curves/{variant}/{name}.tsv"] = text
+    for variant in done:  # the probe stage's tables, where the study's pipeline has one
+        for name in PROBE_FILES:
+            if records[variant].get("carried"):
+                kept = previous / variant / name if previous is not None else None
+                text = kept.read_text(encoding="utf-8") if kept and kept.is_file() else None
+            else:
+                text = _text_at_rev(study.parent, records[variant].get("rev"), f"probe/{name}")
+            if text is not None:
+                texts[f"{variant}/{name}"] = text
     for name, text in texts.items():
         atomic_write_text(out_dir / name, text)
     if curves:
