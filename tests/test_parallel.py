@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -68,28 +70,84 @@ def test_stop_forwards_the_signal_and_waits() -> None:
     assert runs[0].returncode == -signal.SIGTERM
 
 
-def _tiny_repo(root: Path) -> None:
+QUICK = """\
+import os
+from pathlib import Path
+
+with open("quick_runs", "a") as runs:  # one character per run of the stage
+    runs.write(".")
+Path("quick.txt").write_text("y")
+Path("quick_group").write_text(str(os.getpgid(0)))  # the stage's process group
+"""
+
+SLOW = """\
+import os
+import time
+from pathlib import Path
+
+Path("started.tmp").write_text(str(os.getpgid(0)))  # the stage's process group
+os.replace("started.tmp", "started")
+end = time.time() + 60
+while Path("hold").exists() and time.time() < end:  # held until the test lets it go
+    time.sleep(0.05)
+Path("slow.txt").write_text("x")
+"""
+
+
+@pytest.fixture(scope="module")
+def dvc_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A ``.dvc`` directory of ``dvc init --no-scm``, made once (the command takes seconds)."""
+    root = tmp_path_factory.mktemp("dvc-init")
     subprocess.run(["dvc", "init", "--no-scm", "-q"], cwd=root, check=True)
+    return root / ".dvc"
+
+
+def _tiny_repo(root: Path, dvc_dir: Path) -> None:
+    """Two independent stages: 'quick', and 'slow', which waits while ``hold`` exists."""
+    shutil.copytree(dvc_dir, root / ".dvc")
+    (root / "quick.py").write_text(QUICK)
+    (root / "slow.py").write_text(SLOW)
     (root / "dvc.yaml").write_text(
         "stages:\n"
-        "  slow:\n"
-        "    cmd: python -c \"import time; time.sleep(60); open('slow.txt', 'w').write('x')\"\n"
-        "    outs: [slow.txt]\n"
         "  quick:\n"
-        "    cmd: python -c \"open('quick.txt', 'w').write('y')\"\n"
+        "    cmd: python quick.py\n"
         "    outs: [quick.txt]\n"
+        "  slow:\n"
+        "    cmd: python slow.py\n"
+        "    outs: [slow.txt]\n"
     )
 
 
+def _running_in_group(group: int) -> list[str]:
+    """The processes of process group ``group`` that still run (not zombies)."""
+    ps = subprocess.run(["ps", "-eo", "pgid=,stat=,args="], capture_output=True, text=True)
+    rows = [line.split(None, 2) for line in ps.stdout.splitlines()]
+    return [" ".join(r) for r in rows if int(r[0]) == group and not r[1].startswith("Z")]
+
+
+def _group_of(marker: Path, proc: subprocess.Popen, deadline: float) -> int:
+    """The process group a stage wrote to ``marker``, once it has (``run-pipeline`` runs)."""
+    while not marker.exists() and proc.poll() is None and time.time() < deadline:
+        time.sleep(0.05)
+    assert marker.exists(), f"no stage wrote {marker.name}"
+    return int(marker.read_text())
+
+
 @pytest.mark.slow
-def test_run_pipeline_interrupt_leaves_no_process_and_resumes(tmp_path: Path) -> None:
-    _tiny_repo(tmp_path)
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGHUP], ids=lambda s: s.name)
+def test_run_pipeline_interrupt_leaves_no_process_and_resumes(
+    tmp_path: Path, dvc_dir: Path, signum: signal.Signals
+) -> None:
+    _tiny_repo(tmp_path, dvc_dir)
+    (tmp_path / "hold").touch()
     env = {**os.environ, "PATH": f"{Path(sys.executable).parent}:{os.environ['PATH']}"}
     cmd = [
         sys.executable,
         "-m",
         "snake_trex.cli",
         "run-pipeline",
+        "--jobs",
+        "2",
         "--root",
         str(tmp_path),
         "--timing",
@@ -98,22 +156,36 @@ def test_run_pipeline_interrupt_leaves_no_process_and_resumes(tmp_path: Path) ->
         str(tmp_path / "logs"),
     ]
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    deadline = time.time() + 60
-    while not (tmp_path / "quick.txt").exists() and time.time() < deadline:
-        time.sleep(0.2)
-    time.sleep(2.0)  # 'slow' is running now
-    proc.send_signal(signal.SIGTERM)
-    _, err = proc.communicate(timeout=60)
-    assert proc.returncode == 128 + signal.SIGTERM, err
-    assert "interrupted (SIGTERM)" in err and "again to resume" in err and "Traceback" not in err
-    timing = json.loads((tmp_path / "timing.json").read_text())
-    assert timing["interrupted"] is True
-    # no stage process is left: nothing sleeps in the repository any more
-    ps = subprocess.run(["ps", "-eo", "args"], capture_output=True, text=True).stdout
-    assert "time.sleep(60)" not in ps
-    assert not (tmp_path / "slow.txt").exists()
-    # DVC's state is consistent: 'quick' is up to date, 'slow' is what is left to do
-    status = subprocess.run(
-        ["dvc", "status"], cwd=tmp_path, capture_output=True, text=True, env=env
-    )
-    assert "slow" in status.stdout and "quick" not in status.stdout
+    groups: list[int] = []
+    try:
+        deadline = time.time() + 60
+        groups.append(_group_of(tmp_path / "started", proc, deadline))  # 'slow' runs
+        groups.append(_group_of(tmp_path / "quick_group", proc, deadline))
+        while _running_in_group(groups[1]) and time.time() < deadline:
+            time.sleep(0.05)  # 'quick' has finished: its dvc has committed it and exited
+        proc.send_signal(signum)
+        _, err = proc.communicate(timeout=60)
+        assert proc.returncode == 128 + signum, err
+        assert f"interrupted ({signum.name})" in err and "stopped slow;" in err, err
+        assert "again to resume" in err and "Traceback" not in err
+        timing = json.loads((tmp_path / "timing.json").read_text())
+        assert timing["interrupted"] is True
+        codes = {s["stage"]: s["returncode"] for s in timing["stages"]}
+        assert codes["quick"] == 0 and codes["slow"] != 0
+        assert _running_in_group(groups[0]) == []  # dvc and the stage command have ended
+        assert not (tmp_path / "slow.txt").exists()
+        # a second run resumes: 'slow' runs (not held now); 'quick', which DVC committed,
+        # is not run again
+        (tmp_path / "hold").unlink()
+        again = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=120)
+        assert again.returncode == 0, again.stderr
+        assert (tmp_path / "slow.txt").read_text() == "x"
+        assert (tmp_path / "quick_runs").read_text() == "."
+        assert json.loads((tmp_path / "timing.json").read_text())["interrupted"] is False
+    finally:  # a failed test leaves no process behind either
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+        for group in groups:
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(group, signal.SIGKILL)

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
+import signal
 import sys
 import time
 from pathlib import Path
@@ -11,6 +13,9 @@ from pathlib import Path
 import typer
 
 from snake_trex.commands._common import fail, setup_logging
+
+INTERRUPTS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+"""The signals that stop a run (Ctrl-C, ``kill`` / ``timeout``, a closed terminal)."""
 
 
 def run_pipeline(
@@ -26,13 +31,13 @@ def run_pipeline(
     Each stage runs as its own `dvc repro --single-item` process, started as soon as the
     stages it depends on are done, so dvc.lock, the cache and the run-cache are DVC's own;
     progress goes to the terminal, each stage's output to --logs, wall times to --timing.
-    A stage already up to date takes a second. On Ctrl-C / SIGTERM the signal is passed
-    to the running stages, they are awaited, and a rerun resumes where it stopped.
-    Exit codes: 0 done, 2 a stage failed or bad input, 130 / 143 interrupted.
+    A stage already up to date takes a second. On Ctrl-C / SIGTERM / SIGHUP (a closed
+    terminal) the signal is passed to the running stages, they are awaited, and a rerun
+    resumes where it stopped.
+    Exit codes: 0 done, 2 a stage failed or bad input, 128 + the signal (129 SIGHUP,
+    130 SIGINT, 143 SIGTERM) interrupted.
     """
     setup_logging()
-    import signal
-
     from snake_trex.pipeline.parallel import (
         Stop,
         dvc_launcher,
@@ -47,9 +52,7 @@ def run_pipeline(
     start = time.time()
     load = os.getloadavg()
     stop = Stop()
-    previous = {
-        s: signal.signal(s, lambda n, _f: stop.set(n)) for s in (signal.SIGINT, signal.SIGTERM)
-    }
+    previous = {s: signal.signal(s, lambda n, _f: stop.set(n)) for s in INTERRUPTS}
     try:
         runs = schedule(stage_graph(root), dvc_launcher(root, (dvc,), root / logs), jobs, stop=stop)
     finally:
@@ -66,12 +69,15 @@ def run_pipeline(
     )
     if stop.is_set():
         stopped = [r.stage for r in runs if r.returncode != 0]
-        typer.echo(
-            f"interrupted ({stop.signum.name}) after {time.time() - start:.0f} s: stopped "
-            f"{', '.join(stopped) or 'no running stage'}; {sum(r.returncode == 0 for r in runs)} "
-            "stages finished and are kept. Run the same command again to resume.",
-            err=True,
-        )
+        # after SIGHUP the terminal may be gone: the message is lost, the exit code is not
+        with contextlib.suppress(OSError):
+            typer.echo(
+                f"interrupted ({stop.signum.name}) after {time.time() - start:.0f} s: stopped "
+                f"{', '.join(stopped) or 'no running stage'}; "
+                f"{sum(r.returncode == 0 for r in runs)} stages finished and are kept. "
+                "Run the same command again to resume.",
+                err=True,
+            )
         raise typer.Exit(128 + int(stop.signum))
     bad = [r.stage for r in runs if r.returncode != 0]
     if bad:

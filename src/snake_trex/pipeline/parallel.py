@@ -9,8 +9,8 @@ DVC: each process is an ordinary ``dvc repro`` of one stage, so caching, ``dvc.l
 and the run-cache behave as in a serial run, and a serial ``dvc repro`` afterwards
 finds nothing to do.
 
-Interrupts: when ``stop`` is set (``run-pipeline`` sets it on SIGINT / SIGTERM), no new
-stage starts and the signal is forwarded to every running stage's process group
+Interrupts: when ``stop`` is set (``run-pipeline`` sets it on SIGINT, SIGTERM and SIGHUP),
+no new stage starts and the signal is forwarded to every running stage's process group
 (``dvc`` and the stage command under it); the scheduler waits for them to exit, so no
 process is left running and DVC, which commits a stage only when its command finished,
 stays consistent: the next run resumes with the unfinished stages.
