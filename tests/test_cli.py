@@ -715,3 +715,42 @@ def test_drex_end_to_end_noise_rollouts_then_reward_nets(tmp_path: Path) -> None
     train(thesis_params, "pair", "without")
     assert with_file["n_tuples_per_family"] == {"checkpoints": math.ceil(10 * 10 / 2)}
     assert (tmp_path / "with_file.pt").read_bytes() == (tmp_path / "without.pt").read_bytes()
+
+
+# ------------------------------------------------------------------ a task without x
+
+
+NO_X_COMMANDS = {  # each command that makes environments, and the output it must not write
+    "demonstrate": (["--out", "{tmp}/out"], "out"),
+    "rollout": (["--checkpoints", "{tmp}/ckpts", "--out", "{tmp}/out.npz"], "out.npz"),
+    "rollout-noise": (["--checkpoints", "{tmp}/ckpts", "--out", "{tmp}/out.npz"], "out.npz"),
+    "train-policy": (
+        ["--approach", "trex_pair", "--agent", "0", "--reward-dir", "{tmp}/none", "--out",
+         "{tmp}/out"],
+        "out",
+    ),
+    "train-control": (["--kind", "ground_truth", "--out", "{tmp}/out"], "out"),
+    "evaluate-policy": (["--policy", "{tmp}/ckpts", "--out", "{tmp}/out.json"], "out.json"),
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("command", list(NO_X_COMMANDS))
+def test_a_task_without_x_position_stops_every_command_that_makes_envs(
+    tmp_path: Path, command: str
+) -> None:
+    """Caught where the command makes its environments (no pre-check): one line, exit 2,
+    before any training, roll-out or output, and before the checkpoints (junk) are read."""
+    overrides = {"env": {"task": "Reacher-v5"}, "rollout": {"workers": 1}}
+    hopper = read_yaml(ROOT / "calibration" / "params" / "hopper_trex.yaml")
+    params = tmp_path / "reacher.yaml"
+    params.write_text(yaml.safe_dump(merge_overrides(hopper, overrides)))
+    (tmp_path / "ckpts").mkdir()
+    for name in ("ckpt_00001000.zip", "ckpt_00001000.vecnormalize.pkl"):
+        (tmp_path / "ckpts" / name).write_bytes(b"junk")
+    (tmp_path / "ckpts" / "agent.json").write_text("{}")
+    options, output = NO_X_COMMANDS[command]
+    args = [a.format(tmp=tmp_path) for a in options]
+    result = runner.invoke(app, [command, "--params", str(params), *args])
+    assert result.exit_code == 2, result.output
+    assert result.output == "error: env.task: task 'Reacher-v5' has no x position\n"
+    assert not (tmp_path / output).exists() and not (tmp_path / "out.partial").exists()

@@ -15,7 +15,13 @@ from hypothesis.extra.numpy import arrays
 from stable_baselines3.common.running_mean_std import RunningMeanStd
 
 from snake_trex.config import ConfigError, parse_params
-from snake_trex.envs.tasks import TaskError, XDistance, check_task_id, make_task_env
+from snake_trex.envs.tasks import (
+    TaskError,
+    XDistance,
+    check_task_id,
+    check_x_position,
+    make_task_env,
+)
 from snake_trex.preference.approaches import dataset_from_pool, get_approach, return_ranks
 from snake_trex.preference.prefnet import PrefNet, PrefNetFileError, load_prefnet, save_prefnet
 from snake_trex.preference.subtrajectories import sample_subtrajectories
@@ -63,6 +69,25 @@ def test_task_ids_are_checked_without_making_the_env() -> None:
         make_task_env("Reacher-v5")
     with pytest.raises(TaskError, match="takes no environment options"):
         make_task_env("Hopper-v5", episode_length=5)
+
+
+@pytest.mark.parametrize(
+    ("task", "measurable"),
+    [("HalfCheetah-v5", True), ("Swimmer-v5", True), ("Reacher-v5", False),
+     ("InvertedPendulum-v5", False), ("Pusher-v5", False)],
+)  # fmt: skip
+def test_the_x_position_read_from_the_class_is_the_made_envs(task: str, measurable: bool) -> None:
+    """check_x_position (no env made) and make_task_env agree; subproc workers are not
+    started for a task without an x position (their TaskError would not reach us)."""
+    if measurable:
+        check_x_position(task)
+        make_task_env(task).close()
+        return
+    for make in (check_x_position, make_task_env):
+        with pytest.raises(TaskError, match=f"task '{task}' has no x position"):
+            make(task)
+    with pytest.raises(TaskError, match="has no x position"):
+        make_vec_env(2, {"task": task}, vec_env="subproc")
 
 
 def test_x_distance_is_the_torso_displacement() -> None:

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -22,6 +24,9 @@ def setup_logging(verbose: bool = False) -> None:
         handlers=[RichHandler(show_path=False, rich_tracebacks=False)],
         force=True,
     )
+    # PyOpenGL (offscreen MuJoCo rendering) logs at INFO that its optional accelerator
+    # is missing: noise before a command's own lines, or before its one-line error
+    logging.getLogger("OpenGL").setLevel(logging.WARNING)
 
 
 def load_params_or_exit(path: Path):  # type: ignore[no-untyped-def]
@@ -46,6 +51,20 @@ def fail(message: str) -> typer.Exit:
     """Print ``message`` as an error and return the exit to raise (code 2: bad input)."""
     typer.echo(f"error: {message}", err=True)
     return typer.Exit(2)
+
+
+@contextlib.contextmanager
+def task_envs_or_exit() -> Iterator[None]:
+    """Around the code where a command makes its environments: a task they cannot be made
+    of (:class:`~snake_trex.envs.task_ids.TaskError`, e.g. one without an x position) ends
+    in one line naming ``env.task``, exit 2. The environments are made before any step is
+    trained or rolled out and before any output is written."""
+    from snake_trex.envs.task_ids import TaskError
+
+    try:
+        yield
+    except TaskError as err:
+        raise fail(f"env.task: {err}") from None
 
 
 def load_split_or_exit(path: Path, n_train: int, n_test: int, task: str | None = None):  # type: ignore[no-untyped-def]

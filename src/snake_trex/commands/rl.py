@@ -16,6 +16,7 @@ from snake_trex.commands._common import (
     load_split_or_exit,
     read_json,
     setup_logging,
+    task_envs_or_exit,
     write_json,
     write_metrics,
 )
@@ -68,7 +69,6 @@ def demonstrate(
     """Train the PPO demonstrator on the ground-truth reward (section 4.1, table A.1)."""
     setup_logging()
     p = load_params_or_exit(params)
-    _task_obs_dim(p)  # an unmeasurable task (no x position) stops here, exit 2
     from snake_trex.envs.curriculum import TargetVelocityCurriculum
     from snake_trex.rl.demonstrator import train_demonstrator
     from snake_trex.rl.ppo_config import PPOConfig
@@ -78,15 +78,16 @@ def demonstrate(
     curriculum = (
         None if d.curriculum is None else TargetVelocityCurriculum(**d.curriculum.model_dump())
     )
-    result = train_demonstrator(
-        out,
-        ppo,
-        seed=d.seed if seed is None else seed,
-        checkpoint_every=d.checkpoint_every,
-        curriculum=curriculum,
-        env_kwargs=p.env.kwargs(),
-        progress=progress,
-    )
+    with task_envs_or_exit():
+        result = train_demonstrator(
+            out,
+            ppo,
+            seed=d.seed if seed is None else seed,
+            checkpoint_every=d.checkpoint_every,
+            curriculum=curriculum,
+            env_kwargs=p.env.kwargs(),
+            progress=progress,
+        )
     typer.echo(f"{len(result.checkpoints)} checkpoints in {out} ({result.wall_time_s:.0f} s)")
 
 
@@ -102,7 +103,6 @@ def rollout(
     """Roll every checkpoint out for one Λ-step episode (section 4.1, steps 2-4)."""
     setup_logging()
     p = load_params_or_exit(params)
-    _task_obs_dim(p)  # an unmeasurable task (no x position) stops here, exit 2
     from snake_trex.preference.trajectories import save_trajectories
     from snake_trex.rl.checkpoints import CheckpointFileError
     from snake_trex.rl.rollout import rollout_checkpoints
@@ -113,9 +113,10 @@ def rollout(
     settings = _rollout_settings(p, seed)
     start = time.perf_counter()
     try:
-        trajectories = rollout_checkpoints(
-            ckpts, settings, p.env.kwargs(), progress=progress, workers=p.rollout.workers
-        )
+        with task_envs_or_exit():
+            trajectories = rollout_checkpoints(
+                ckpts, settings, p.env.kwargs(), progress=progress, workers=p.rollout.workers
+            )
     except CheckpointFileError as err:
         raise fail(str(err)) from None
     save_trajectories(out, trajectories, task=p.env.task)
@@ -163,7 +164,6 @@ def rollout_noise(
     """
     setup_logging()
     p = load_params_or_exit(params)
-    _task_obs_dim(p)  # an unmeasurable task (no x position) stops here, exit 2
     from snake_trex.preference.trajectories import save_trajectories
     from snake_trex.rl.checkpoints import CheckpointFileError
     from snake_trex.rl.noise_rollout import NoiseSchedule, last_checkpoint, rollout_noise
@@ -173,14 +173,15 @@ def rollout_noise(
     schedule = NoiseSchedule(n.levels, n.episodes_per_level)
     start = time.perf_counter()
     try:
-        trajectories = rollout_noise(
-            ckpt,
-            schedule,
-            _rollout_settings(p, n.seed),
-            p.env.kwargs(),
-            progress=progress,
-            workers=p.rollout.workers,
-        )
+        with task_envs_or_exit():
+            trajectories = rollout_noise(
+                ckpt,
+                schedule,
+                _rollout_settings(p, n.seed),
+                p.env.kwargs(),
+                progress=progress,
+                workers=p.rollout.workers,
+            )
     except CheckpointFileError as err:
         raise fail(str(err)) from None
     save_trajectories(out, trajectories, task=p.env.task)
@@ -208,12 +209,10 @@ def _load_net(path: Path, obs_dim: int | None = None):  # type: ignore[no-untype
 
 def _task_obs_dim(p) -> int:  # type: ignore[no-untyped-def]
     """The observation size of the params' task (to refuse a reward net of another)."""
-    from snake_trex.envs.tasks import TaskError, task_shapes
+    from snake_trex.envs.tasks import task_shapes
 
-    try:
+    with task_envs_or_exit():
         return task_shapes(**p.env.kwargs())[0][0]
-    except TaskError as err:
-        raise fail(f"env.task: {err}") from None
 
 
 def _learned_reward(p, approach: str, agent: int, reward_dir: Path, demonstrations: Path):  # type: ignore[no-untyped-def]
@@ -275,19 +274,20 @@ def _train(p, reward, ppo, seed: int, agent_dir: Path, progress: bool, steps=Non
     """One agent (or control) with the policy stage's settings; its curve in its directory."""
     from snake_trex.rl.policy import train_policy as train_agent  # not the command below
 
-    return train_agent(
-        reward,
-        ppo,
-        seed=seed,
-        out_dir=agent_dir,
-        target_velocity=p.rollout.target_velocity,
-        normalize_reward=p.policy.normalize_reward,
-        env_kwargs=p.env.kwargs(),
-        progress=progress,
-        curve_path=agent_dir / CURVE_NAME,
-        total_timesteps=steps,
-        callbacks=callbacks,
-    )
+    with task_envs_or_exit():
+        return train_agent(
+            reward,
+            ppo,
+            seed=seed,
+            out_dir=agent_dir,
+            target_velocity=p.rollout.target_velocity,
+            normalize_reward=p.policy.normalize_reward,
+            env_kwargs=p.env.kwargs(),
+            progress=progress,
+            curve_path=agent_dir / CURVE_NAME,
+            total_timesteps=steps,
+            callbacks=callbacks,
+        )
 
 
 def train_policy(
@@ -363,7 +363,6 @@ def train_control(
     """A control agent through the policy stage's code: untrained, or on the true reward."""
     setup_logging()
     p = load_params_or_exit(params)
-    _task_obs_dim(p)  # an unmeasurable task (no x position) stops here, exit 2
     from snake_trex.config import CONTROL_KINDS
 
     if kind not in p.controls.kinds:
@@ -400,7 +399,6 @@ def evaluate_policy(
     start = time.perf_counter()
     setup_logging()
     p = load_params_or_exit(params)
-    _task_obs_dim(p)  # an unmeasurable task (no x position) stops here, exit 2
     from snake_trex.rl.checkpoints import CheckpointFileError
     from snake_trex.rl.policy import evaluate_agent, protocol_summary
 
@@ -410,9 +408,10 @@ def evaluate_policy(
     agent_info = read_json(policy / "agent.json")
     pol = p.policy
     try:
-        episodes = evaluate_agent(
-            ckpts[0], _rollout_settings(p, None), pol.evaluation_seeds, p.env.kwargs()
-        )
+        with task_envs_or_exit():
+            episodes = evaluate_agent(
+                ckpts[0], _rollout_settings(p, None), pol.evaluation_seeds, p.env.kwargs()
+            )
     except CheckpointFileError as err:
         raise fail(str(err)) from None
     protocols = {

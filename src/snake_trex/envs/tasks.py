@@ -14,11 +14,15 @@ absent, not faked.
 
 Checks without MuJoCo (:func:`~snake_trex.envs.task_ids.check_task_id`, used by params
 validation) and at construction (:func:`make_task_env`) raise :class:`TaskError`
-naming the task.
+naming the task; the commands turn it into one line, exit 2, where they make their
+environments. :func:`check_x_position` applies construction's x-position rule to the
+task's class alone, for environments made in other processes (SB3's ``SubprocVecEnv``),
+whose errors would not reach the caller.
 """
 
 from __future__ import annotations
 
+import inspect
 from typing import Any
 
 import gymnasium as gym
@@ -41,6 +45,7 @@ __all__ = [
     "TaskError",
     "XDistance",
     "check_task_id",
+    "check_x_position",
     "is_snake",
     "make_task_env",
     "monitor_keywords",
@@ -48,22 +53,43 @@ __all__ = [
 ]
 
 
+X_OPTION = "exclude_current_positions_from_observation"
+"""The option of the Gymnasium tasks whose root joint starts with an x position."""
+
+
+def _has_x_position(env_class: type) -> bool:
+    """Whether a Gymnasium MuJoCo task's class has an x position (``qpos[0]``): locomotion
+    tasks take :data:`X_OPTION` to leave it out of the observation; tasks without one
+    (Reacher, Pusher, the pendulums) do not take it."""
+    return X_OPTION in inspect.signature(env_class.__init__).parameters
+
+
+def check_x_position(task: str) -> None:
+    """TaskError unless ``task`` is the snake or a Gymnasium MuJoCo task with an x
+    position (:class:`XDistance`'s rule), read from the task's class: no env is made."""
+    check_task_id(task)
+    if is_snake(task):
+        return
+    from gymnasium.envs.registration import load_env_creator
+
+    if not _has_x_position(load_env_creator(gym.envs.registry[task].entry_point)):
+        raise TaskError(f"task {task!r} has no x position")
+
+
 class XDistance(gym.Wrapper):
     """Adds the step's x displacement of the torso (``distance``) to a MuJoCo task's info.
 
     The root joint's first coordinate ``qpos[0]`` is the x position of locomotion tasks
-    (HalfCheetah, Hopper, Walker2d, Ant, ...); tasks that exclude it from the observation
-    by option say so with ``_exclude_current_positions_from_observation``, which tasks
-    without an x position (Reacher, pendulums) do not have.
+    (HalfCheetah, Hopper, Walker2d, Ant, ...), the tasks that take :data:`X_OPTION`;
+    tasks without an x position (Reacher, pendulums) raise TaskError.
     """
 
     def __init__(self, env: gym.Env) -> None:
         super().__init__(env)
         base = env.unwrapped
-        if not hasattr(base, "data") or not hasattr(
-            base, "_exclude_current_positions_from_observation"
-        ):
-            raise TaskError(f"task {env.spec.id if env.spec else env!r} has no x position")
+        if not hasattr(base, "data") or not _has_x_position(type(base)):
+            task = env.spec.id if env.spec else type(base).__name__
+            raise TaskError(f"task {task!r} has no x position")
         self._data = base.data
         self._episode_distance = 0.0
 

@@ -74,13 +74,15 @@ def load_checkpoint(
     for path in (ckpt.model_path, ckpt.vecnormalize_path):
         if not path.is_file():
             raise CheckpointFileError(f"{path}: checkpoint file is missing")
+    # the environment before the files are read: a task that cannot be made (TaskError)
+    # is the params' error, whatever the checkpoint holds
+    base = venv if venv is not None else make_vec_env(1, env_kwargs)
     try:
         model = PPO.load(ckpt.model_path, device="cpu")
     except Exception as err:
         raise CheckpointFileError(
             f"{ckpt.model_path}: not a readable SB3 PPO model ({type(err).__name__})"
         ) from None
-    base = venv if venv is not None else make_vec_env(1, env_kwargs)
     for kind in ("observation", "action"):
         have = tuple(getattr(model, f"{kind}_space").shape)
         need = tuple(getattr(base, f"{kind}_space").shape)

@@ -87,12 +87,13 @@ def train_demonstrator(
         raise ValueError(
             f"checkpoint_every: {checkpoint_every} is not a multiple of n_envs={config.n_envs}"
         )
+    curriculum = curriculum or TargetVelocityCurriculum()
+    # the environments first: a task that cannot be made (TaskError) leaves no directory
+    venv = make_vec_env(config.n_envs, env_kwargs, curriculum, config.vec_env)
     out_dir = Path(out_dir)
     partial = out_dir.with_name(out_dir.name + ".partial")
     shutil.rmtree(partial, ignore_errors=True)
     partial.mkdir(parents=True)
-    curriculum = curriculum or TargetVelocityCurriculum()
-    venv = make_vec_env(config.n_envs, env_kwargs, curriculum, config.vec_env)
 
     vec_normalize = VecNormalize(
         venv, norm_obs=True, norm_reward=False, clip_obs=config.clip_obs, gamma=config.gamma

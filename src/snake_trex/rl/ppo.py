@@ -45,7 +45,7 @@ from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import SubprocVecEnv, VecEnv
 
 from snake_trex.envs.curriculum import CurriculumWrapper, TargetVelocityCurriculum
-from snake_trex.envs.tasks import SNAKE, make_task_env, monitor_keywords
+from snake_trex.envs.tasks import SNAKE, check_x_position, make_task_env, monitor_keywords
 from snake_trex.rl.ppo_config import ALLOWED_N_ENVS, PPOConfig
 from snake_trex.rl.ppo_update import LeanPPO
 from snake_trex.rl.vec_env import LeanDummyVecEnv
@@ -102,6 +102,9 @@ def make_vec_env(
         for rank in range(n_envs)
     ]
     if vec_env == "subproc":
+        # the workers make the environments; a TaskError there ends a worker with a
+        # traceback instead of reaching the caller: check the task here, without an env
+        check_x_position(dict(env_kwargs or {}).get("task", SNAKE))
         return SubprocVecEnv(fns, start_method="forkserver")
     return LeanDummyVecEnv(fns, threads=2 if vec_env == "threads" else 1)
 

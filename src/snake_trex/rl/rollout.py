@@ -23,6 +23,7 @@ path, so ``rollout.workers: 2`` keeps both cores busy there.
 
 from __future__ import annotations
 
+import itertools
 import logging
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
@@ -179,8 +180,18 @@ def _rollout_job(job: tuple[int, Checkpoint, RolloutSettings, dict]) -> Trajecto
 
 
 def _progress(items: Iterable, total: int, enabled: bool, description: str):  # type: ignore[no-untyped-def]
+    """``items`` with a progress bar that appears with the first result: a job that fails at
+    once (an environment that cannot be made) leaves only its error on the terminal."""
     if not enabled:
-        return items
+        yield from items
+        return
     from rich.progress import track
 
-    return track(items, total=total, description=description)
+    items = iter(items)
+    first = next(items, _NOTHING)
+    if first is _NOTHING:
+        return
+    yield from track(itertools.chain([first], items), total=total, description=description)
+
+
+_NOTHING = object()
