@@ -1452,6 +1452,8 @@ stages:
     - ../src/snake_trex/report/__init__.py
     - ../src/snake_trex/report/calibration.py
     - ../src/snake_trex/report/calibration_files.py
+    - ../src/snake_trex/report/calibration_render.py
+    - ../src/snake_trex/report/calibration_summary.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/curves.py
     - ../src/snake_trex/rl/ppo_config.py
@@ -2096,6 +2098,8 @@ stages:
     - ../src/snake_trex/report/__init__.py
     - ../src/snake_trex/report/calibration.py
     - ../src/snake_trex/report/calibration_files.py
+    - ../src/snake_trex/report/calibration_render.py
+    - ../src/snake_trex/report/calibration_summary.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/curves.py
     - ../src/snake_trex/rl/ppo_config.py
@@ -2134,7 +2138,7 @@ stages:
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/report/__init__.py
-    - ../src/snake_trex/report/calibration.py
+    - ../src/snake_trex/report/calibration_page.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/ppo_config.py
     outs:

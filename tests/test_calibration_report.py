@@ -14,14 +14,14 @@ from conftest import ROOT
 from snake_trex.cli import app
 from snake_trex.commands.calibration import OUTPUTS
 from snake_trex.config import merge_overrides, read_yaml
-from snake_trex.report.calibration import (
-    CSV_COLUMNS,
+from snake_trex.report.calibration_files import load_task
+from snake_trex.report.calibration_render import CSV_COLUMNS
+from snake_trex.report.calibration_summary import (
     AgentRow,
     demonstration_summary,
     goal_verdict,
     learned_return_end,
 )
-from snake_trex.report.calibration_files import load_task
 from snake_trex.rl.curves import format_curve
 
 runner = CliRunner()
@@ -145,7 +145,7 @@ def test_learned_return_end_is_the_mean_of_the_last_ten_episodes() -> None:
 
 
 def test_agent_rows(tmp_path: Path) -> None:
-    from snake_trex.report.calibration import agent_rows
+    from snake_trex.report.calibration_summary import agent_rows
 
     inputs = load_task(make_results(tmp_path), TASK)
     rows = agent_rows(TASK, inputs.agents, inputs.learned_returns)
@@ -324,7 +324,7 @@ def test_bad_params_exit_2_and_write_nothing(tmp_path: Path) -> None:
 
 
 def test_ranking_rows_measure_extrapolation_above_the_best_training_demonstration() -> None:
-    from snake_trex.report.calibration import ranking_rows
+    from snake_trex.report.calibration_summary import ranking_rows
 
     nets = [
         {"spearman_train": 0.9, "spearman_test": 0.5, "predicted_returns": [1, 2, 3, 4, 5, 2]},

@@ -60,7 +60,7 @@ def calibration_page(
 ) -> None:
     """The calibration results page: every task's section under one header."""
     from snake_trex.io import atomic_write_text
-    from snake_trex.report.calibration import render_page
+    from snake_trex.report.calibration_page import render_page
 
     texts = []
     for path in sections:

@@ -1,4 +1,6 @@
-"""The calibration report's I/O: reading the metric files (:mod:`~snake_trex.report.calibration`).
+"""The calibration report's I/O: one task's metric files read into
+:class:`~snake_trex.report.calibration_summary.TaskInputs` (for
+:mod:`~snake_trex.report.calibration`).
 
 Every problem raises :class:`~snake_trex.io.FileProblem` naming the file: a missing
 directory or file, malformed JSON, a metrics file of an unexpected shape.
@@ -13,14 +15,22 @@ from pathlib import Path
 from typing import Any
 
 from snake_trex.io import FileProblem
-from snake_trex.report.calibration import (
-    PROTOCOLS,
-    SUMMARY_KEYS,
+from snake_trex.report.calibration_summary import (
     AgentMetrics,
     ControlMetrics,
     TaskInputs,
     setting_key,
 )
+
+SUMMARY_KEYS = (
+    "distance_mean",
+    "distance_std",
+    "ground_truth_return_mean",
+    "ground_truth_return_std",
+)
+"""Keys every protocol summary of an evaluate-policy file must hold (numbers)."""
+
+PROTOCOLS = ("mean_action", "sampled")
 
 
 def read_json_file(path: Path) -> Any:
