@@ -10,15 +10,13 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/rl.py
       - src/snake_trex/config.py
       - src/snake_trex/envs
       - src/snake_trex/io.py
-      - src/snake_trex/pipeline/__init__.py
-      - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference/__init__.py
       - src/snake_trex/preference/train_config.py
-      - src/snake_trex/preference/trajectories.py
       - src/snake_trex/rl/__init__.py
       - src/snake_trex/rl/checkpoints.py
       - src/snake_trex/rl/curves.py
@@ -45,6 +43,8 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_metrics.py
+      - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/rl.py
       - src/snake_trex/config.py
       - src/snake_trex/envs
@@ -61,8 +61,8 @@ stages:
       - src/snake_trex/rl/ppo_config.py
       - src/snake_trex/rl/ppo_maths.py
       - src/snake_trex/rl/ppo_update.py
-      - src/snake_trex/rl/vec_env.py
       - src/snake_trex/rl/rollout.py
+      - src/snake_trex/rl/vec_env.py
     params:
       - env
       - rollout
@@ -90,6 +90,9 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_demonstrations.py
+      - src/snake_trex/commands/_metrics.py
+      - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/reward.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
@@ -120,6 +123,9 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_demonstrations.py
+      - src/snake_trex/commands/_metrics.py
+      - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/reward.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
@@ -156,12 +162,12 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_demonstrations.py
+      - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/rl.py
       - src/snake_trex/config.py
       - src/snake_trex/envs
       - src/snake_trex/io.py
-      - src/snake_trex/pipeline/__init__.py
-      - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference/__init__.py
       - src/snake_trex/preference/approaches.py
       - src/snake_trex/preference/labels.py
@@ -200,6 +206,8 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_metrics.py
+      - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/rl.py
       - src/snake_trex/config.py
       - src/snake_trex/envs
@@ -233,14 +241,12 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/rl.py
       - src/snake_trex/config.py
       - src/snake_trex/envs
       - src/snake_trex/io.py
-      - src/snake_trex/pipeline/__init__.py
-      - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference/__init__.py
-      - src/snake_trex/preference/prefnet.py
       - src/snake_trex/preference/train_config.py
       - src/snake_trex/preference/trajectories.py
       - src/snake_trex/rl
@@ -265,6 +271,8 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_metrics.py
+      - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/rl.py
       - src/snake_trex/config.py
       - src/snake_trex/envs
@@ -300,13 +308,13 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_demonstrations.py
+      - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/evaluation.py
       - src/snake_trex/config.py
       - src/snake_trex/envs
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
-      - src/snake_trex/pipeline/__init__.py
-      - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference/__init__.py
       - src/snake_trex/preference/prefnet.py
       - src/snake_trex/preference/train_config.py
@@ -332,6 +340,7 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/report.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
@@ -343,7 +352,6 @@ stages:
       - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference/__init__.py
       - src/snake_trex/preference/train_config.py
-      - src/snake_trex/preference/trajectories.py
       - src/snake_trex/report
       - src/snake_trex/rl/__init__.py
       - src/snake_trex/rl/ppo_config.py
@@ -367,6 +375,7 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/report.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
@@ -378,7 +387,6 @@ stages:
       - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference/__init__.py
       - src/snake_trex/preference/train_config.py
-      - src/snake_trex/preference/trajectories.py
       - src/snake_trex/report
       - src/snake_trex/rl/__init__.py
       - src/snake_trex/rl/curves.py
@@ -409,20 +417,11 @@ stages:
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
       - src/snake_trex/commands/compare.py
-      - src/snake_trex/config.py
-      - src/snake_trex/envs/__init__.py
-      - src/snake_trex/envs/input_groups.py
-      - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
       - src/snake_trex/pipeline/__init__.py
       - src/snake_trex/pipeline/provenance.py
-      - src/snake_trex/preference/__init__.py
-      - src/snake_trex/preference/train_config.py
-      - src/snake_trex/preference/trajectories.py
       - src/snake_trex/report
-      - src/snake_trex/rl/__init__.py
-      - src/snake_trex/rl/ppo_config.py
     outs:
       - repro/comparison.md:
           cache: false
@@ -439,15 +438,13 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/media.py
       - src/snake_trex/config.py
       - src/snake_trex/envs
       - src/snake_trex/io.py
-      - src/snake_trex/pipeline/__init__.py
-      - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference/__init__.py
       - src/snake_trex/preference/train_config.py
-      - src/snake_trex/preference/trajectories.py
       - src/snake_trex/report/__init__.py
       - src/snake_trex/report/media.py
       - src/snake_trex/rl
@@ -473,6 +470,7 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/evaluation.py
       - src/snake_trex/config.py
       - src/snake_trex/envs/__init__.py
@@ -480,11 +478,8 @@ stages:
       - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation
       - src/snake_trex/io.py
-      - src/snake_trex/pipeline/__init__.py
-      - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference/__init__.py
       - src/snake_trex/preference/train_config.py
-      - src/snake_trex/preference/trajectories.py
       - src/snake_trex/report
       - src/snake_trex/rl/__init__.py
       - src/snake_trex/rl/ppo_config.py
@@ -512,20 +507,10 @@ stages:
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
       - src/snake_trex/commands/report.py
-      - src/snake_trex/config.py
-      - src/snake_trex/envs/__init__.py
-      - src/snake_trex/envs/input_groups.py
-      - src/snake_trex/envs/task_ids.py
-      - src/snake_trex/evaluation
       - src/snake_trex/io.py
       - src/snake_trex/pipeline/__init__.py
       - src/snake_trex/pipeline/provenance.py
-      - src/snake_trex/preference/__init__.py
-      - src/snake_trex/preference/train_config.py
-      - src/snake_trex/preference/trajectories.py
       - src/snake_trex/report
-      - src/snake_trex/rl/__init__.py
-      - src/snake_trex/rl/ppo_config.py
     outs:
       - repro/results.md:
           cache: false

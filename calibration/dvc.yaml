@@ -15,6 +15,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -26,11 +27,8 @@ stages:
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/envs/tasks.py
     - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
     - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/checkpoints.py
     - ../src/snake_trex/rl/curves.py
@@ -56,6 +54,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -112,6 +112,9 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -152,6 +155,9 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -201,6 +207,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -212,8 +220,6 @@ stages:
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/envs/tasks.py
     - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
@@ -260,6 +266,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -320,6 +328,9 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -360,6 +371,9 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -406,6 +420,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -417,8 +433,6 @@ stages:
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/envs/tasks.py
     - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
@@ -465,6 +479,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -524,6 +540,9 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -564,6 +583,9 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -610,6 +632,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -621,8 +645,6 @@ stages:
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/envs/tasks.py
     - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
@@ -669,6 +691,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -728,6 +752,9 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -768,6 +795,9 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -814,6 +844,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -825,8 +857,6 @@ stages:
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/envs/tasks.py
     - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
@@ -873,6 +903,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -932,6 +964,9 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -972,6 +1007,9 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1018,6 +1056,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1029,8 +1069,6 @@ stages:
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/envs/tasks.py
     - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
@@ -1077,6 +1115,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1136,6 +1176,9 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1176,6 +1219,9 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1222,6 +1268,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1233,8 +1281,6 @@ stages:
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/envs/tasks.py
     - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
@@ -1281,6 +1327,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1335,6 +1383,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1346,8 +1395,6 @@ stages:
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/envs/tasks.py
     - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
@@ -1385,6 +1432,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1438,17 +1487,15 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/calibration.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
     - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/report/__init__.py
     - ../src/snake_trex/report/calibration.py
     - ../src/snake_trex/report/calibration_files.py
@@ -1477,6 +1524,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1488,11 +1536,8 @@ stages:
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/envs/tasks.py
     - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
     - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/checkpoints.py
     - ../src/snake_trex/rl/curves.py
@@ -1518,6 +1563,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1574,6 +1621,9 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1614,6 +1664,9 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1663,6 +1716,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1674,8 +1729,6 @@ stages:
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/envs/tasks.py
     - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
@@ -1722,6 +1775,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1782,6 +1837,9 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1822,6 +1880,9 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/reward.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1868,6 +1929,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1879,8 +1942,6 @@ stages:
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/envs/tasks.py
     - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
     - ../src/snake_trex/preference/approaches.py
     - ../src/snake_trex/preference/labels.py
@@ -1927,6 +1988,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1981,6 +2044,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -1992,8 +2056,6 @@ stages:
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/envs/tasks.py
     - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
@@ -2031,6 +2093,8 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
@@ -2084,17 +2148,15 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/calibration.py
     - ../src/snake_trex/config.py
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
     - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/report/__init__.py
     - ../src/snake_trex/report/calibration.py
     - ../src/snake_trex/report/calibration_files.py
@@ -2127,20 +2189,9 @@ stages:
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
     - ../src/snake_trex/commands/calibration.py
-    - ../src/snake_trex/config.py
-    - ../src/snake_trex/envs/__init__.py
-    - ../src/snake_trex/envs/input_groups.py
-    - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
-    - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/report/__init__.py
     - ../src/snake_trex/report/calibration_page.py
-    - ../src/snake_trex/rl/__init__.py
-    - ../src/snake_trex/rl/ppo_config.py
     outs:
     - results/results.md:
         cache: false

@@ -86,6 +86,44 @@ def test_lazy_imports_inside_the_command_count() -> None:
     assert "src/snake_trex/commands/rl.py" not in files
 
 
+def _reached(command: str) -> set[str]:
+    return {str(f.relative_to(ROOT)) for f in required_files(COMMANDS[command])}
+
+
+def test_registering_the_commands_reaches_no_steps_code() -> None:
+    # The CLI imports every command module, so their top-level imports are in every
+    # stage's deps: only the shared helpers may be there, not config.py, the trajectory
+    # file or provenance (docs/pipeline.md, "What a stage depends on").
+    import ast
+
+    from snake_trex.pipeline.deps import reached_modules
+
+    reached = reached_modules([(ast.parse("import snake_trex.cli"), "snake_trex")])
+    commands = {m for m in reached if m.startswith("snake_trex.commands.")}
+    assert {m.rsplit(".", 1)[1] for m in commands if m.rsplit(".", 1)[1].startswith("_")} == {
+        "_common"
+    }
+    assert reached - commands == {
+        "snake_trex",
+        "snake_trex.cli",
+        "snake_trex.commands",
+        "snake_trex.io",
+    }
+
+
+def test_a_stage_depends_on_the_helpers_it_calls() -> None:
+    # calibration-report reads --params, calibration-page (same module) does not
+    page, report = _reached("calibration-page"), _reached("calibration-report")
+    for f in ("src/snake_trex/config.py", "src/snake_trex/commands/_params.py"):
+        assert f in report and f not in page
+    assert "src/snake_trex/report/calibration_page.py" in page
+    assert "src/snake_trex/report/calibration_summary.py" not in page
+    # evaluate-ranking reads demonstrations and writes metrics; make-tables does neither
+    ranking, tables = _reached("evaluate-ranking"), _reached("make-tables")
+    for f in ("preference/trajectories.py", "commands/_demonstrations.py", "commands/_metrics.py"):
+        assert f"src/snake_trex/{f}" in ranking and f"src/snake_trex/{f}" not in tables
+
+
 def test_every_output_lies_under_the_outputs_provenance_ignores() -> None:
     # provenance.git_commit does not call HEAD dirty for changes under PIPELINE_OUTPUTS;
     # an output elsewhere would make every later stage's record "-dirty" in a run.

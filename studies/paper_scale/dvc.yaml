@@ -12,6 +12,7 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -23,11 +24,8 @@ stages:
     - ../../src/snake_trex/envs/task_ids.py
     - ../../src/snake_trex/envs/tasks.py
     - ../../src/snake_trex/io.py
-    - ../../src/snake_trex/pipeline/__init__.py
-    - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
     - ../../src/snake_trex/preference/train_config.py
-    - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py
     - ../../src/snake_trex/rl/checkpoints.py
     - ../../src/snake_trex/rl/curves.py
@@ -51,6 +49,8 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_metrics.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -100,6 +100,9 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_demonstrations.py
+    - ../../src/snake_trex/commands/_metrics.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/reward.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -139,6 +142,9 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_demonstrations.py
+    - ../../src/snake_trex/commands/_metrics.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/reward.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -181,6 +187,8 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_demonstrations.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -192,8 +200,6 @@ stages:
     - ../../src/snake_trex/envs/task_ids.py
     - ../../src/snake_trex/envs/tasks.py
     - ../../src/snake_trex/io.py
-    - ../../src/snake_trex/pipeline/__init__.py
-    - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
     - ../../src/snake_trex/preference/approaches.py
     - ../../src/snake_trex/preference/labels.py
@@ -242,6 +248,8 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_metrics.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -296,6 +304,7 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -307,8 +316,6 @@ stages:
     - ../../src/snake_trex/envs/task_ids.py
     - ../../src/snake_trex/envs/tasks.py
     - ../../src/snake_trex/io.py
-    - ../../src/snake_trex/pipeline/__init__.py
-    - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
@@ -364,6 +371,8 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_metrics.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -418,6 +427,8 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_demonstrations.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/evaluation.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -433,8 +444,6 @@ stages:
     - ../../src/snake_trex/evaluation/attribution.py
     - ../../src/snake_trex/evaluation/probe.py
     - ../../src/snake_trex/io.py
-    - ../../src/snake_trex/pipeline/__init__.py
-    - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
     - ../../src/snake_trex/preference/prefnet.py
     - ../../src/snake_trex/preference/train_config.py
@@ -474,6 +483,7 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/study.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -482,11 +492,8 @@ stages:
     - ../../src/snake_trex/evaluation/__init__.py
     - ../../src/snake_trex/evaluation/controls.py
     - ../../src/snake_trex/io.py
-    - ../../src/snake_trex/pipeline/__init__.py
-    - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
     - ../../src/snake_trex/preference/train_config.py
-    - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/report/__init__.py
     - ../../src/snake_trex/report/study.py
     - ../../src/snake_trex/rl/__init__.py

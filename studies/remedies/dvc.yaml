@@ -12,6 +12,7 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -23,11 +24,8 @@ stages:
     - ../../src/snake_trex/envs/task_ids.py
     - ../../src/snake_trex/envs/tasks.py
     - ../../src/snake_trex/io.py
-    - ../../src/snake_trex/pipeline/__init__.py
-    - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
     - ../../src/snake_trex/preference/train_config.py
-    - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py
     - ../../src/snake_trex/rl/checkpoints.py
     - ../../src/snake_trex/rl/curves.py
@@ -51,6 +49,8 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_metrics.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -96,6 +96,8 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_metrics.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -145,6 +147,9 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_demonstrations.py
+    - ../../src/snake_trex/commands/_metrics.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/reward.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -184,6 +189,9 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_demonstrations.py
+    - ../../src/snake_trex/commands/_metrics.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/reward.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -226,6 +234,8 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_demonstrations.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -237,8 +247,6 @@ stages:
     - ../../src/snake_trex/envs/task_ids.py
     - ../../src/snake_trex/envs/tasks.py
     - ../../src/snake_trex/io.py
-    - ../../src/snake_trex/pipeline/__init__.py
-    - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
     - ../../src/snake_trex/preference/approaches.py
     - ../../src/snake_trex/preference/labels.py
@@ -287,6 +295,8 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_metrics.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -341,6 +351,7 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -352,8 +363,6 @@ stages:
     - ../../src/snake_trex/envs/task_ids.py
     - ../../src/snake_trex/envs/tasks.py
     - ../../src/snake_trex/io.py
-    - ../../src/snake_trex/pipeline/__init__.py
-    - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
@@ -409,6 +418,8 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_metrics.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -463,6 +474,8 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_demonstrations.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/evaluation.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -478,8 +491,6 @@ stages:
     - ../../src/snake_trex/evaluation/attribution.py
     - ../../src/snake_trex/evaluation/probe.py
     - ../../src/snake_trex/io.py
-    - ../../src/snake_trex/pipeline/__init__.py
-    - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
     - ../../src/snake_trex/preference/prefnet.py
     - ../../src/snake_trex/preference/train_config.py
@@ -519,6 +530,7 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/study.py
     - ../../src/snake_trex/config.py
     - ../../src/snake_trex/envs/__init__.py
@@ -527,11 +539,8 @@ stages:
     - ../../src/snake_trex/evaluation/__init__.py
     - ../../src/snake_trex/evaluation/controls.py
     - ../../src/snake_trex/io.py
-    - ../../src/snake_trex/pipeline/__init__.py
-    - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
     - ../../src/snake_trex/preference/train_config.py
-    - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/report/__init__.py
     - ../../src/snake_trex/report/study.py
     - ../../src/snake_trex/rl/__init__.py

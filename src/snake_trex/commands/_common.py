@@ -1,4 +1,10 @@
-"""Helpers shared by the ``repro`` stage commands: parameters, logging, atomic JSON."""
+"""Helpers shared by the ``repro`` stage commands: options, errors, logging, JSON files.
+
+Every command module imports this at its top, and the CLI imports every command module,
+so every stage depends on this file: it reaches no step's code. Helpers that do are
+modules of their own, imported inside the commands that use them (``_params``,
+``_demonstrations``, ``_metrics``; docs/pipeline.md, "What a stage depends on").
+"""
 
 from __future__ import annotations
 
@@ -24,44 +30,10 @@ def setup_logging(verbose: bool = False) -> None:
     )
 
 
-def load_params_or_exit(path: Path):  # type: ignore[no-untyped-def]
-    """Validated parameters, or a one-line error and exit code 2."""
-    from snake_trex.config import ConfigError, load_params
-
-    try:
-        return load_params(path)
-    except ConfigError as err:
-        typer.echo(f"error: {err}", err=True)
-        raise typer.Exit(2) from None
-
-
-def check_approach(params, approach: str) -> None:  # type: ignore[no-untyped-def]
-    """Exit 2 unless ``approach`` is one of ``reward_net.approaches``."""
-    if approach not in params.reward_net.approaches:
-        known = ", ".join(params.reward_net.approaches)
-        raise fail(f"--approach: {approach!r} is not in reward_net.approaches ({known})")
-
-
 def fail(message: str) -> typer.Exit:
     """Print ``message`` as an error and return the exit to raise (code 2: bad input)."""
     typer.echo(f"error: {message}", err=True)
     return typer.Exit(2)
-
-
-def load_split_or_exit(path: Path, n_train: int, n_test: int, task: str | None = None):  # type: ignore[no-untyped-def]
-    """The train / test demonstrations of ``path`` (section 4.1), or exit 2 naming the file
-    (also when they were rolled out on another ``task`` than the parameters')."""
-    from snake_trex.preference.trajectories import (
-        TrajectoryFileError,
-        load_trajectories,
-        split_train_test,
-    )
-
-    try:
-        trajectories = load_trajectories(path, task)
-        return split_train_test(trajectories, n_train, n_test)
-    except (TrajectoryFileError, ValueError) as err:
-        raise fail(f"{path}: {err}" if str(path) not in str(err) else str(err)) from None
 
 
 def read_json(path: Path) -> Any:
@@ -79,18 +51,3 @@ def write_json(path: Path, payload: Any) -> None:
     from snake_trex.io import atomic_write_text
 
     atomic_write_text(path, json.dumps(payload, indent=2, sort_keys=True) + "\n")
-
-
-def write_metrics(
-    path: Path, payload: dict[str, Any], params: Path, stage: str, start: float
-) -> None:
-    """``write_json`` with the stage's provenance record under ``"provenance"``.
-
-    ``start`` is the stage's ``time.perf_counter()`` at its beginning (for the wall time).
-    """
-    import time
-
-    from snake_trex.pipeline.provenance import collect_provenance
-
-    record = collect_provenance(params, stage, time.perf_counter() - start)
-    write_json(path, {**payload, "provenance": record})

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from snake_trex.commands._common import PARAMS_OPTION, fail, load_params_or_exit
+from snake_trex.commands._common import PARAMS_OPTION, fail
 
 OUTPUTS = ("agents.csv", "agents.png", "summary.json", "section.md")
 """The files ``calibration-report`` writes into ``--out-dir``."""
@@ -23,6 +23,8 @@ def calibration_report(
     Everything is read and computed first; on any bad input the command exits 2 naming
     the file and writes nothing. The outputs are then written atomically, one by one.
     """
+    from snake_trex.commands._params import load_params_or_exit
+
     p = load_params_or_exit(params)
     from snake_trex.io import FileProblem, atomic_write, atomic_write_text
     from snake_trex.report.calibration import build_report, summary_json

@@ -7,15 +7,7 @@ from pathlib import Path
 
 import typer
 
-from snake_trex.commands._common import (
-    DEMOS_OPTION,
-    PARAMS_OPTION,
-    fail,
-    load_params_or_exit,
-    load_split_or_exit,
-    read_json,
-    setup_logging,
-)
+from snake_trex.commands._common import DEMOS_OPTION, PARAMS_OPTION, fail, read_json, setup_logging
 
 
 def probe(
@@ -38,6 +30,9 @@ def probe(
     With --attribution, every net's r̂ on each behaviour's states is attributed to the
     snake's input groups by occlusion (snake_trex.evaluation.attribution).
     """
+    from snake_trex.commands._demonstrations import load_split_or_exit
+    from snake_trex.commands._params import load_params_or_exit
+
     start = time.perf_counter()
     setup_logging()
     p = load_params_or_exit(params)
@@ -147,6 +142,8 @@ def audit_controls(
     ),
 ) -> None:
     """Set the printed and regenerated agent results beside the untrained controls."""
+    from snake_trex.commands._params import load_params_or_exit
+
     setup_logging()
     p = load_params_or_exit(params)
     import csv

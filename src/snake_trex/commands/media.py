@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-from snake_trex.commands._common import PARAMS_OPTION, fail, load_params_or_exit, read_json
+from snake_trex.commands._common import PARAMS_OPTION, fail, read_json
 
 
 def _actor(directory: Path, timestep: int | None = None):  # type: ignore[no-untyped-def]
@@ -52,6 +52,8 @@ def video(
     size: int = typer.Option(320, min=64, max=1920, help="Frame width in pixels (4:3)."),
 ) -> None:
     """Write a GIF of one episode of a trained agent or a demonstrator checkpoint."""
+    from snake_trex.commands._params import load_params_or_exit
+
     p = load_params_or_exit(params)
     if out.suffix.lower() != ".gif":
         raise fail(f"--out: {out} must end in .gif")
@@ -90,6 +92,8 @@ def media(
     steps: int = typer.Option(200, min=1, help="Control steps per GIF."),
 ) -> None:
     """The model's picture, a GIF of the best demonstration and of agent 0 per approach."""
+    from snake_trex.commands._params import load_params_or_exit
+
     p = load_params_or_exit(params)
     from snake_trex.envs import use_offscreen_gl
 

@@ -7,13 +7,7 @@ from pathlib import Path
 
 import typer
 
-from snake_trex.commands._common import (
-    PARAMS_OPTION,
-    fail,
-    load_params_or_exit,
-    read_json,
-    write_json,
-)
+from snake_trex.commands._common import PARAMS_OPTION, fail, read_json, write_json
 
 RANKING_OPTION = typer.Option(Path("repro/metrics/ranking.json"), help="evaluate-ranking output.")
 POLICY_OPTION = typer.Option(Path("repro/metrics/policy"), help="evaluate-policy outputs.")
@@ -21,6 +15,7 @@ DEMOS_OPTION = typer.Option(Path("repro/metrics/demonstrations.json"), help="rol
 
 
 def _inputs(params: Path, ranking: Path, policy: Path, demos: Path):  # type: ignore[no-untyped-def]
+    from snake_trex.commands._params import load_params_or_exit
     from snake_trex.evaluation.selection import AgentResult, select
     from snake_trex.report.builders import DemonstrationStats
 
@@ -88,6 +83,8 @@ def make_figures(
     out: Path = typer.Option(Path("repro/figures"), help="Directory of regenerated figures."),
 ) -> None:
     """Figures 5.2, 5.4, 5.5, the learning curves and the reward probe as PNG."""
+    from snake_trex.commands._params import load_params_or_exit
+
     start = time.perf_counter()
     import csv
 

@@ -7,20 +7,12 @@ from pathlib import Path
 
 import typer
 
-from snake_trex.commands._common import (
-    DEMOS_OPTION,
-    PARAMS_OPTION,
-    check_approach,
-    fail,
-    load_params_or_exit,
-    load_split_or_exit,
-    setup_logging,
-    write_metrics,
-)
+from snake_trex.commands._common import DEMOS_OPTION, PARAMS_OPTION, fail, setup_logging
 
 
 def _params_with_registered_names(path: Path):  # type: ignore[no-untyped-def]
     """Validated parameters whose approaches and loss are registered, or exit 2."""
+    from snake_trex.commands._params import load_params_or_exit
     from snake_trex.preference.approaches import check_names
 
     p = load_params_or_exit(path)
@@ -81,6 +73,10 @@ def train_reward(
     The tuples are the thesis' from the checkpoints' demonstrations, or (beyond the
     thesis) D-REX's from noise roll-outs, or both: reward_net.demonstrations.
     """
+    from snake_trex.commands._demonstrations import load_split_or_exit
+    from snake_trex.commands._metrics import write_metrics
+    from snake_trex.commands._params import check_approach
+
     setup_logging()
     p = _params_with_registered_names(params)
     import torch
@@ -130,6 +126,9 @@ def evaluate_ranking(
     out: Path = typer.Option(Path("repro/metrics/ranking.json"), help="Metrics JSON."),
 ) -> None:
     """NDCG (section 5.1) and Pearson / Spearman correlation (5.3) of every reward net."""
+    from snake_trex.commands._demonstrations import load_split_or_exit
+    from snake_trex.commands._metrics import write_metrics
+
     start = time.perf_counter()
     setup_logging()
     p = _params_with_registered_names(params)

@@ -10,14 +10,10 @@ import typer
 from snake_trex.commands._common import (
     DEMOS_OPTION,
     PARAMS_OPTION,
-    check_approach,
     fail,
-    load_params_or_exit,
-    load_split_or_exit,
     read_json,
     setup_logging,
     write_json,
-    write_metrics,
 )
 
 CURVE_NAME = "curve.tsv"
@@ -66,6 +62,8 @@ def demonstrate(
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
     """Train the PPO demonstrator on the ground-truth reward (section 4.1, table A.1)."""
+    from snake_trex.commands._params import load_params_or_exit
+
     setup_logging()
     p = load_params_or_exit(params)
     _task_obs_dim(p)  # an unmeasurable task (no x position) stops here, exit 2
@@ -100,6 +98,9 @@ def rollout(
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
     """Roll every checkpoint out for one Λ-step episode (section 4.1, steps 2-4)."""
+    from snake_trex.commands._metrics import write_metrics
+    from snake_trex.commands._params import load_params_or_exit
+
     setup_logging()
     p = load_params_or_exit(params)
     _task_obs_dim(p)  # an unmeasurable task (no x position) stops here, exit 2
@@ -161,6 +162,9 @@ def rollout_noise(
     action replaces the policy's with probability ε. The file's timesteps are the
     roll-outs' running index (docs/preference.md, "D-REX").
     """
+    from snake_trex.commands._metrics import write_metrics
+    from snake_trex.commands._params import load_params_or_exit
+
     setup_logging()
     p = load_params_or_exit(params)
     _task_obs_dim(p)  # an unmeasurable task (no x position) stops here, exit 2
@@ -218,6 +222,7 @@ def _task_obs_dim(p) -> int:  # type: ignore[no-untyped-def]
 
 def _learned_reward(p, approach: str, agent: int, reward_dir: Path, demonstrations: Path):  # type: ignore[no-untyped-def]
     """The agent's reward from ``policy.*`` (docs/rl.md) and the nets it uses."""
+    from snake_trex.commands._demonstrations import load_split_or_exit
     from snake_trex.rl.learned_reward import LearnedReward, support_bound
     from snake_trex.rl.policy import net_for_agent
 
@@ -245,6 +250,7 @@ def _learned_reward(p, approach: str, agent: int, reward_dir: Path, demonstratio
 
 def _relabel_callback(p, approach: str, reward, seeds: list[int], demonstrations: Path):  # type: ignore[no-untyped-def]
     """The relabelling rounds of ``relabel.*`` (issue 20 (h)) for an agent on ``reward``."""
+    from snake_trex.commands._demonstrations import load_split_or_exit
     from snake_trex.preference.approaches import get_approach
     from snake_trex.preference.noise_ranking import net_tuples
     from snake_trex.rl.relabel import RelabelCallback, RelabelSettings
@@ -304,6 +310,8 @@ def train_policy(
     The agent's directory holds its checkpoint, ``agent.json`` and its learning curve
     (``curve.tsv``), so the stage's one output is cacheable (DVC's run-cache).
     """
+    from snake_trex.commands._params import check_approach, load_params_or_exit
+
     setup_logging()
     p = load_params_or_exit(params)
     check_approach(p, approach)
@@ -361,6 +369,8 @@ def train_control(
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
     """A control agent through the policy stage's code: untrained, or on the true reward."""
+    from snake_trex.commands._params import load_params_or_exit
+
     setup_logging()
     p = load_params_or_exit(params)
     _task_obs_dim(p)  # an unmeasurable task (no x position) stops here, exit 2
@@ -397,6 +407,9 @@ def evaluate_policy(
     With --curve, the agent's learning curve (``curve.tsv`` in its directory) is copied
     there too (the committed, plotted copy under repro/curves/).
     """
+    from snake_trex.commands._metrics import write_metrics
+    from snake_trex.commands._params import load_params_or_exit
+
     start = time.perf_counter()
     setup_logging()
     p = load_params_or_exit(params)

@@ -12,13 +12,7 @@ from pathlib import Path
 
 import typer
 
-from snake_trex.commands._common import (
-    PARAMS_OPTION,
-    fail,
-    load_params_or_exit,
-    read_json,
-    write_json,
-)
+from snake_trex.commands._common import PARAMS_OPTION, fail, read_json, write_json
 
 SUMMARY_NAME = "summary.json"
 RELABEL_HEADER = ("variant", "agent", "round")  # the columns relabel.csv must have
@@ -53,6 +47,8 @@ def study_summary(
     Agents: every approach of ``reward_net.approaches`` and agent of ``policy.agents``;
     controls: ``ground_truth_<a>`` and ``untrained_<a>`` for the same PPO seeds.
     """
+    from snake_trex.commands._params import load_params_or_exit
+
     p = load_params_or_exit(params)
     from snake_trex.report.study import agent_row, experiment_summary, pooled_stat
 

@@ -5,7 +5,9 @@ function imports (lazy imports inside it included), and, transitively, every mod
 those import, at module level or inside any of their functions (an over-approximation:
 a stage may reach more than one run executes, never less). Package ``__init__`` files
 on the way are part of it, and so is the CLI, which imports every command module to
-register it: of the *other* command modules only the module-level imports run.
+register it: of the *other* command modules only the module-level imports run (the
+private helpers of :mod:`snake_trex.commands`, ``_*.py``, are not registered: a stage
+reaches one only by importing it).
 :func:`uncovered` lists the reached files that a stage's ``deps`` do not cover, so that
 a stale result can never be called up to date by ``dvc repro``.
 """
@@ -89,7 +91,8 @@ def reached_modules(start: Iterable[tuple[ast.AST, str]]) -> set[str]:
                 package = importlib.util.find_spec(COMMANDS)
                 assert package is not None and package.submodule_search_locations
                 for f in Path(next(iter(package.submodule_search_locations))).glob("*.py"):
-                    todo.append(f"{COMMANDS}.{f.stem}")
+                    if not f.stem.startswith("_"):  # as the CLI: private helpers are not
+                        todo.append(f"{COMMANDS}.{f.stem}")  # registered, only imported
     return seen
 
 
