@@ -88,6 +88,53 @@ def test_bad_parameters_name_the_key(tmp_path: Path) -> None:
         assert result.exit_code == 2 and key in result.output
 
 
+def test_a_loss_that_does_not_fit_the_approaches_is_refused_by_name(tmp_path: Path) -> None:
+    import numpy as np
+
+    from snake_trex.preference.approaches import APPROACHES, Approach, register_approach
+
+    def refused(overrides: dict, expected: str) -> None:
+        path = _params_with(tmp_path, overrides)
+        stages = [
+            ["params", "--base", str(path)],
+            [
+                *("train-reward", "--params", str(path), "--approach", "pair", "--seed", "0"),
+                *("--out", str(tmp_path / "n.pt"), "--metrics", str(tmp_path / "m.json")),
+            ],
+            ["evaluate-ranking", "--params", str(path), "--out", str(tmp_path / "r.json")],
+        ]
+        for args in stages:
+            result = runner.invoke(app, args)
+            assert result.exit_code == 2, (args, result.output)
+            lines = result.output.strip().splitlines()
+            assert len(lines) == 1 and expected in lines[0] and "Traceback" not in result.output
+        assert not any(tmp_path.glob("[nmr].*"))  # nothing written
+
+    # Bradley-Terry on the thesis' triplets
+    refused({"reward_net": {"loss": "bradley_terry"}}, "reward_net.loss: 'bradley_terry' takes")
+    # Plackett-Luce fits every registered approach (pairs: Bradley-Terry)...
+    listwise = {"reward_net": {"loss": "plackett_luce", "approaches": ["pair", "trex_triplet"]}}
+    result = runner.invoke(app, ["params", "--base", str(_params_with(tmp_path, listwise))])
+    assert result.exit_code == 0, result.output
+    # ... but not labels that give no order
+    indifferent = Approach(
+        name="test_only_indifferent",
+        tuple_size=2,
+        label_fn=lambda t: np.full(np.shape(t), 0.5, np.float32),
+        orders=False,
+    )
+    try:
+        register_approach(indifferent)
+        refused(
+            {"reward_net": {"loss": "plackett_luce", "approaches": ["pair", indifferent.name]}},
+            "reward_net.loss: 'plackett_luce' needs labels that order",
+        )
+    finally:
+        APPROACHES.pop(indifferent.name, None)
+    # an approach no registry knows
+    refused({"reward_net": {"approaches": ["pair", "quadruplet"]}}, "reward_net.approaches")
+
+
 def test_missing_and_malformed_inputs(tmp_path: Path) -> None:
     params = str(ROOT / "params.yaml")
     missing = tmp_path / "none.npz"

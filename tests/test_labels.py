@@ -13,16 +13,19 @@ from snake_trex.preference.approaches import (
     APPROACHES,
     Approach,
     build_dataset,
+    check_names,
     dataset_from_pool,
     default_n_tuples,
     get_approach,
     register_approach,
+    return_ranks,
     sample_tuples,
 )
 from snake_trex.preference.labels import (
     TRIPLET_TIE_LABEL,
     label_pair,
     label_pairs,
+    label_ranks,
     label_triplet,
     label_triplets,
     monotonic,
@@ -31,6 +34,7 @@ from snake_trex.preference.labels import (
     triplet_label,
 )
 from snake_trex.preference.subtrajectories import SubTrajectories, sample_subtrajectories
+from snake_trex.preference.trajectories import Trajectory
 from snake_trex.testing.strategies import (
     distinct_timesteps,
     equidistant_triplets,
@@ -113,6 +117,23 @@ def test_vectorised_labels_match_the_equations_written_out(k: int, data: st.Data
     assert vector.tolist() == [element(w, ts) for w in ts]
 
 
+@pytest.mark.parametrize("k", [2, 3, 5])
+@given(data=st.data())
+def test_rank_labels_are_the_order_of_the_keys(k: int, data: st.DataObject) -> None:
+    ts = np.array([data.draw(distinct_timesteps(k)), data.draw(timestep_tuples(k, 3))])
+    labels = label_ranks(ts)
+    assert labels.dtype == np.float32
+    # distinct keys: ranks 0, 1/(k-1), ..., 1 in the keys' order
+    assert np.array_equal(labels[0], np.argsort(np.argsort(ts[0])) / (k - 1))
+    if k == 2:
+        assert np.array_equal(labels[0], label_pairs(ts[:1])[0])  # eq. 4.1a for pairs
+    # repeats: equal keys equal labels, never decreasing with the key
+    order = np.argsort(ts[1], kind="stable")
+    assert np.all(np.diff(labels[1][order]) >= 0)
+    for a, b in itertools.combinations(range(k), 2):
+        assert (labels[1, a] == labels[1, b]) == (ts[1, a] == ts[1, b])
+
+
 def test_label_functions_validate_shapes() -> None:
     with pytest.raises(ValueError, match=r"\(M, 2\)"):
         label_pairs(np.zeros((4, 3), dtype=int))
@@ -120,6 +141,8 @@ def test_label_functions_validate_shapes() -> None:
         label_triplet([1, 2])
     with pytest.raises(ValueError, match="integer"):
         label_pairs(np.array([[0.5, 1.0]]))
+    with pytest.raises(ValueError, match=r"\(M, k >= 2\)"):
+        label_ranks(np.zeros((4, 1), dtype=int))
 
 
 # ------------------------------------------------------------------ monotonicity check
@@ -268,6 +291,50 @@ def test_registry_has_the_three_thesis_approaches() -> None:
     assert get_approach("pair").tuple_size == 2
     assert get_approach("triplet").accept is not None
     assert get_approach("naive_triplet").accept is None
+
+
+def test_trex_triplets_order_three_trajectories_by_return() -> None:
+    returns = [5.0, -3.0, 12.0, 0.5, 7.0]  # not in checkpoint order: the labels must not care
+    rng = np.random.default_rng(0)
+    trajs = [
+        Trajectory(rng.standard_normal((30, 4)), np.zeros(30), np.full(30, r / 30), None, 1000 * i)
+        for i, r in enumerate(returns)
+    ]
+    pool = sample_subtrajectories(trajs, n_sub=20, sub_len=10, rng=np.random.default_rng(1))
+    data = dataset_from_pool(pool, "trex_triplet", np.random.default_rng(2), n_tuples=300)
+    source = pool.trajectory_index[data.members]
+    assert np.all(np.sort(source, axis=1)[:, 1:] != np.sort(source, axis=1)[:, :-1])
+    member_returns = np.asarray(returns)[source]
+    assert np.array_equal(data.labels, np.argsort(np.argsort(member_returns, axis=1), axis=1) / 2)
+    assert np.array_equal(data.labels, label_ranks(return_ranks(pool)[data.members]))
+    assert sorted(data.labels[0].tolist()) == [0.0, 0.5, 1.0]
+    approach = get_approach("trex_triplet")
+    assert approach.ranks_by == "return" and approach.accept is None and approach.orders
+    assert approach.tuple_size == 3
+
+
+def test_check_names_refuses_a_loss_that_does_not_fit_an_approach() -> None:
+    check_names(["pair", "triplet", "naive_triplet", "trex_pair", "trex_triplet"], "plackett_luce")
+    check_names(["pair", "trex_triplet"], "thesis_bce")
+    with pytest.raises(
+        ValueError, match=r"^reward_net.loss: 'bradley_terry' takes tuples of \[2\]"
+    ):
+        check_names(["pair", "triplet"], "bradley_terry")
+    with pytest.raises(ValueError, match=r"^reward_net.approaches: unknown approach\(es\) \['q'\]"):
+        check_names(["pair", "q"], "thesis_bce")
+    indifferent = Approach(
+        name="test_only_indifferent",
+        tuple_size=2,
+        label_fn=lambda t: np.full(np.shape(t), 0.5, np.float32),
+        orders=False,
+    )
+    try:
+        register_approach(indifferent)
+        check_names(["test_only_indifferent"], "thesis_bce")
+        with pytest.raises(ValueError, match=r"^reward_net.loss: 'plackett_luce' needs labels"):
+            check_names(["pair", "test_only_indifferent"], "plackett_luce")
+    finally:
+        APPROACHES.pop("test_only_indifferent", None)
 
 
 def test_unknown_approach_names_the_known_ones() -> None:

@@ -404,16 +404,22 @@ def synthetic_split() -> tuple[list[Trajectory], list[Trajectory]]:
 
 
 @pytest.mark.parametrize(
-    ("approach", "loss"),
+    ("approach", "loss", "accuracy"),
     [
-        ("pair", "thesis_bce"),
-        ("triplet", "thesis_bce"),
-        ("naive_triplet", "thesis_bce"),
-        ("pair", "bradley_terry"),
+        ("pair", "thesis_bce", 0.8),
+        ("triplet", "thesis_bce", 0.8),
+        ("naive_triplet", "thesis_bce", 0.8),
+        ("pair", "bradley_terry", 0.8),
+        ("triplet", "plackett_luce", 0.8),
+        # the full order of three snippets by their trajectories' returns (chance: 1/6)
+        ("trex_triplet", "plackett_luce", 0.6),
     ],
 )
 def test_prefnet_learns_to_rank_later_trajectories(
-    synthetic_split: tuple[list[Trajectory], list[Trajectory]], approach: str, loss: str
+    synthetic_split: tuple[list[Trajectory], list[Trajectory]],
+    approach: str,
+    loss: str,
+    accuracy: float,
 ) -> None:
     train, test = synthetic_split
     ds = build_dataset(train, approach, n_sub=50, sub_len=20, rng=np.random.default_rng(1))
@@ -425,7 +431,7 @@ def test_prefnet_learns_to_rank_later_trajectories(
     assert np.allclose(truth, [true_reward(t.states).sum() for t in test])
     assert ndcg_of_returns(predicted) > 0.95
     assert spearman(predicted, truth) > 0.9
-    assert history.val_accuracy[history.kept_epoch] > 0.8
+    assert history.val_accuracy[history.kept_epoch] > accuracy
 
 
 @pytest.mark.parametrize(

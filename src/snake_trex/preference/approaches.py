@@ -12,13 +12,21 @@ name                      k     labels                      monotonicity check (
 ``triplet``               3     eq. 4.2a on t_i + l_k       yes
 ``naive_triplet``         3     eq. 4.2a on t_i + l_k       no
 ``trex_pair``             2     eq. 4.1a on the return      no (T-REX, not the thesis)
+``trex_triplet``          3     rank in the tuple, return   no (T-REX's labels, triplets)
 ========================  ====  ==========================  =============================
 
 ``trex_pair`` is T-REX's MuJoCo labelling (Brown et al. 2019; its code's default
 ``gt_traj_no_steps`` preferences): a pair of snippets from two different trajectories,
 the one from the trajectory with the higher ground-truth return preferred.  It ranks by
 the rank of the source trajectory's return (``ranks_by="return"``) instead of by the
-total timestep; the thesis' approaches rank by timestep.
+total timestep; the thesis' approaches rank by timestep.  ``trex_triplet`` is the same
+with three snippets from three trajectories of different returns, labelled by their
+order (:func:`snake_trex.preference.labels.label_ranks`: 0, 0.5, 1 from the lowest
+return to the highest), the tuples for the listwise Plackett-Luce loss.
+
+Every registered approach's labels order a tuple's members (the best member's label is
+above the worst's; eq. 4.2a leaves two members tied, which Plackett-Luce sums over), so
+each can feed a loss that reads the labels as an order (``Approach.orders``).
 
 D-REX's labels (Brown, Goo and Niekum 2019; beyond the thesis) rank by noise
 (``ranks_by="noise"``): sub-trajectories of noise roll-outs of one checkpoint, the one
@@ -45,7 +53,13 @@ from typing import Literal
 
 import numpy as np
 
-from snake_trex.preference.labels import LabelFunction, label_pairs, label_triplets, monotonic
+from snake_trex.preference.labels import (
+    LabelFunction,
+    label_pairs,
+    label_ranks,
+    label_triplets,
+    monotonic,
+)
 from snake_trex.preference.subtrajectories import (
     N_SUB,
     SUB_LEN,
@@ -73,6 +87,9 @@ class Approach:
             ``return`` (T-REX: the rank of the source trajectory's ground-truth return)
             or ``noise`` (D-REX: the rank of the source trajectory's noise level, less
             noise ranked higher; :func:`noise_ranks`).
+        orders: the labels rank each tuple's best member above its worst, so they give
+            an order for a listwise loss (``Loss.needs_order``); False for a rule that
+            may label every member alike (a teacher's indifference, ``[0.5, 0.5]``).
     """
 
     name: str
@@ -81,6 +98,7 @@ class Approach:
     accept: AcceptFunction | None = None
     description: str = ""
     ranks_by: Literal["timestep", "return", "noise"] = "timestep"
+    orders: bool = True
 
     def labels(self, total_timesteps: np.ndarray) -> np.ndarray:
         """Labels of (M, k) tuples of total timesteps."""
@@ -143,6 +161,17 @@ TREX_PAIR = register_approach(
         label_fn=label_pairs,
         accept=None,
         description="pairs from two trajectories, the higher ground-truth return preferred (T-REX)",
+        ranks_by="return",
+    )
+)
+TREX_TRIPLET = register_approach(
+    Approach(
+        name="trex_triplet",
+        tuple_size=3,
+        label_fn=label_ranks,
+        accept=None,
+        description="triplets from three trajectories ordered by ground-truth return (T-REX's "
+        "labels)",
         ranks_by="return",
     )
 )
@@ -328,7 +357,9 @@ def build_dataset(
 
 
 def check_names(approaches: Sequence[str], loss: str) -> None:
-    """ValueError naming the key unless every approach and the loss are registered."""
+    """ValueError naming the key unless every approach and the loss are registered and the
+    loss fits every approach: its tuple size (Bradley-Terry takes pairs only) and, for a
+    loss that reads the labels as an order (Plackett-Luce), labels that give one."""
     from snake_trex.preference.losses import LOSSES
 
     unknown = [a for a in approaches if a not in APPROACHES]
@@ -338,3 +369,17 @@ def check_names(approaches: Sequence[str], loss: str) -> None:
         )
     if loss not in LOSSES:
         raise ValueError(f"reward_net.loss: unknown loss {loss!r}; known: {sorted(LOSSES)}")
+    chosen = LOSSES[loss]
+    for name in approaches:
+        approach = APPROACHES[name]
+        k = approach.tuple_size
+        if chosen.tuple_sizes is not None and k not in chosen.tuple_sizes:
+            raise ValueError(
+                f"reward_net.loss: {loss!r} takes tuples of {sorted(chosen.tuple_sizes)} "
+                f"members only; reward_net.approaches has {name!r} with {k}"
+            )
+        if chosen.needs_order and not approach.orders:
+            raise ValueError(
+                f"reward_net.loss: {loss!r} needs labels that order each tuple's members; "
+                f"reward_net.approaches has {name!r}, whose labels give no order"
+            )

@@ -18,6 +18,11 @@ Rules, with Ω the multiset of the tuple's timesteps and ω one member's timeste
   checked first, as eq. 4.2a lists it), every member equal to the min and not to the
   max gets 0.  So a pair of equal starts is labelled ``[1, 1]``.
 
+* ``label_ranks`` (beyond the thesis; T-REX's labels for tuples longer than two): each
+  member's rank in its tuple over k - 1, so the worst member gets 0, the best 1 and a
+  triplet's middle one 0.5 -- the full order, which Plackett-Luce reads as such.  For
+  pairs it is eq. 4.1a.  Equal values share their mean rank (equal labels).
+
 Labels never decrease as the timestep increases within a tuple.
 """
 
@@ -65,6 +70,19 @@ def label_triplets(timesteps: ArrayLike) -> np.ndarray:
     middle = np.where(to_hi < to_lo, 1.0, np.where(to_hi > to_lo, 0.0, TRIPLET_TIE_LABEL))
     labels = np.where(t == hi, 1.0, np.where(t == lo, 0.0, middle))
     return labels.astype(np.float32)
+
+
+def label_ranks(keys: ArrayLike) -> np.ndarray:
+    """(M, k) integer keys -> (M, k) float32 labels ``rank / (k - 1)`` within each tuple
+    (0 the lowest key, 1 the highest; ties share their mean rank).  Equals
+    :func:`label_pairs` for k = 2."""
+    t = np.asarray(keys)
+    if t.ndim != 2 or t.shape[1] < 2:
+        raise ValueError(f"label_ranks expects keys of shape (M, k >= 2), got {t.shape}")
+    t = _as_tuples(t, t.shape[1], "label_ranks")
+    below = (t[:, :, None] > t[:, None, :]).sum(axis=2)
+    equal = (t[:, :, None] == t[:, None, :]).sum(axis=2)
+    return ((below + (equal - 1) / 2) / (t.shape[1] - 1)).astype(np.float32)
 
 
 def label_pair(timesteps: Sequence[int] | np.ndarray) -> np.ndarray:

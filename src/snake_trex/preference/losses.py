@@ -17,12 +17,31 @@ batch.  Registered losses:
     labelled 1: ``-log(exp ĝ_w / Σ_j exp ĝ_j)``.  Defined for pairs only (k = 2) with
     one-hot labels; any other tuple size raises ValueError (triplet labels such as
     ``[0, 1, 1]`` have no single winner).
+
+``plackett_luce`` (listwise; beyond the thesis, its outlook's "more sophisticated ranking
+losses")
+    The negative log-likelihood of the tuple's order under the Plackett-Luce model with
+    scores ĝ: the members are drawn best first, each with probability
+    ``exp ĝ_i / Σ_{j not yet drawn} exp ĝ_j``, so a strict order π (π_1 the best) has
+    ``log P(π) = Σ_i [ĝ_{π_i} - log Σ_{l >= i} exp ĝ_{π_l}]``.  The order is the labels':
+    a member with a higher label is ranked above one with a lower label.  **Tie rule**:
+    members with equal labels (eq. 4.2a's ``[0, 1, 1]``: the best two tied) are unordered
+    among themselves, and the likelihood is that of the labels' weak order, the sum of
+    ``P(π)`` over every strict order π that respects it (``[0, 1, 1]``: the probability
+    that the member labelled 0 is drawn last; ``[0, 0, 1]``: that the 1 is drawn first,
+    the softmax of T-REX).  A strict order (the triplet tie label ``[0, 0.5, 1]``, T-REX's
+    orders by return) has exactly one.  For a pair it is Bradley-Terry.  A tuple whose
+    labels are all equal gives no order and raises ValueError.  The k! orders are
+    enumerated, so k <= :data:`PLACKETT_LUCE_MAX_K`.  Invariant to adding a constant to
+    every ĝ of a tuple, as Bradley-Terry.
 """
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cache
 
 import torch
 import torch.nn.functional as F
@@ -41,12 +60,16 @@ class Loss:
         fn: ``(g_hat (B, k), labels (B, k)) -> scalar``.
         tuple_sizes: the k it supports, or None for any.
         description: one line for help texts.
+        needs_order: the loss reads the labels as an order of the tuple's members
+            (Plackett-Luce), so an approach whose labels give no order
+            (:attr:`snake_trex.preference.approaches.Approach.orders`) cannot feed it.
     """
 
     name: str
     fn: LossFunction
     tuple_sizes: frozenset[int] | None = None
     description: str = ""
+    needs_order: bool = False
 
     def check_tuple_size(self, k: int) -> None:
         """Raise ValueError if this loss is not defined for tuples of size ``k``."""
@@ -86,6 +109,37 @@ def bradley_terry(g_hat: torch.Tensor, labels: torch.Tensor) -> torch.Tensor:
     return F.cross_entropy(g_hat, labels.argmax(dim=1), reduction="mean")
 
 
+PLACKETT_LUCE_MAX_K = 6
+"""Largest tuple :func:`plackett_luce` takes (it enumerates the k! = 720 orders)."""
+
+
+@cache
+def _orders(k: int) -> torch.Tensor:
+    """(k!, k) int64: every strict order of k members, ``[p, i]`` the member at place i."""
+    return torch.tensor(list(itertools.permutations(range(k))), dtype=torch.int64)
+
+
+def plackett_luce(g_hat: torch.Tensor, labels: torch.Tensor) -> torch.Tensor:
+    """Listwise loss: mean over tuples of ``-log P(labels' weak order | ĝ)`` under
+    Plackett-Luce (module docstring); ties are summed over, all-equal labels refused."""
+    if not bool(torch.all(torch.isfinite(labels))):
+        raise ValueError("plackett_luce needs finite labels")
+    no_order = labels.amax(dim=1) == labels.amin(dim=1)
+    if bool(no_order.any()):
+        raise ValueError(
+            f"plackett_luce: {int(no_order.sum())} tuple(s) whose labels are all equal "
+            "give no order"
+        )
+    orders = _orders(g_hat.shape[1]).to(g_hat.device)
+    g = g_hat[:, orders]  # (B, k!, k): ĝ in each order's places
+    y = labels[:, orders]
+    respects = torch.all(y[..., :-1] >= y[..., 1:], dim=-1)  # (B, k!)
+    # log Σ_{l >= i} exp ĝ_{π_l}: the normaliser of the i-th draw
+    remaining = torch.logcumsumexp(g.flip(-1), dim=-1).flip(-1)
+    log_p = (g - remaining).sum(dim=-1).masked_fill(~respects, -torch.inf)
+    return -torch.logsumexp(log_p, dim=1).mean()
+
+
 DEFAULT_LOSS = "thesis_bce"
 
 register_loss(
@@ -102,6 +156,16 @@ register_loss(
         fn=bradley_terry,
         tuple_sizes=frozenset({2}),
         description="softmax cross-entropy over a pair's returns (T-REX)",
+    )
+)
+register_loss(
+    Loss(
+        name="plackett_luce",
+        fn=plackett_luce,
+        tuple_sizes=frozenset(range(2, PLACKETT_LUCE_MAX_K + 1)),
+        description="Plackett-Luce likelihood of the tuple's order (listwise; Bradley-Terry "
+        "for pairs)",
+        needs_order=True,
     )
 )
 
