@@ -12,6 +12,7 @@ from sklearn.metrics import ndcg_score
 
 from snake_trex.evaluation.metrics import (
     best_ndcg,
+    kendall,
     ndcg,
     ndcg_of_returns,
     pearson,
@@ -184,6 +185,41 @@ def test_correlations_on_random_and_tied_inputs() -> None:
     assert spearman(x, np.exp(x)) == pytest.approx(1.0)
 
 
+def _kendall_by_pairs(x: np.ndarray, y: np.ndarray) -> float:
+    """τ_b written out: (concordant - discordant) / sqrt(pairs untied in x * untied in y)."""
+    n = x.size
+    pairs = [(i, j) for i in range(n) for j in range(i + 1, n)]
+    sx = np.array([np.sign(x[i] - x[j]) for i, j in pairs])
+    sy = np.array([np.sign(y[i] - y[j]) for i, j in pairs])
+    return float((sx * sy).sum() / np.sqrt(np.count_nonzero(sx) * np.count_nonzero(sy)))
+
+
+@given(
+    st.integers(2, 25).flatmap(
+        lambda n: st.tuples(
+            hnp.arrays(np.float64, n, elements=st.integers(-5, 5).map(float)),
+            hnp.arrays(np.float64, n, elements=finite_floats(-100, 100)),
+        )
+    )
+)
+def test_kendall_is_tau_b_of_the_pairs(xy: tuple[np.ndarray, np.ndarray]) -> None:
+    x, y = xy  # x with many ties
+    if np.ptp(x) == 0 or np.ptp(y) == 0:
+        assert np.isnan(kendall(x, y))
+        return
+    assert kendall(x, y) == pytest.approx(_kendall_by_pairs(x, y), abs=1e-12)
+    assert kendall(x, y) == pytest.approx(kendall(y, x), abs=1e-12)
+    assert kendall(x, np.cbrt(y)) == pytest.approx(kendall(x, y), abs=1e-12)  # ranks only
+
+
+def test_kendall_examples() -> None:
+    assert kendall([1, 2, 3, 4], [10, 20, 30, 40]) == pytest.approx(1.0)
+    assert kendall([1, 2, 3, 4], [4, 3, 2, 1]) == pytest.approx(-1.0)
+    assert kendall([1, 2, 3], [1, 3, 2]) == pytest.approx(1 / 3)  # 2 concordant, 1 discordant
+    with pytest.raises(ValueError, match="equal length"):
+        kendall([1.0, 2.0], [1.0])
+
+
 def test_ranking_scores_of_a_perfect_and_a_reversed_net() -> None:
     from snake_trex.evaluation import metrics
     from snake_trex.evaluation.ranking import random_reference, ranking_scores
@@ -193,9 +229,11 @@ def test_ranking_scores_of_a_perfect_and_a_reversed_net() -> None:
     assert perfect["ndcg_train"] == pytest.approx(metrics.best_ndcg(10))
     assert perfect["pearson_train"] == pytest.approx(1.0)
     assert perfect["spearman_test"] == pytest.approx(1.0)
+    assert perfect["kendall_train"] == pytest.approx(1.0) == perfect["kendall_test"]
     reversed_ = ranking_scores(-true_train, -true_test, true_train, true_test)
     assert reversed_["ndcg_train"] == pytest.approx(metrics.worst_ndcg(10))
     assert reversed_["spearman_train"] == pytest.approx(-1.0)
+    assert reversed_["kendall_test"] == pytest.approx(-1.0)
     assert len(reversed_["predicted_returns"]) == 15
     ref = random_reference(10, 200, seed=0)
     assert ref["worst"] < ref["random_mean"] < ref["best"]

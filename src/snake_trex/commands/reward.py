@@ -129,7 +129,8 @@ def evaluate_ranking(
     reward_dir: Path = typer.Option(Path("models/reward"), help="Directory of reward nets."),
     out: Path = typer.Option(Path("repro/metrics/ranking.json"), help="Metrics JSON."),
 ) -> None:
-    """NDCG (section 5.1) and Pearson / Spearman correlation (5.3) of every reward net."""
+    """NDCG (section 5.1), Pearson / Spearman correlation (5.3) and Kendall's τ of every
+    reward net."""
     start = time.perf_counter()
     setup_logging()
     p = _params_with_registered_names(params)

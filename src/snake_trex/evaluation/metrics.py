@@ -1,4 +1,4 @@
-"""Ranking and correlation metrics (sections 2.3.3, 5.1 and 5.3).
+"""Ranking and correlation metrics (sections 2.3.3, 5.1 and 5.3; Kendall's τ beyond them).
 
 NDCG (eqs. 2.25a-2.27a) with linear gain and a ``log2(i + 1)`` discount, positions
 ``i = 1..p`` and ``p`` the whole list::
@@ -210,3 +210,20 @@ def pearson(x: ArrayLike, y: ArrayLike) -> float:
 def spearman(x: ArrayLike, y: ArrayLike) -> float:
     """Spearman rank correlation ρ_Spearman (section 5.3): Pearson of average ranks."""
     return pearson(average_ranks(x), average_ranks(y))
+
+
+def kendall(x: ArrayLike, y: ArrayLike) -> float:
+    """Kendall's rank correlation τ_b (beyond the thesis): (concordant - discordant pairs)
+    over the geometric mean of the pairs untied in x and in y (``scipy.stats.kendalltau``).
+
+    NaN if either vector is constant, as :func:`pearson`.
+    """
+    import scipy.stats
+
+    a = _vector(x, "x")
+    b = _vector(y, "y")
+    if a.shape != b.shape or a.size < 2:
+        raise ValueError(f"need two vectors of equal length >= 2, got {a.shape} and {b.shape}")
+    if np.ptp(a) == 0.0 or np.ptp(b) == 0.0:
+        return float("nan")
+    return float(scipy.stats.kendalltau(a, b).statistic)

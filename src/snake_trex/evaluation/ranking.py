@@ -1,5 +1,6 @@
 """How well a reward net ranks demonstrations: NDCG (section 5.1, eqs. 5.1-5.3) and the
-Pearson / Spearman correlation of ĝ with the ground-truth return (section 5.3).
+Pearson / Spearman correlation of ĝ with the ground-truth return (section 5.3), and
+Kendall's τ beside them (beyond the thesis).
 
 Pure functions over predicted and true returns; the ``evaluate-ranking`` stage reads the
 nets and demonstrations and writes what these return.
@@ -32,7 +33,8 @@ def random_reference(n: int, n_permutations: int, seed: int) -> dict[str, object
 def ranking_scores(
     g_train: np.ndarray, g_test: np.ndarray, true_train: np.ndarray, true_test: np.ndarray
 ) -> dict[str, object]:
-    """NDCG of the predicted returns' order, and their correlations with the true returns.
+    """NDCG of the predicted returns' order, and their correlations (Pearson, Spearman,
+    Kendall's τ_b) with the true returns.
 
     ``g_*`` are ĝ of the training / extrapolation trajectories (in checkpoint order, the
     order NDCG's relevance is defined by), ``true_*`` their ground-truth returns.
@@ -44,6 +46,8 @@ def ranking_scores(
         "spearman_train": metrics.spearman(g_train, true_train),
         "pearson_test": metrics.pearson(g_test, true_test),
         "spearman_test": metrics.spearman(g_test, true_test),
+        "kendall_train": metrics.kendall(g_train, true_train),
+        "kendall_test": metrics.kendall(g_test, true_test),
         "predicted_returns": [float(x) for x in np.concatenate([g_train, g_test])],
     }
 

@@ -18,6 +18,8 @@ from snake_trex.report.builders import DemonstrationStats
 from snake_trex.report.tables import NET_COLUMN_NAMES
 
 COLOURS = {"pair": "tab:blue", "triplet": "tab:orange", "naive_triplet": "tab:green"}
+OTHER_COLOURS = ("tab:red", "tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan")
+"""Colours of approaches beyond the thesis' three (never one of :data:`COLOURS`)."""
 
 
 def _label(approach: str) -> str:
@@ -201,4 +203,37 @@ def figure_study_curves(
     for ax in axes[-1]:
         ax.set_xlabel("timestep (millions)")
     fig.tight_layout()
+    _save(fig, path)
+
+
+def figure_performance_profiles(profiles: Mapping[str, Any], path: Path, title: str) -> None:
+    """Performance profiles of normalised scores (Agarwal et al. 2021, drawn by rliable's
+    ``plot_performance_profiles``): per approach, the fraction of its agents with a score
+    above τ and its bootstrap band. ``profiles``: approach -> a
+    :class:`snake_trex.evaluation.intervals.Profile`, all on one τ grid."""
+    from rliable import plot_utils
+
+    if not profiles:
+        raise ValueError("profiles: nothing to draw")
+    names = list(profiles)
+    taus = np.asarray(profiles[names[0]].taus)
+    if any(not np.array_equal(profiles[n].taus, taus) for n in names):
+        raise ValueError("profiles: every approach needs the same τ grid")
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    plot_utils.plot_performance_profiles(
+        {_label(n): np.asarray(profiles[n].fraction) for n in names},
+        taus,
+        performance_profile_cis={
+            _label(n): (np.asarray(profiles[n].low), np.asarray(profiles[n].high)) for n in names
+        },
+        ax=ax,
+        colors={_label(n): COLOURS.get(n, OTHER_COLOURS[i % 6]) for i, n in enumerate(names)},
+        xlabel="normalised score τ (0: untrained, 1: ground-truth control)",
+        ylabel="fraction of agents with score > τ",
+        labelsize="medium",
+        ticklabelsize="small",
+    )
+    ax.axvline(1.0, color="grey", ls=":", lw=0.8)
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=8, loc="upper right")
     _save(fig, path)
