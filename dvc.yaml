@@ -169,6 +169,7 @@ stages:
       - src/snake_trex/preference/noise_ranking.py
       - src/snake_trex/preference/prefnet.py
       - src/snake_trex/preference/relabel.py
+      - src/snake_trex/preference/reward_inputs.py
       - src/snake_trex/preference/subtrajectories.py
       - src/snake_trex/preference/train_config.py
       - src/snake_trex/preference/training.py
@@ -207,6 +208,7 @@ stages:
       - src/snake_trex/pipeline/__init__.py
       - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/reward_inputs.py
       - src/snake_trex/preference/train_config.py
       - src/snake_trex/preference/trajectories.py
       - src/snake_trex/rl
@@ -241,6 +243,7 @@ stages:
       - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference/__init__.py
       - src/snake_trex/preference/prefnet.py
+      - src/snake_trex/preference/reward_inputs.py
       - src/snake_trex/preference/train_config.py
       - src/snake_trex/preference/trajectories.py
       - src/snake_trex/rl
@@ -272,6 +275,7 @@ stages:
       - src/snake_trex/pipeline/__init__.py
       - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/reward_inputs.py
       - src/snake_trex/preference/train_config.py
       - src/snake_trex/preference/trajectories.py
       - src/snake_trex/rl
@@ -309,6 +313,7 @@ stages:
       - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference/__init__.py
       - src/snake_trex/preference/prefnet.py
+      - src/snake_trex/preference/reward_inputs.py
       - src/snake_trex/preference/train_config.py
       - src/snake_trex/preference/trajectories.py
       - src/snake_trex/rl

@@ -76,6 +76,8 @@ reward_net:                # 4.2-4.3, table A.3
   matmul_precision: medium # silent; bfloat16 products where the CPU has them (docs/preference.md)
   input_normalization: none  # silent; none | zscore (mitigation study, docs/rl.md)
   weight_decay: 0.0          # silent; Adam L2 (T-REX's MuJoCo nets used 0.01; mitigation study)
+  inputs: observation       # r̂ of the reached state s' (4.3); beyond the thesis, issue 28:
+                            # observation_action (s', a; T-REX's include_action) | transition (s, s')
   masked_inputs: []         # silent; issue 20 / docs/rl.md: snake input groups R̂ may not read ([] = thesis)
   demonstrations: checkpoints  # the thesis' (4.2); noise | mixed: beyond the thesis; D-REX, issue 20
   noise_margin: 0.3          # beyond the thesis; D-REX, issue 20: its MuJoCo min_noise_margin

@@ -126,6 +126,7 @@ stages:
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -168,6 +169,7 @@ stages:
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
@@ -221,6 +223,7 @@ stages:
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -274,6 +277,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -334,6 +338,7 @@ stages:
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -376,6 +381,7 @@ stages:
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
@@ -426,6 +432,7 @@ stages:
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -479,6 +486,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -538,6 +546,7 @@ stages:
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -580,6 +589,7 @@ stages:
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
@@ -630,6 +640,7 @@ stages:
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -683,6 +694,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -742,6 +754,7 @@ stages:
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -784,6 +797,7 @@ stages:
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
@@ -834,6 +848,7 @@ stages:
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -887,6 +902,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -946,6 +962,7 @@ stages:
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -988,6 +1005,7 @@ stages:
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
@@ -1038,6 +1056,7 @@ stages:
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -1091,6 +1110,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -1150,6 +1170,7 @@ stages:
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -1192,6 +1213,7 @@ stages:
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
@@ -1242,6 +1264,7 @@ stages:
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -1295,6 +1318,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -1349,6 +1373,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -1399,6 +1424,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -1586,6 +1612,7 @@ stages:
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -1628,6 +1655,7 @@ stages:
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
@@ -1681,6 +1709,7 @@ stages:
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -1734,6 +1763,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -1794,6 +1824,7 @@ stages:
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -1836,6 +1867,7 @@ stages:
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
@@ -1886,6 +1918,7 @@ stages:
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -1939,6 +1972,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -1993,6 +2027,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -2043,6 +2078,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py

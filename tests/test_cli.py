@@ -62,6 +62,7 @@ def test_bad_parameters_name_the_key(tmp_path: Path) -> None:
         "reward_net.input_normalization": {"reward_net": {"input_normalization": "minmax"}},
         "reward_net.weight_decay": {"reward_net": {"weight_decay": -0.1}},
         "reward_net.masked_inputs": {"reward_net": {"masked_inputs": ["servo_force"]}},
+        "reward_net.inputs": {"reward_net": {"inputs": "action"}},  # issue 28
         "controls.kinds": {"controls": {"kinds": ["untrained", "untrained"]}},
     }
     for key, overrides in cases.items():

@@ -247,7 +247,11 @@ class _NotWeights:
         (lambda p: torch.save(_NotWeights(), p), "cannot read"),
         (
             lambda p: torch.save(
-                {k: torch.full_like(v, float("nan")) for k, v in PrefNet().state_dict().items()}, p
+                {
+                    k: torch.full_like(v, float("nan")) if v.is_floating_point() else v
+                    for k, v in PrefNet().state_dict().items()
+                },
+                p,
             ),
             "finite",
         ),

@@ -301,8 +301,8 @@ def _noise_arrays() -> dict[str, np.ndarray]:
         (lambda a: a.pop("noise"), "format 3 needs array 'noise'"),
         (lambda a: a.update(format_version=np.array(2)), "format 2 has no array 'noise'"),
         (
-            lambda a: a.update(format_version=np.array(4)),
-            "format_version must be the integer 2 or 3",
+            lambda a: a.update(format_version=np.array(5)),
+            "format_version must be the integer 2, 3 or 4",
         ),
     ],
 )

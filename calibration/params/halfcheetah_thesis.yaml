@@ -62,6 +62,7 @@ reward_net:                # table A.3
   matmul_precision: medium
   input_normalization: none
   weight_decay: 0.0
+  inputs: observation      # the thesis' r̂(s') (4.3); issue 28: observation_action | transition
   masked_inputs: []        # the snake's input groups only (issue 20); the net sees every input
   demonstrations: checkpoints  # the checkpoints' demonstrations (D-REX's noise: beyond the thesis)
   noise_margin: 0.3        # D-REX's min_noise_margin (used by noise | mixed only)

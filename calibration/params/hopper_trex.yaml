@@ -62,6 +62,7 @@ reward_net:                # T-REX's preference_learning.py
   matmul_precision: medium
   input_normalization: none
   weight_decay: 0.02       # its loss adds 0.01 * Σ w², whose gradient is Adam's decay 0.02 * w
+  inputs: observation      # T-REX's runs: --include_action off (its flag's default); r̂ of the observation
   masked_inputs: []        # the snake's input groups only (issue 20); the net sees every input
   demonstrations: checkpoints  # the checkpoints' demonstrations (D-REX's noise: beyond the thesis)
   noise_margin: 0.3        # D-REX's min_noise_margin (used by noise | mixed only)

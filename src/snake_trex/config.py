@@ -175,7 +175,19 @@ class DataParams(_Section):
 
 
 class RewardNetParams(TrainConfig):
-    """Section 4.3 and table A.3: which nets to train, and how (:class:`TrainConfig`)."""
+    """Section 4.3 and table A.3: which nets to train, and how (:class:`TrainConfig`).
+
+    ``inputs`` (issue 28) is what every net of the pipeline reads of a step, in training
+    and in RL: ``observation`` (the thesis), ``observation_action`` or ``transition``;
+    any other value is refused naming the key. Every kind works with every other key:
+    ``masked_inputs`` names observation columns and masks them in each observation of
+    the inputs (both of a transition), never the action; the relabelling rounds, the
+    reward bound, the probe and D-REX's noise roll-outs read the same inputs (the
+    roll-outs record the steps' actions and episode starts). What cannot work is
+    refused where it shows: a trajectory file without the steps (rolled out before
+    they were stored) by its missing array, a net trained on other inputs when it is
+    loaded (:func:`snake_trex.preference.prefnet.load_prefnet`).
+    """
 
     approaches: tuple[StrictStr, ...] = Field(min_length=1, strict=False)
     seeds: tuple[StrictInt, ...] = Field(strict=False)

@@ -114,6 +114,7 @@ stages:
     - ../../src/snake_trex/preference/losses.py
     - ../../src/snake_trex/preference/noise_ranking.py
     - ../../src/snake_trex/preference/prefnet.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/subtrajectories.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/training.py
@@ -155,6 +156,7 @@ stages:
     - ../../src/snake_trex/preference/labels.py
     - ../../src/snake_trex/preference/losses.py
     - ../../src/snake_trex/preference/prefnet.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/subtrajectories.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
@@ -201,6 +203,7 @@ stages:
     - ../../src/snake_trex/preference/noise_ranking.py
     - ../../src/snake_trex/preference/prefnet.py
     - ../../src/snake_trex/preference/relabel.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/subtrajectories.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/training.py
@@ -256,6 +259,7 @@ stages:
     - ../../src/snake_trex/pipeline/__init__.py
     - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py
@@ -310,6 +314,7 @@ stages:
     - ../../src/snake_trex/pipeline/__init__.py
     - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py
@@ -378,6 +383,7 @@ stages:
     - ../../src/snake_trex/pipeline/__init__.py
     - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py
@@ -437,6 +443,7 @@ stages:
     - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
     - ../../src/snake_trex/preference/prefnet.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py

@@ -159,6 +159,7 @@ stages:
     - ../../src/snake_trex/preference/losses.py
     - ../../src/snake_trex/preference/noise_ranking.py
     - ../../src/snake_trex/preference/prefnet.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/subtrajectories.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/training.py
@@ -200,6 +201,7 @@ stages:
     - ../../src/snake_trex/preference/labels.py
     - ../../src/snake_trex/preference/losses.py
     - ../../src/snake_trex/preference/prefnet.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/subtrajectories.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
@@ -246,6 +248,7 @@ stages:
     - ../../src/snake_trex/preference/noise_ranking.py
     - ../../src/snake_trex/preference/prefnet.py
     - ../../src/snake_trex/preference/relabel.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/subtrajectories.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/training.py
@@ -301,6 +304,7 @@ stages:
     - ../../src/snake_trex/pipeline/__init__.py
     - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py
@@ -355,6 +359,7 @@ stages:
     - ../../src/snake_trex/pipeline/__init__.py
     - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py
@@ -423,6 +428,7 @@ stages:
     - ../../src/snake_trex/pipeline/__init__.py
     - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py
@@ -482,6 +488,7 @@ stages:
     - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
     - ../../src/snake_trex/preference/prefnet.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py

@@ -95,6 +95,7 @@ reward_net:
   matmul_precision: medium
   input_normalization: none
   weight_decay: 0.0
+  inputs: observation
   masked_inputs: []
   demonstrations: checkpoints
   noise_margin: 0.3

@@ -48,9 +48,12 @@ def fail(message: str) -> typer.Exit:
     return typer.Exit(2)
 
 
-def load_split_or_exit(path: Path, n_train: int, n_test: int, task: str | None = None):  # type: ignore[no-untyped-def]
+def load_split_or_exit(  # type: ignore[no-untyped-def]
+    path: Path, n_train: int, n_test: int, task: str | None = None, inputs: str = "observation"
+):
     """The train / test demonstrations of ``path`` (section 4.1), or exit 2 naming the file
-    (also when they were rolled out on another ``task`` than the parameters')."""
+    (also when they were rolled out on another ``task`` than the parameters', or lack the
+    steps' arrays the reward nets' ``inputs`` need: ``reward_net.inputs``)."""
     from snake_trex.preference.trajectories import (
         TrajectoryFileError,
         load_trajectories,
@@ -58,7 +61,7 @@ def load_split_or_exit(path: Path, n_train: int, n_test: int, task: str | None =
     )
 
     try:
-        trajectories = load_trajectories(path, task)
+        trajectories = load_trajectories(path, task, inputs)
         return split_train_test(trajectories, n_train, n_test)
     except (TrajectoryFileError, ValueError) as err:
         raise fail(f"{path}: {err}" if str(path) not in str(err) else str(err)) from None

@@ -60,18 +60,21 @@ def probe(
     from snake_trex.rl.rollout import RolloutSettings
 
     torch.set_num_threads(1)
-    train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test, p.env.task)
-    nets = {}
-    for approach in p.reward_net.approaches:
-        for seed in p.reward_net.seeds:
-            try:
-                nets[f"{approach}_{seed}"] = load_prefnet(reward_dir / f"{approach}_{seed}.pt")
-            except PrefNetFileError as err:
-                raise fail(str(err)) from None
+    inputs = p.reward_net.inputs
+    train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test, p.env.task, inputs)
     try:
         env = PlanarSnakeEnv(**p.env.snake_kwargs())
     except ValueError as err:
         raise fail(f"{params}: {err}: the probe's fixed behaviours are the snake's") from None
+    sizes = {"obs_dim": env.observation_space.shape[0], "action_dim": env.action_space.shape[0]}
+    nets = {}
+    for approach in p.reward_net.approaches:
+        for seed in p.reward_net.seeds:
+            path = reward_dir / f"{approach}_{seed}.pt"
+            try:
+                nets[f"{approach}_{seed}"] = load_prefnet(path, inputs=inputs, **sizes)
+            except PrefNetFileError as err:
+                raise fail(str(err)) from None
     r = p.rollout
     behaviours = {
         name: [t]
@@ -97,27 +100,37 @@ def probe(
                 traj, _ = evaluation_episode(actor, env, settings, ckpts[0].timestep, seed)
                 behaviours[f"agent:{approach}_{agent}"] = [traj]
     scorers = {
-        name: (lambda states, net=net: predict_returns(net, states)) for name, net in nets.items()
+        name: (lambda trajs, net=net: predict_returns(net, trajs)) for name, net in nets.items()
     }
     rows = probe_rows(scorers, behaviours)
     attributions: dict = {}  # (net, behaviour) -> attribution, with --attribution only
     if attribution is not None:
         import numpy as np
 
-        from snake_trex.evaluation.attribution import attribute, format_attribution, reference
+        from snake_trex.evaluation.attribution import (
+            SNAKE_GROUPS,
+            attribute,
+            format_attribution,
+            reference,
+        )
         from snake_trex.preference.prefnet import predict_state_rewards
+        from snake_trex.preference.reward_inputs import expand_groups, trajectory_inputs
 
-        demo_states = np.concatenate([t.states for t in train])
         for name, net in nets.items():
+            groups = expand_groups(net.layout, SNAKE_GROUPS)  # the net's own inputs
+
+            def steps(trajs, net=net):  # type: ignore[no-untyped-def]
+                return np.concatenate([trajectory_inputs(t, net.layout) for t in trajs])
+
             score = lambda s, net=net: predict_state_rewards(net, s)  # noqa: E731
-            ref = reference(score, demo_states)  # once per net, not per behaviour
+            demo_states = steps(train)
+            ref = reference(score, demo_states, groups)  # once per net, not per behaviour
             attributions[(name, "demonstrations")] = attribute(
-                score, demo_states, ref, on_demonstrations=True
+                score, demo_states, ref, groups, on_demonstrations=True
             )
             for behaviour, trajs in behaviours.items():
                 if not behaviour.startswith("demo"):
-                    states = np.concatenate([t.states for t in trajs])
-                    attributions[(name, behaviour)] = attribute(score, states, ref)
+                    attributions[(name, behaviour)] = attribute(score, steps(trajs), ref, groups)
     atomic_write_text(out, format_probe(rows))
     if attribution is not None:
         atomic_write_text(attribution, format_attribution(attributions))

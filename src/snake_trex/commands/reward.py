@@ -45,7 +45,7 @@ def _noise_demonstrations(p, path: Path | None, approach: str):  # type: ignore[
     from snake_trex.preference.trajectories import TrajectoryFileError, load_trajectories
 
     try:
-        trajectories = load_trajectories(path, p.env.task)
+        trajectories = load_trajectories(path, p.env.task, p.reward_net.inputs)
         check_noise_trajectories(
             trajectories, get_approach(approach).tuple_size, p.reward_net.noise_margin
         )
@@ -95,7 +95,9 @@ def train_reward(
     torch.set_num_threads(1)
     train = []
     if mode != "noise":
-        train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test, p.env.task)
+        train, _ = load_split_or_exit(
+            demonstrations, p.data.n_train, p.data.n_test, p.env.task, p.reward_net.inputs
+        )
     if train and noise and train[0].obs_dim != noise[0].obs_dim:
         raise fail(
             f"{noise_demonstrations}: observations of size {noise[0].obs_dim}, but "
@@ -111,6 +113,7 @@ def train_reward(
             "approach": approach,
             "seed": seed,
             "demonstrations": mode,
+            "inputs": p.reward_net.inputs,
             "n_tuples": len(dataset),
             "n_tuples_per_family": counts,
             "tuple_size": dataset.tuple_size,
@@ -141,7 +144,10 @@ def evaluate_ranking(
     from snake_trex.preference.trajectories import cumulative_rewards, timesteps
 
     torch.set_num_threads(1)
-    train, test = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test, p.env.task)
+    inputs = p.reward_net.inputs
+    train, test = load_split_or_exit(
+        demonstrations, p.data.n_train, p.data.n_test, p.env.task, inputs
+    )
     ev = p.evaluation
     sizes = (("train", len(train)), ("test", len(test)))
     reference = reference_for_splits(sizes, ev.random_permutations, ev.random_seed)
@@ -151,7 +157,9 @@ def evaluate_ranking(
         for seed in p.reward_net.seeds:
             path = reward_dir / f"{approach}_{seed}.pt"
             try:
-                net = load_prefnet(path)
+                net = load_prefnet(
+                    path, train[0].obs_dim, inputs=inputs, action_dim=train[0].action_dim
+                )
             except PrefNetFileError as err:
                 raise fail(str(err)) from None
             nets.setdefault(approach, {})[str(seed)] = ranking_scores(

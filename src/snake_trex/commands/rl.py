@@ -197,27 +197,41 @@ def rollout_noise(
     )
 
 
-def _load_net(path: Path, obs_dim: int | None = None):  # type: ignore[no-untyped-def]
+def _load_net(path: Path, p, sizes: tuple[int, int]):  # type: ignore[no-untyped-def]
+    """The reward net of ``path``, or exit 2 naming it when it is not one the params' task
+    (its observation and action ``sizes``) and ``reward_net.inputs`` can use (a net
+    trained on other inputs included)."""
     from snake_trex.preference.prefnet import PrefNetFileError, load_prefnet
 
+    obs_dim, action_dim = sizes
     try:
-        return load_prefnet(path, obs_dim=obs_dim)
+        return load_prefnet(
+            path, obs_dim=obs_dim, inputs=p.reward_net.inputs, action_dim=action_dim
+        )
     except PrefNetFileError as err:
         raise fail(str(err)) from None
 
 
-def _task_obs_dim(p) -> int:  # type: ignore[no-untyped-def]
-    """The observation size of the params' task (to refuse a reward net of another)."""
+def _task_sizes(p) -> tuple[int, int]:  # type: ignore[no-untyped-def]
+    """The observation and action sizes of the params' task (to refuse a reward net of
+    another)."""
     from snake_trex.envs.tasks import TaskError, task_shapes
 
     try:
-        return task_shapes(**p.env.kwargs())[0][0]
+        obs_shape, action_shape = task_shapes(**p.env.kwargs())
     except TaskError as err:
         raise fail(f"env.task: {err}") from None
+    return obs_shape[0], action_shape[0]
+
+
+def _task_obs_dim(p) -> int:  # type: ignore[no-untyped-def]
+    """The observation size of the params' task (an unmeasurable task: exit 2)."""
+    return _task_sizes(p)[0]
 
 
 def _learned_reward(p, approach: str, agent: int, reward_dir: Path, demonstrations: Path):  # type: ignore[no-untyped-def]
     """The agent's reward from ``policy.*`` (docs/rl.md) and the nets it uses."""
+    from snake_trex.preference.reward_inputs import trajectory_inputs
     from snake_trex.rl.learned_reward import LearnedReward, support_bound
     from snake_trex.rl.policy import net_for_agent
 
@@ -227,9 +241,9 @@ def _learned_reward(p, approach: str, agent: int, reward_dir: Path, demonstratio
     else:
         seeds = list(p.reward_net.seeds)
     paths = [reward_dir / f"{approach}_{s}.pt" for s in seeds]
-    obs_dim = _task_obs_dim(p)
+    sizes = _task_sizes(p)
     reward = LearnedReward(
-        tuple(_load_net(path, obs_dim) for path in paths),
+        tuple(_load_net(path, p, sizes) for path in paths),
         ensemble=pol.reward_ensemble,
         std_weight=pol.ensemble_std_weight,
         ctrl_cost=pol.ctrl_cost,
@@ -238,8 +252,10 @@ def _learned_reward(p, approach: str, agent: int, reward_dir: Path, demonstratio
         net_clip=pol.net_clip,
     )
     if pol.reward_bound == "demonstrations":
-        train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test, p.env.task)
-        reward = support_bound(reward, [t.states for t in train])
+        train, _ = load_split_or_exit(
+            demonstrations, p.data.n_train, p.data.n_test, p.env.task, p.reward_net.inputs
+        )
+        reward = support_bound(reward, [trajectory_inputs(t, reward.layout) for t in train])
     return reward, seeds, paths
 
 
@@ -254,7 +270,9 @@ def _relabel_callback(p, approach: str, reward, seeds: list[int], demonstrations
         raise fail(
             f"relabel.rounds: the teacher labels pairs; --approach {approach} has {k}-tuples"
         )
-    train, _ = load_split_or_exit(demonstrations, p.data.n_train, p.data.n_test, p.env.task)
+    train, _ = load_split_or_exit(
+        demonstrations, p.data.n_train, p.data.n_test, p.env.task, p.reward_net.inputs
+    )
     # each net's offline tuples as train-reward drew them (reward_net.demonstrations is
     # checkpoints, config.Params checks): the same generator per seed, the same bytes
     offline = [net_tuples(p, approach, seed, train=train)[0] for seed in seeds]

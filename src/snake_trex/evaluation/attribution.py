@@ -10,6 +10,12 @@ S_G = S with S[:, G] := b[G]. Two numbers per group:
 * ``explained`` (agent states A against the demonstrations' states D): the fraction of
   the agent's advantage Δ = mean r̂(A) - mean r̂(D) that vanishes when G is occluded in
   both, (Δ - Δ_G) / Δ. A group with ``explained`` near 1 is the one an agent exploits.
+
+A net reading more than the observation (``reward_net.inputs``, issue 28) is attributed
+over its own inputs: each group is occluded in every observation of them (both of a
+transition (s, s')), and a net reading the action has the action as one more group
+(:func:`snake_trex.preference.reward_inputs.expand_groups`). A group is one column
+range ``(lo, hi)`` or several.
 """
 
 from __future__ import annotations
@@ -22,14 +28,23 @@ import numpy as np
 from snake_trex.envs.input_groups import SNAKE_GROUPS  # re-exported: the attribution's groups
 
 Scorer = Callable[[np.ndarray], np.ndarray]
-"""Per-state r̂ of a (N, 27) array, shape (N,)."""
+"""Per-step r̂ of a (N, F) array of the net's inputs, shape (N,)."""
+
+Group = tuple[int, int] | tuple[tuple[int, int], ...]
+"""Columns of one group: a half-open range ``(lo, hi)``, or several."""
 
 
-def occlude(states: np.ndarray, group: tuple[int, int], baseline: np.ndarray) -> np.ndarray:
+def _ranges(group: Group) -> tuple[tuple[int, int], ...]:
+    if len(group) == 2 and all(isinstance(v, int | np.integer) for v in group):
+        return (group,)  # type: ignore[return-value]
+    return tuple(group)  # type: ignore[arg-type]
+
+
+def occlude(states: np.ndarray, group: Group, baseline: np.ndarray) -> np.ndarray:
     """A copy of ``states`` with the group's columns set to ``baseline``'s."""
-    lo, hi = group
     out = np.array(states, dtype=np.float32, copy=True)
-    out[:, lo:hi] = baseline[lo:hi]
+    for lo, hi in _ranges(group):
+        out[:, lo:hi] = baseline[lo:hi]
     return out
 
 
@@ -52,11 +67,11 @@ class Reference:
 
 
 def reference(
-    score: Scorer, demonstrations: np.ndarray, groups: Mapping[str, tuple[int, int]] = SNAKE_GROUPS
+    score: Scorer, demonstrations: np.ndarray, groups: Mapping[str, Group] = SNAKE_GROUPS
 ) -> Reference:
     """The demonstrations' side of the attribution (module docstring)."""
     if demonstrations.ndim != 2 or len(demonstrations) == 0:
-        raise ValueError("states and demonstrations must be non-empty (N, obs_dim) arrays")
+        raise ValueError("states and demonstrations must be non-empty (N, F) arrays")
     baseline = demonstrations.mean(axis=0, dtype=np.float64)  # float32 sums drift (200k rows)
     return Reference(
         baseline,
@@ -72,7 +87,7 @@ def attribute(
     score: Scorer,
     states: np.ndarray,
     demonstrations: np.ndarray | Reference,
-    groups: Mapping[str, tuple[int, int]] = SNAKE_GROUPS,
+    groups: Mapping[str, Group] = SNAKE_GROUPS,
     on_demonstrations: bool | None = None,
 ) -> list[GroupAttribution]:
     """Every group's attribution on ``states`` (module docstring), against the
@@ -87,7 +102,7 @@ def attribute(
         else reference(score, demonstrations, groups)
     )
     if states.ndim != 2:
-        raise ValueError("states and demonstrations must be non-empty (N, obs_dim) arrays")
+        raise ValueError("states and demonstrations must be non-empty (N, F) arrays")
     r = np.asarray(score(states), float)
     advantage = r.mean() - ref.mean
     changes = {}

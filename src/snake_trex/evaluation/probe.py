@@ -14,6 +14,9 @@ return Σ r (eq. 2.30a):
 * ``agent:<name>``: each agent's own evaluation episode (mean action, first evaluation
   seed), i.e. what RL made of R̂.
 
+Every behaviour is recorded with its steps (actions, start state), so nets of any
+``reward_net.inputs`` score it as they read the demonstrations.
+
 A net that orders these like the ground truth (forward gait and late demonstrations
 above standstill, noise and the reversed gait) is one an agent can learn locomotion
 from; one that ranks standing still first is not, however good its NDCG.
@@ -49,15 +52,24 @@ def play(
     target_velocity: float,
     seed: int,
 ) -> Trajectory:
-    """One episode of ``act(observation, step)``, recorded like a demonstration (4.1)."""
+    """One episode of ``act(observation, step)``, recorded like a demonstration (4.1), with
+    its steps (the actions, the start state: every ``reward_net.inputs`` can score it)."""
     env.episode_length = steps
     obs, _ = env.reset(seed=seed, options={"target_velocity": target_velocity})
+    start = np.asarray(obs, dtype=np.float32)[None]
     states = np.empty((steps, obs.shape[0]), dtype=np.float32)
+    actions = np.empty((steps, *env.action_space.shape), dtype=np.float32)
     distance, reward, power = np.empty(steps), np.empty(steps), np.empty(steps)
     for k in range(steps):
-        obs, r, _, _, info = env.step(act(obs, k))
+        action = act(obs, k)  # the env clips it; recorded as it acts
+        actions[k] = np.clip(action, env.action_space.low, env.action_space.high)
+        obs, r, _, _, info = env.step(action)
         states[k], distance[k], reward[k], power[k] = obs, info["distance"], r, info["reward_power"]
-    return Trajectory(states, distance, reward, power, 0)
+    first = np.zeros(steps, dtype=bool)
+    first[0] = True
+    return Trajectory(
+        states, distance, reward, power, 0, actions=actions, episode_start=first, start_states=start
+    )
 
 
 def fixed_behaviours(
@@ -115,14 +127,16 @@ class ProbeRow:
 
 
 def probe_rows(
-    scorers: Mapping[str, Callable[[np.ndarray], np.ndarray]],
+    scorers: Mapping[str, Callable[[Sequence[Trajectory]], np.ndarray]],
     behaviours: Mapping[str, Sequence[Trajectory]],
 ) -> list[ProbeRow]:
-    """Score every behaviour with every net; ``scorer(states (N, Λ, 27)) -> ĝ (N,)``."""
+    """Score every behaviour with every net; ``scorer(trajectories) -> ĝ (N,)`` (e.g.
+    :func:`~snake_trex.preference.prefnet.predict_returns`, which reads each trajectory
+    as the net's inputs)."""
     rows = []
     for name, score in scorers.items():
         for behaviour, trajs in behaviours.items():
-            g_hat = np.asarray(score(np.stack([t.states for t in trajs])), dtype=float)
+            g_hat = np.asarray(score(list(trajs)), dtype=float)
             rows.append(
                 ProbeRow(
                     net=name,

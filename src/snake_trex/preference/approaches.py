@@ -46,6 +46,7 @@ from typing import Literal
 import numpy as np
 
 from snake_trex.preference.labels import LabelFunction, label_pairs, label_triplets, monotonic
+from snake_trex.preference.reward_inputs import InputLayout
 from snake_trex.preference.subtrajectories import (
     N_SUB,
     SUB_LEN,
@@ -156,12 +157,15 @@ class PreferenceDataset:
     """Labelled tuples of sub-trajectories (the "final training data set" of 4.3).
 
     Attributes:
-        states: (M, k, λ, D) float32.
+        states: (M, k, λ, F) float32, the reward net's inputs per step (``layout``; the
+            observations, F = D, for the thesis' ``observation``).
         labels: (M, k) float32.
         total_timesteps: (M, k) int64, ``t_i + l_k`` of every member.
         starts: (M, k) int64, ``l_k`` of every member.
         members: (M, k) int64 indices of the members in the sub-trajectory pool.
         approach: name of the approach that built it.
+        layout: what ``states`` holds per step (``reward_net.inputs``); None for the
+            observations alone.
     """
 
     states: np.ndarray
@@ -170,10 +174,15 @@ class PreferenceDataset:
     starts: np.ndarray
     members: np.ndarray = field(repr=False)
     approach: str = ""
+    layout: InputLayout | None = None
 
     def __post_init__(self) -> None:
         if self.states.ndim != 4 or self.states.shape[-1] < 1:
-            raise ValueError(f"states must have shape (M, k, λ, D), got {self.states.shape}")
+            raise ValueError(f"states must have shape (M, k, λ, F), got {self.states.shape}")
+        if self.layout is not None and self.states.shape[-1] != self.layout.size:
+            raise ValueError(
+                f"states hold {self.states.shape[-1]} values per step, {self.layout.describe()}"
+            )
         if self.states.dtype != np.float32:
             raise ValueError(f"states must be float32, got {self.states.dtype}")
         m, k = self.states.shape[:2]
@@ -303,6 +312,7 @@ def dataset_from_pool(
         starts=pool.start[members],
         members=members,
         approach=approach.name,
+        layout=pool.layout,
     )
 
 
@@ -313,17 +323,21 @@ def build_dataset(
     sub_len: int = SUB_LEN,
     rng: np.random.Generator | None = None,
     n_tuples: int | None = None,
+    inputs: str = "observation",
 ) -> PreferenceDataset:
     """Sections 4.1-4.2 end to end: sample sub-trajectories, draw and label tuples.
 
     Pure: the result depends only on the trajectories, the parameters and ``rng``.
     The sub-trajectory pool is drawn first from ``rng``, so generators with the same
     seed give every approach the same 20,000 sub-trajectories; the approaches then
-    differ only in their tuples and labels.
+    differ only in their tuples and labels. Each step holds the net's ``inputs``
+    (``reward_net.inputs``); every kind draws the same tuples from the same ``rng``.
     """
     if rng is None:
         raise ValueError("pass an explicit numpy.random.Generator for reproducibility")
-    pool = sample_subtrajectories(train_trajectories, n_sub=n_sub, sub_len=sub_len, rng=rng)
+    pool = sample_subtrajectories(
+        train_trajectories, n_sub=n_sub, sub_len=sub_len, rng=rng, inputs=inputs
+    )
     return dataset_from_pool(pool, approach, rng, n_tuples=n_tuples)
 
 

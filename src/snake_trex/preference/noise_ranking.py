@@ -138,13 +138,17 @@ def noise_dataset(
     n_sub: int = N_SUB,
     sub_len: int = SUB_LEN,
     n_tuples: int | None = None,
+    inputs: str = "observation",
 ) -> PreferenceDataset:
     """D-REX's tuples of the noise roll-outs (module docstring): sub-trajectories drawn
     first from ``rng``, then ``n_tuples`` (default ``ceil(S / k)``) tuples labelled by
-    noise. Pure: a function of the inputs and ``rng``."""
+    noise, each step holding the net's ``inputs``. Pure: a function of the inputs and
+    ``rng``."""
     approach = get_approach(approach)
     check_noise_trajectories(trajectories, approach.tuple_size, margin)
-    pool = sample_subtrajectories(trajectories, n_sub=n_sub, sub_len=sub_len, rng=rng)
+    pool = sample_subtrajectories(
+        trajectories, n_sub=n_sub, sub_len=sub_len, rng=rng, inputs=inputs
+    )
     return dataset_from_pool(pool, by_noise(approach, pool, margin), rng, n_tuples=n_tuples)
 
 
@@ -159,6 +163,11 @@ def concatenate(
             f"tuples of shape {first.states.shape[1:]} and {second.states.shape[1:]} "
             "cannot be trained on together"
         )
+    if first.layout is not None and second.layout is not None and first.layout != second.layout:
+        raise ValueError(
+            f"tuples of {first.layout.describe()} and of {second.layout.describe()} cannot be "
+            "trained on together"
+        )
     if len(first) and first_pool_size <= int(first.members.max()):
         raise ValueError(f"first_pool_size {first_pool_size} is smaller than first's pool")
     offset = first_pool_size
@@ -169,6 +178,7 @@ def concatenate(
         starts=np.concatenate([first.starts, second.starts]),
         members=np.concatenate([first.members, second.members + offset]),
         approach=first.approach,
+        layout=first.layout if first.layout is not None else second.layout,
     )
 
 
@@ -181,6 +191,7 @@ def reward_dataset(
     margin: float = 0.0,
     n_sub: int = N_SUB,
     sub_len: int = SUB_LEN,
+    inputs: str = "observation",
 ) -> tuple[PreferenceDataset, dict[str, int]]:
     """The training tuples of ``reward_net.demonstrations`` and their count per family.
 
@@ -189,15 +200,20 @@ def reward_dataset(
     :func:`noise_dataset` on ``noise``. ``mixed``: the thesis' tuples, drawn first from
     ``rng`` exactly as ``checkpoints`` draws them, then the noise tuples from the same
     generator, concatenated (:func:`concatenate`; the noise tuples' members index the
-    noise pool after the ``len(train) * n_sub`` checkpoint sub-trajectories).
+    noise pool after the ``len(train) * n_sub`` checkpoint sub-trajectories). Every
+    step holds the net's ``inputs`` (``reward_net.inputs``).
     """
     if demonstrations not in DEMONSTRATIONS:
         raise ValueError(f"demonstrations: {demonstrations!r} is not one of {DEMONSTRATIONS}")
     parts: dict[str, PreferenceDataset] = {}
     if demonstrations in ("checkpoints", "mixed"):
-        parts["checkpoints"] = build_dataset(train, approach, n_sub=n_sub, sub_len=sub_len, rng=rng)
+        parts["checkpoints"] = build_dataset(
+            train, approach, n_sub=n_sub, sub_len=sub_len, rng=rng, inputs=inputs
+        )
     if demonstrations in ("noise", "mixed"):
-        parts["noise"] = noise_dataset(noise, approach, margin, rng, n_sub=n_sub, sub_len=sub_len)
+        parts["noise"] = noise_dataset(
+            noise, approach, margin, rng, n_sub=n_sub, sub_len=sub_len, inputs=inputs
+        )
     counts = {name: len(part) for name, part in parts.items()}
     if demonstrations == "mixed":
         return concatenate(parts["checkpoints"], parts["noise"], len(train) * n_sub), counts
@@ -217,7 +233,7 @@ def net_tuples(  # type: ignore[no-untyped-def]
     relabelling rounds extend. One generator per seed, so the same seed draws the same
     sub-trajectory pool for every approach (its first draws) and approaches differ only
     in tuples and labels; with ``mixed`` the noise tuples come after the thesis' (which
-    stay the same)."""
+    stay the same). Each step holds ``reward_net.inputs``."""
     return reward_dataset(
         params.reward_net.demonstrations,
         approach,
@@ -227,6 +243,7 @@ def net_tuples(  # type: ignore[no-untyped-def]
         margin=params.reward_net.noise_margin,
         n_sub=params.data.n_sub,
         sub_len=params.data.sub_len,
+        inputs=params.reward_net.inputs,
     )
 
 

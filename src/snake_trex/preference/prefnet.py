@@ -21,6 +21,15 @@ masked columns (training sets the mask before the first step and again on the we
 keeps), so a saved net reads the same with or without its mask. A net saved before the
 mask existed loads with all ones.
 
+Inputs (beyond the thesis, issue 28; ``reward_net.inputs``): the net reads one step's
+input vector of :class:`~snake_trex.preference.reward_inputs.InputLayout`, the thesis'
+reached observation s' (27 values for the snake), s' with the step's action, or the
+transition (s, s'). The layout is a buffer of the net (``input_layout``: the kind's code,
+D and A, int64), saved with its weights; a net saved before it existed loads as
+``observation``. :func:`load_prefnet` refuses a net of other inputs than the caller's,
+and ``forward`` refuses inputs of another size (a transition net does not score single
+states). The z-score, the mask and the first layer span the whole input vector.
+
 Weights are stored as a plain ``state_dict`` with ``torch.save`` and read back with
 ``torch.load(..., weights_only=True)`` (no arbitrary unpickling).
 """
@@ -38,6 +47,7 @@ import torch
 from torch import nn
 
 from snake_trex.io import atomic_write
+from snake_trex.preference.reward_inputs import INPUT_CODES, InputLayout, trajectory_inputs
 from snake_trex.preference.trajectories import OBS_DIM, Trajectory
 
 HIDDEN_DIM = 256
@@ -46,6 +56,8 @@ HIDDEN_DIM = 256
 
 _NORMALIZATION_BUFFERS = ("input_mean", "input_std")
 _MASK_BUFFER = "input_mask"
+_LAYOUT_BUFFER = "input_layout"
+_KINDS = {code: kind for kind, code in INPUT_CODES.items()}
 
 
 class PrefNetFileError(ValueError):
@@ -53,22 +65,43 @@ class PrefNetFileError(ValueError):
 
 
 class PrefNet(nn.Module):
-    """Per-state reward network R̂: (..., 27) -> (...) (section 4.3)."""
+    """Per-step reward network R̂: (..., F) -> (...) (section 4.3), F the size of its
+    inputs (:attr:`layout`; 27 for the thesis' snake observation)."""
 
-    def __init__(self, obs_dim: int = OBS_DIM, hidden_dim: int = HIDDEN_DIM) -> None:
+    def __init__(
+        self,
+        obs_dim: int = OBS_DIM,
+        hidden_dim: int = HIDDEN_DIM,
+        inputs: str = "observation",
+        action_dim: int = 0,
+    ) -> None:
         super().__init__()
+        self.layout = InputLayout(inputs, obs_dim, action_dim)
         self.obs_dim = obs_dim
+        self.input_dim = self.layout.size
         self.hidden_dim = hidden_dim
         self.layers = nn.Sequential(
-            nn.Linear(obs_dim, hidden_dim),
+            nn.Linear(self.input_dim, hidden_dim),
             nn.ReLU(),
             nn.Linear(hidden_dim, hidden_dim),
             nn.ReLU(),
             nn.Linear(hidden_dim, 1),
         )
-        self.register_buffer("input_mean", torch.zeros(obs_dim))
-        self.register_buffer("input_std", torch.ones(obs_dim))
-        self.register_buffer("input_mask", torch.ones(obs_dim))
+        self.register_buffer("input_mean", torch.zeros(self.input_dim))
+        self.register_buffer("input_std", torch.ones(self.input_dim))
+        self.register_buffer("input_mask", torch.ones(self.input_dim))
+        layout = [INPUT_CODES[inputs], obs_dim, action_dim]
+        self.register_buffer(_LAYOUT_BUFFER, torch.tensor(layout, dtype=torch.int64))
+
+    @classmethod
+    def for_layout(cls, layout: InputLayout, hidden_dim: int = HIDDEN_DIM) -> PrefNet:
+        """A net reading inputs of ``layout``."""
+        return cls(layout.obs_dim, hidden_dim, layout.inputs, layout.action_dim)
+
+    @property
+    def inputs(self) -> str:
+        """What the net reads of a step (``reward_net.inputs``)."""
+        return self.layout.inputs
 
     @property
     def normalizes_inputs(self) -> bool:
@@ -76,8 +109,8 @@ class PrefNet(nn.Module):
         return bool((self.input_mean != 0).any() or (self.input_std != 1).any())
 
     def set_input_normalization(self, states: np.ndarray | torch.Tensor) -> None:
-        """Z-score inputs with the mean and std of ``states`` (..., 27); std floored at 1e-6."""
-        flat = torch.as_tensor(np.asarray(states, dtype=np.float64)).reshape(-1, self.obs_dim)
+        """Z-score inputs with the mean and std of ``states`` (..., F); std floored at 1e-6."""
+        flat = torch.as_tensor(np.asarray(states, dtype=np.float64)).reshape(-1, self.input_dim)
         self.input_mean.copy_(flat.mean(dim=0).float())
         self.input_std.copy_(flat.std(dim=0, correction=0).clamp_min(1e-6).float())
 
@@ -88,14 +121,14 @@ class PrefNet(nn.Module):
 
     @torch.no_grad()
     def set_input_mask(self, mask: Sequence[float] | np.ndarray | torch.Tensor) -> None:
-        """Mask inputs (issue 20 (g)): ``mask`` (27,) holds 1 = kept, 0 = masked.
+        """Mask inputs (issue 20 (g)): ``mask`` (F,) holds 1 = kept, 0 = masked.
 
         Also zeroes the first layer's weights of the masked columns: they multiply a
         zero input, so r̂ is unchanged, and the saved weights then say the same.
         """
         values = torch.as_tensor(np.asarray(mask, dtype=np.float32))
-        if values.shape != (self.obs_dim,) or not bool(((values == 0) | (values == 1)).all()):
-            raise ValueError(f"input mask: expected ({self.obs_dim},) zeros and ones")
+        if values.shape != (self.input_dim,) or not bool(((values == 0) | (values == 1)).all()):
+            raise ValueError(f"input mask: expected ({self.input_dim},) zeros and ones")
         self.input_mask.copy_(values)
         self.layers[0].weight.mul_(self.input_mask)
 
@@ -106,15 +139,20 @@ class PrefNet(nn.Module):
             flat = flat * self.input_mask
         return flat
 
+    def _wrong_size(self, shape: Sequence[int], what: str) -> ValueError:
+        return ValueError(
+            f"{self.layout.describe()}; expected {what} (..., {self.input_dim}), got {tuple(shape)}"
+        )
+
     def forward(self, states: torch.Tensor) -> torch.Tensor:
-        """Predicted reward r̂ of every state: (..., 27) -> (...)."""
-        if states.shape[-1] != self.obs_dim:
-            raise ValueError(f"expected states (..., {self.obs_dim}), got {tuple(states.shape)}")
-        flat = self._inputs(states.reshape(-1, self.obs_dim))
+        """Predicted reward r̂ of every step's inputs: (..., F) -> (...)."""
+        if states.shape[-1] != self.input_dim:
+            raise self._wrong_size(states.shape, "inputs")
+        flat = self._inputs(states.reshape(-1, self.input_dim))
         return self.layers(flat).reshape(states.shape[:-1])
 
     def returns(self, states: torch.Tensor) -> torch.Tensor:
-        """Predicted returns ĝ of (sub-)trajectories: (..., λ, 27) -> (...).
+        """Predicted returns ĝ of (sub-)trajectories: (..., λ, F) -> (...).
 
         ĝ = Σ_t r̂(s_t) (section 4.3 step 2), the same function as
         ``self(states).sum(-1)`` (equal up to float rounding), computed faster:
@@ -128,10 +166,10 @@ class PrefNet(nn.Module):
           in-place reuse the graph supports one backward pass; a second one (with
           ``retain_graph=True``) raises autograd's in-place modification error.
         """
-        if states.ndim < 2 or states.shape[-1] != self.obs_dim:
-            raise ValueError(f"expected states (..., λ, {self.obs_dim}), got {tuple(states.shape)}")
+        if states.ndim < 2 or states.shape[-1] != self.input_dim:
+            raise self._wrong_size(states.shape, "inputs of sub-trajectories (λ,)")
         *batch, length, _ = states.shape
-        flat = self._inputs(states.reshape(-1, self.obs_dim))
+        flat = self._inputs(states.reshape(-1, self.input_dim))
         first, second, out = self.layers[0], self.layers[2], self.layers[4]
         params = (first.weight, first.bias, second.weight, second.bias, out.weight, out.bias)
         if torch.is_grad_enabled() and (flat.requires_grad or any(p.requires_grad for p in params)):
@@ -198,7 +236,7 @@ class _SubtrajectoryReturns(torch.autograd.Function):
 
 @torch.no_grad()
 def predict_state_rewards(net: PrefNet, states: np.ndarray, batch_size: int = 65_536) -> np.ndarray:
-    """Per-state predicted rewards r̂ for a (..., 27) array; float32 array of shape (...)."""
+    """Per-step predicted rewards r̂ for a (..., F) array of inputs; float32, shape (...)."""
     array = np.asarray(states, dtype=np.float32)
     flat_array = np.ascontiguousarray(array.reshape(-1, array.shape[-1]))
     if not flat_array.flags.writeable:  # e.g. a Trajectory's read-only states
@@ -222,16 +260,17 @@ def predict_returns(
 ) -> np.ndarray:
     """Predicted return ĝ_{t_i} = Σ_t r̂ of every trajectory (eqs. 5.2a-5.3a), float64 (N,).
 
-    ``trajectories`` is a sequence of :class:`Trajectory` (lengths may differ) or a
-    (N, Λ, 27) array.  Evaluated ``batch_size`` trajectories at a time without
-    gradients; per-state outputs are summed in float64.
+    ``trajectories`` is a sequence of :class:`Trajectory` (lengths may differ; each read
+    as the net's inputs, :func:`~snake_trex.preference.reward_inputs.trajectory_inputs`)
+    or a (N, Λ, F) array of inputs.  Evaluated ``batch_size`` trajectories at a time
+    without gradients; per-step outputs are summed in float64.
     """
     if isinstance(trajectories, np.ndarray):
         if trajectories.ndim != 3:
-            raise ValueError(f"expected states (N, Λ, 27), got {trajectories.shape}")
+            raise ValueError(f"expected inputs (N, Λ, F), got {trajectories.shape}")
         state_list: list[np.ndarray] = list(trajectories)
     else:
-        state_list = [t.states for t in trajectories]
+        state_list = [trajectory_inputs(t, net.layout) for t in trajectories]
     result = np.empty(len(state_list), dtype=np.float64)
     for start in range(0, len(state_list), batch_size):
         chunk = state_list[start : start + batch_size]
@@ -256,18 +295,46 @@ def save_prefnet(path: str | os.PathLike[str], net: PrefNet) -> None:
     atomic_write(path, lambda handle: torch.save(state, handle))
 
 
+def _stored_layout(path: Path, state: dict[str, torch.Tensor], size: int) -> InputLayout:
+    """The layout a net file says its inputs have (popped from ``state``); a net saved
+    before layouts existed reads the observation (of its first layer's size)."""
+    stored = state.pop(_LAYOUT_BUFFER, None)
+    if stored is None:
+        return InputLayout("observation", size)
+    if stored.dtype != torch.int64 or stored.shape != (3,) or int(stored[0]) not in _KINDS:
+        raise PrefNetFileError(
+            f"{path}: {_LAYOUT_BUFFER} must be int64 (code, D, A) with a code of {INPUT_CODES}"
+        )
+    code, obs_dim, action_dim = (int(v) for v in stored)
+    try:
+        layout = InputLayout(_KINDS[code], obs_dim, action_dim)
+    except ValueError as err:
+        raise PrefNetFileError(f"{path}: {_LAYOUT_BUFFER}: {err}") from None
+    if layout.size != size:
+        raise PrefNetFileError(
+            f"{path}: {layout.describe()}, but its first layer reads {size} values"
+        )
+    return layout
+
+
 def load_prefnet(
-    path: str | os.PathLike[str], obs_dim: int | None = None, hidden_dim: int = HIDDEN_DIM
+    path: str | os.PathLike[str],
+    obs_dim: int | None = None,
+    hidden_dim: int = HIDDEN_DIM,
+    inputs: str | None = None,
+    action_dim: int | None = None,
 ) -> PrefNet:
     """Load a PrefNet saved by :func:`save_prefnet` (``torch.load(weights_only=True)``).
 
-    ``obs_dim`` is the input size the caller's task needs (None: the file's own, so any
-    task's net loads). Returns the network in eval mode.
+    ``obs_dim`` is the observation size the caller's task has, ``inputs`` what the
+    caller's reward reads (``reward_net.inputs``) and ``action_dim`` the task's action
+    size (checked for a net reading actions); None: the file's own, so any net loads.
+    Returns the network in eval mode.
 
     Raises:
         PrefNetFileError: naming the file, if it is missing, corrupt or truncated, not a
-            state dict, or its keys or tensor shapes do not match a
-            ``PrefNet(obs_dim, hidden_dim)``.
+            state dict, a net of other inputs, observations or actions than the
+            caller's, or its keys or tensor shapes do not match its ``PrefNet``.
     """
     path = Path(path)
     if not path.is_file():
@@ -285,14 +352,25 @@ def load_prefnet(
             f"{path}: expected a state_dict of tensors, got {type(state).__name__}"
         )
     first = state.get("layers.0.weight")
-    stored_dim = int(first.shape[1]) if first is not None and first.ndim == 2 else OBS_DIM
-    if obs_dim is not None and stored_dim != obs_dim:
+    stored_size = int(first.shape[1]) if first is not None and first.ndim == 2 else OBS_DIM
+    layout = _stored_layout(path, state, stored_size)
+    if inputs is not None and layout.inputs != inputs:
         raise PrefNetFileError(
-            f"{path}: a reward net for observations of size {stored_dim}, but the task's "
+            f"{path}: a reward net trained on reward_net.inputs {layout.inputs!r}, but the "
+            f"reward here reads {inputs!r} (nets of one input kind only)"
+        )
+    if obs_dim is not None and layout.obs_dim != obs_dim:
+        raise PrefNetFileError(
+            f"{path}: a reward net for observations of size {layout.obs_dim}, but the task's "
             f"observations have size {obs_dim} (a net of another task?)"
         )
-    obs_dim = stored_dim
-    net = PrefNet(obs_dim=obs_dim, hidden_dim=hidden_dim)
+    if action_dim is not None and layout.reads_actions and layout.action_dim != action_dim:
+        raise PrefNetFileError(
+            f"{path}: a reward net for actions of size {layout.action_dim}, but the task's "
+            f"actions have size {action_dim} (a net of another task?)"
+        )
+    net = PrefNet.for_layout(layout, hidden_dim)
+    state[_LAYOUT_BUFFER] = net.input_layout.clone()  # checked above
     expected = net.state_dict()
     for name in (*_NORMALIZATION_BUFFERS, _MASK_BUFFER):  # nets saved before these existed
         state.setdefault(name, expected[name].clone())  # no z-score, no mask
@@ -304,9 +382,11 @@ def load_prefnet(
             f"unexpected {unexpected}"
         )
     for name, tensor in expected.items():
+        if name == _LAYOUT_BUFFER:
+            continue
         if state[name].shape != tensor.shape:
             raise PrefNetFileError(
-                f"{path}: {name} has shape {tuple(state[name].shape)}, PrefNet({obs_dim}, "
+                f"{path}: {name} has shape {tuple(state[name].shape)}, PrefNet({layout.size}, "
                 f"{hidden_dim}) needs {tuple(tensor.shape)}"
             )
         if not torch.is_floating_point(state[name]) or not bool(torch.isfinite(state[name]).all()):
@@ -314,6 +394,8 @@ def load_prefnet(
     mask = state[_MASK_BUFFER]
     if not bool(((mask == 0) | (mask == 1)).all()):
         raise PrefNetFileError(f"{path}: {_MASK_BUFFER} must hold only 0 (masked) and 1 (kept)")
-    net.load_state_dict({k: v.to(torch.float32) for k, v in state.items()})
+    net.load_state_dict(
+        {k: v if k == _LAYOUT_BUFFER else v.to(torch.float32) for k, v in state.items()}
+    )
     net.eval()
     return net

@@ -11,7 +11,9 @@ the agent's own roll-outs and one snippet of a training demonstration (so the la
 R̂ where the agent's behaviour stands against what was demonstrated), both λ steps at
 starts ``l ~ U[0, Λ - λ - 1]`` as in section 4.1, the two members in random order. Pairs
 whose snippets have equal returns are redrawn. The labels are one-hot on the preferred
-member, as eq. 4.1a's pair labels, so the thesis' losses train on them unchanged.
+member, as eq. 4.1a's pair labels, so the thesis' losses train on them unchanged. Each
+snippet's steps hold the reward net's inputs (``reward_net.inputs``,
+:mod:`snake_trex.preference.reward_inputs`), as the net's offline tuples do.
 
 Everything here is a pure function of its inputs and the ``numpy.random.Generator``.
 """
@@ -23,6 +25,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from snake_trex.preference.approaches import PreferenceDataset
+from snake_trex.preference.reward_inputs import InputLayout, layout_of, trajectory_inputs
 from snake_trex.preference.subtrajectories import sample_starts
 from snake_trex.preference.trajectories import Trajectory
 
@@ -31,18 +34,21 @@ RELABEL_APPROACH = "teacher_pair"
 
 
 def _snippets(
-    trajectories: Sequence[Trajectory], n: int, sub_len: int, rng: np.random.Generator
+    trajectories: Sequence[Trajectory],
+    n: int,
+    sub_len: int,
+    rng: np.random.Generator,
+    layout: InputLayout,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """``n`` random snippets: (n, λ, D) states, (n,) true returns, starts, timesteps."""
+    """``n`` random snippets: (n, λ, F) inputs, (n,) true returns, starts, timesteps."""
     length = trajectories[0].length
     if any(t.length != length for t in trajectories):
         raise ValueError("trajectories of different lengths")
     which = rng.integers(0, len(trajectories), size=n)
     starts = sample_starts(length, n, sub_len, rng)  # section 4.1's l ~ U[0, Λ - λ - 1]
     offsets = np.arange(sub_len)
-    states = np.stack(
-        [trajectories[w].states[s + offsets] for w, s in zip(which, starts, strict=True)]
-    )
+    steps = {int(w): trajectory_inputs(trajectories[w], layout) for w in np.unique(which)}
+    states = np.stack([steps[int(w)][s + offsets] for w, s in zip(which, starts, strict=True)])
     returns = np.array(
         [trajectories[w].reward[s : s + sub_len].sum() for w, s in zip(which, starts, strict=True)]
     )
@@ -70,8 +76,11 @@ def teacher_pairs(
     sub_len: int,
     rng: np.random.Generator,
     max_rounds: int = 100,
+    inputs: str = "observation",
 ) -> tuple[PreferenceDataset, np.ndarray]:
     """One round's labelled pairs (module docstring) and their (M, 2) true snippet returns.
+
+    Each step holds the net's ``inputs`` (``reward_net.inputs``).
 
     The round's pool of snippets is the M agent snippets followed by the M demonstration
     snippets, so a member index (``members``) below M is the agent's (:func:`is_agent`).
@@ -82,14 +91,15 @@ def teacher_pairs(
         raise ValueError(f"n_pairs must be >= 1, got {n_pairs}")
     if not agent or not demonstrations:
         raise ValueError("teacher_pairs needs agent roll-outs and demonstrations")
-    a_states, a_ret, a_start, a_stamp = _snippets(agent, n_pairs, sub_len, rng)
-    d_states, d_ret, d_start, d_stamp = _snippets(demonstrations, n_pairs, sub_len, rng)
+    layout = layout_of(demonstrations, inputs)
+    a_states, a_ret, a_start, a_stamp = _snippets(agent, n_pairs, sub_len, rng, layout)
+    d_states, d_ret, d_start, d_stamp = _snippets(demonstrations, n_pairs, sub_len, rng, layout)
     for _ in range(max_rounds):
         tied = np.flatnonzero(a_ret == d_ret)
         if tied.size == 0:
             break
         d_states[tied], d_ret[tied], d_start[tied], d_stamp[tied] = _snippets(
-            demonstrations, tied.size, sub_len, rng
+            demonstrations, tied.size, sub_len, rng, layout
         )
     else:
         raise RuntimeError(f"{tied.size} teacher pairs still tied after {max_rounds} redraws")
@@ -110,6 +120,7 @@ def teacher_pairs(
         starts=arrange(a_start, d_start),
         members=arrange(np.arange(n_pairs), np.arange(n_pairs, 2 * n_pairs)),
         approach=RELABEL_APPROACH,
+        layout=layout,
     )
     return dataset, returns
 

@@ -14,6 +14,11 @@ some span a reset, as T-REX's snippets of concatenated roll-outs did.  The groun
 return of each sub-trajectory's source trajectory is kept too, for approaches that rank
 by return (T-REX's labels) instead of by timestep, and so is its noise level ε when the
 trajectories are D-REX's noise roll-outs (:mod:`snake_trex.preference.noise_ranking`).
+
+What a sub-trajectory holds per step is the reward net's input (``reward_net.inputs``,
+:mod:`snake_trex.preference.reward_inputs`): the thesis' reached observation s', or s'
+with the step's action, or the transition (s, s'). The starts are drawn the same way
+for every kind, so the same generator cuts the same steps whatever the net reads.
 """
 
 from __future__ import annotations
@@ -23,6 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from snake_trex.preference.reward_inputs import InputLayout, layout_of, trajectory_inputs
 from snake_trex.preference.trajectories import Trajectory
 
 N_SUB = 100
@@ -36,7 +42,8 @@ class SubTrajectories:
     """A pool of sub-trajectories (table 4.2) with their provenance.
 
     Attributes:
-        states: (S, λ, D) float32 observations.
+        states: (S, λ, F) float32, the reward net's inputs per step (F = ``layout.size``;
+            the observations, D values, for the thesis' ``observation``).
         trajectory_index: (S,) int64 index of the source trajectory in the input list.
         checkpoint_timestep: (S,) int64 ``t_i`` of the source trajectory.
         start: (S,) int64 start ``l_k`` inside the source trajectory.
@@ -44,6 +51,7 @@ class SubTrajectories:
             trajectory (None for a pool built without it).
         noise: (S,) float64 noise level ε of the source trajectory (D-REX), or None
             when the trajectories have none (the checkpoints' demonstrations).
+        layout: what ``states`` holds per step; None for the observations alone.
     """
 
     states: np.ndarray
@@ -52,6 +60,7 @@ class SubTrajectories:
     start: np.ndarray
     trajectory_return: np.ndarray | None = None
     noise: np.ndarray | None = None
+    layout: InputLayout | None = None
 
     @property
     def total_timestep(self) -> np.ndarray:
@@ -82,13 +91,16 @@ def sample_subtrajectories(
     n_sub: int = N_SUB,
     sub_len: int = SUB_LEN,
     rng: np.random.Generator | None = None,
+    inputs: str = "observation",
 ) -> SubTrajectories:
     """Cut ``n_sub`` random sub-trajectories of ``sub_len`` steps from every trajectory.
 
     Section 4.1, step (5).  The result is ordered trajectory by trajectory (in the input
     order), ``n_sub`` per trajectory, and is a pure function of the inputs and ``rng``
     (starts are drawn one trajectory at a time, in input order). The pool has noise
-    levels when every trajectory has one (ValueError when only some have).
+    levels when every trajectory has one (ValueError when only some have). Each step
+    holds the net's ``inputs`` (module docstring; ValueError when a trajectory lacks
+    the steps' actions or start states those need).
     """
     if rng is None:
         raise ValueError("pass an explicit numpy.random.Generator for reproducibility")
@@ -97,16 +109,18 @@ def sample_subtrajectories(
     dims = {t.obs_dim for t in trajectories}
     if len(dims) != 1:
         raise ValueError(f"trajectories of different observation sizes {sorted(dims)}")
+    layout = layout_of(trajectories, inputs)
     noisy = {t.noise is not None for t in trajectories}
     if len(noisy) != 1:
         raise ValueError("either every trajectory has a noise level or none has")
     offsets = np.arange(sub_len, dtype=np.int64)
-    states = np.empty((len(trajectories) * n_sub, sub_len, dims.pop()), dtype=np.float32)
+    states = np.empty((len(trajectories) * n_sub, sub_len, layout.size), dtype=np.float32)
     starts = np.empty(len(trajectories) * n_sub, dtype=np.int64)
     for i, trajectory in enumerate(trajectories):
         block = slice(i * n_sub, (i + 1) * n_sub)
         starts[block] = sample_starts(trajectory.length, n_sub, sub_len, rng)
-        states[block] = trajectory.states[starts[block, None] + offsets]
+        steps = trajectory_inputs(trajectory, layout)  # the states alone for "observation"
+        states[block] = steps[starts[block, None] + offsets]
     index = np.repeat(np.arange(len(trajectories), dtype=np.int64), n_sub)
     checkpoint = np.array([t.timestep for t in trajectories], dtype=np.int64)[index]
     returns = np.array([t.cumulative_reward for t in trajectories], dtype=np.float64)[index]
@@ -120,4 +134,5 @@ def sample_subtrajectories(
         start=starts,
         trajectory_return=returns,
         noise=noise,
+        layout=layout,
     )

@@ -6,11 +6,17 @@ each names its source; :func:`snake_trex.preference.training.train_prefnet` uses
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Literal, get_args
 
 from pydantic import BaseModel, ConfigDict, Field, StrictStr, field_validator
 
 from snake_trex.envs.input_groups import check_group_names
+
+RewardInputs = Literal["observation", "observation_action", "transition"]
+REWARD_INPUTS: tuple[str, ...] = get_args(RewardInputs)
+"""Values of ``reward_net.inputs``: what R̂ reads of one step ``(s, a, s')``
+(:mod:`snake_trex.preference.reward_inputs`): the reached observation s' (the thesis),
+s' and the step's action a (T-REX's ``include_action``), or the transition (s, s')."""
 
 
 class TrainConfig(BaseModel):
@@ -38,10 +44,15 @@ class TrainConfig(BaseModel):
         "float32"
     )
     eval_batch_size: int = Field(1024, ge=1, description="tuples per validation forward")
+    inputs: RewardInputs = Field(
+        description="what R̂ reads of a step (s, a, s'): observation (s', the thesis), "
+        "observation_action (s', a; T-REX's include_action) or transition (s, s')"
+    )
     masked_inputs: tuple[StrictStr, ...] = Field(
         strict=False,
         description="the snake's input groups (snake_trex.envs.input_groups) R̂ must not "
-        "depend on: PrefNet's input mask (issue 20 (g)); () is the thesis' net",
+        "depend on: PrefNet's input mask (issue 20 (g)), applied to every observation of "
+        "its inputs (both of a transition), never to the action; () is the thesis' net",
     )
 
     @field_validator("masked_inputs")

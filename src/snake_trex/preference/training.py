@@ -40,7 +40,13 @@ Thesis settings (table A.3): 90/10 train/validation split, Adam, learning rate 5
   snake input groups (:data:`snake_trex.envs.input_groups.SNAKE_GROUPS`) the net must not
   read; :meth:`PrefNet.set_input_mask` is applied before the first step and again to the
   kept weights (the masked first-layer columns are zero in the returned net). An empty
-  tuple is the thesis' net, with the same weights as before the mask existed.
+  tuple is the thesis' net, with the same weights as before the mask existed. The groups
+  name observation columns: with ``inputs`` other than ``observation`` each group is
+  masked in every observation of the net's inputs (both of a transition), and the
+  action is never masked (:func:`snake_trex.preference.reward_inputs.expand_mask`).
+* **Inputs** (beyond the thesis, issue 28): ``config.inputs`` is what the net reads of a
+  step; the dataset's tuples must hold those inputs (their ``layout``), and the net is
+  built for that layout (:mod:`snake_trex.preference.reward_inputs`).
 """
 
 from __future__ import annotations
@@ -57,6 +63,7 @@ from snake_trex.envs.input_groups import SNAKE_OBS_DIM, input_mask
 from snake_trex.preference.approaches import PreferenceDataset
 from snake_trex.preference.losses import Loss, get_loss, tuple_correct
 from snake_trex.preference.prefnet import PrefNet
+from snake_trex.preference.reward_inputs import InputLayout, expand_mask
 from snake_trex.preference.train_config import TrainConfig
 
 logger = logging.getLogger(__name__)
@@ -120,7 +127,7 @@ def evaluate(
     loss: Loss,
     batch_size: int = 1024,
 ) -> tuple[float, float]:
-    """Mean loss and accuracy of ``net`` on tuples ``states`` (M, k, λ, 27), ``labels`` (M, k)."""
+    """Mean loss and accuracy of ``net`` on tuples ``states`` (M, k, λ, F), ``labels`` (M, k)."""
     was_training = net.training
     net.eval()
     total_loss = 0.0
@@ -153,16 +160,26 @@ def _progress_bar(enabled: bool, total: int):  # pragma: no cover - cosmetic
     return bar
 
 
-def _input_mask(masked: tuple[str, ...], obs_dim: int) -> tuple[float, ...] | None:
+def _input_mask(masked: tuple[str, ...], layout: InputLayout) -> tuple[float, ...] | None:
     """The net's input mask for ``masked`` groups, or None when nothing is masked."""
     if not masked:
         return None
-    if obs_dim != SNAKE_OBS_DIM:
+    if layout.obs_dim != SNAKE_OBS_DIM:
         raise ValueError(
-            f"masked_inputs: the snake's input groups need {SNAKE_OBS_DIM} inputs, the "
-            f"dataset's states have {obs_dim}"
+            f"masked_inputs: the snake's input groups need {SNAKE_OBS_DIM} values per "
+            f"observation, the dataset's observations have {layout.obs_dim}"
         )
-    return input_mask(masked)
+    return expand_mask(layout, input_mask(masked))
+
+
+def dataset_layout(dataset: PreferenceDataset, config: TrainConfig) -> InputLayout:
+    """The layout of the dataset's inputs; ValueError unless it is ``config.inputs``."""
+    layout = dataset.layout or InputLayout("observation", dataset.states.shape[-1])
+    if layout.inputs != config.inputs:
+        raise ValueError(
+            f"reward_net.inputs is {config.inputs!r}, but the tuples hold {layout.describe()}"
+        )
+    return layout
 
 
 def _prepare(
@@ -273,12 +290,13 @@ def train_prefnet(
         Per-epoch metrics are also logged at INFO level on this module's logger.
     """
     loss, states, labels = _prepare(dataset, config)
-    mask = _input_mask(config.masked_inputs, dataset.states.shape[-1])
+    layout = dataset_layout(dataset, config)
+    mask = _input_mask(config.masked_inputs, layout)
     generator = torch.Generator().manual_seed(seed)
     split = split_indices(len(dataset), config.split_ratio, generator)
     with torch.random.fork_rng(devices=[]):
         torch.manual_seed(seed)
-        net = PrefNet(obs_dim=dataset.states.shape[-1])
+        net = PrefNet.for_layout(layout)
     if config.input_normalization == "zscore":
         net.set_input_normalization(dataset.states)
     if mask is not None:
@@ -303,13 +321,16 @@ def fine_tune_prefnet(
     """
     if epochs < 1:
         raise ValueError(f"epochs must be >= 1, got {epochs}")
+    layout = dataset_layout(dataset, config)
+    if layout != net.layout:
+        raise ValueError(f"the net reads {net.layout.describe()}, the tuples {layout.describe()}")
     loss, states, labels = _prepare(dataset, config)
     generator = torch.Generator().manual_seed(seed)
     split = split_indices(len(dataset), config.split_ratio, generator)
     for p in net.parameters():
         p.requires_grad_(True)
     history = _fit(net, states, labels, split, loss, config, epochs, "last", generator, False)
-    mask = _input_mask(config.masked_inputs, dataset.states.shape[-1])
+    mask = _input_mask(config.masked_inputs, layout)
     if mask is not None:  # as train_prefnet: the masked columns stay zero
         net.set_input_mask(mask)
     return history

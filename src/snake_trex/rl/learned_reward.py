@@ -18,6 +18,12 @@ beyond that is a set of choices the thesis leaves open (the mitigation study in
   code returns the last net's normalised r̂ instead of the mean it sums (a slip in the
   line ``rews = r_hat / len(self.models)``); we combine as ``ensemble`` says.
 
+* ``inputs`` (issue 28, ``reward_net.inputs``): what the nets read of a step ``(s, a, s')``
+  (:mod:`snake_trex.preference.reward_inputs`): the reached observation s' (the thesis),
+  s' with the action, or the transition (s, s'). Every net of one reward reads the same
+  inputs (the layout they were trained on, saved with them); :meth:`LearnedReward.inputs_of`
+  builds them from a batch of steps as training built them from the demonstrations.
+
 The maths is in pure functions over arrays; :class:`LearnedReward` ties them to nets.
 With ``inference="numpy"`` (``policy.inference`` in ``params.yaml``) the nets' forward
 pass runs as :class:`NumpyPrefNet`, the same function in numpy float32 without torch's
@@ -33,6 +39,8 @@ from typing import Any, Literal
 import numpy as np
 import torch
 from stable_baselines3.common.running_mean_std import RunningMeanStd
+
+from snake_trex.preference.reward_inputs import InputLayout, assemble
 
 Ensemble = Literal["single", "mean", "lower_bound"]
 Inference = Literal["torch", "numpy"]
@@ -90,7 +98,7 @@ def normalize_by_running_std(
 
 @torch.no_grad()
 def net_outputs(nets: Sequence[torch.nn.Module], states: np.ndarray) -> np.ndarray:
-    """r̂ of every net for a batch of states: (k, n) float64, one forward pass per net."""
+    """r̂ of every net for a batch of inputs (n, F): (k, n) float64, one forward pass per net."""
     x = torch.from_numpy(np.ascontiguousarray(states, dtype=np.float32))
     return np.stack([net(x).reshape(len(states)).double().numpy() for net in nets])
 
@@ -125,8 +133,10 @@ class NumpyPrefNet:
         return cls(weights, biases, mean, std, mask)
 
     def __call__(self, states: np.ndarray) -> np.ndarray:
-        """r̂ of a batch of states (n, D) -> (n,) float32."""
+        """r̂ of a batch of inputs (n, F) -> (n,) float32."""
         x = np.ascontiguousarray(states, dtype=np.float32)
+        if x.ndim != 2 or x.shape[1] != self.weights[0].shape[0]:
+            raise ValueError(f"expected inputs (n, {self.weights[0].shape[0]}), got {x.shape}")
         if self.input_mean is not None:
             x = (x - self.input_mean) / self.input_std
         if self.input_mask is not None:
@@ -136,9 +146,20 @@ class NumpyPrefNet:
         return (x @ self.weights[-1] + self.biases[-1])[:, 0]
 
 
+def _layout(net: torch.nn.Module) -> InputLayout:
+    """A net's input layout: a PrefNet's own, else the observations of its input size."""
+    layout = getattr(net, "layout", None)
+    if isinstance(layout, InputLayout):
+        return layout
+    first = next((m for m in net.modules() if isinstance(m, torch.nn.Linear)), None)
+    if first is None:
+        raise ValueError("nets: a reward net must be a PrefNet (or start with a Linear layer)")
+    return InputLayout("observation", int(first.in_features))
+
+
 @dataclass(frozen=True)
 class LearnedReward:
-    """R̂ as the agent sees it: ``reward(states, actions) -> (n,)``."""
+    """R̂ as the agent sees it: ``reward(states, actions, previous_states) -> (n,)``."""
 
     nets: tuple[torch.nn.Module, ...]
     ensemble: Ensemble = "single"
@@ -158,6 +179,11 @@ class LearnedReward:
             raise ValueError(f"net_normalization: unknown {self.net_normalization!r}")
         if self.net_normalization != "none" and self.bound is not None:
             raise ValueError("net_normalization: a bound in r̂'s units cannot be combined with it")
+        layouts = {_layout(net) for net in self.nets}
+        if len(layouts) != 1:
+            kinds = ", ".join(sorted(layout.describe() for layout in layouts))
+            raise ValueError(f"nets: one reward's nets must read the same inputs, got {kinds}")
+        object.__setattr__(self, "_input_layout", layouts.pop())
         stats = tuple(RunningMeanStd(shape=()) for _ in self.nets)
         object.__setattr__(self, "_stats", stats)
         object.__setattr__(self, "_numpy_nets", ())
@@ -176,34 +202,64 @@ class LearnedReward:
             numpy_nets = tuple(NumpyPrefNet.from_torch(n) for n in self.nets)
             object.__setattr__(self, "_numpy_nets", numpy_nets)
 
+    @property
+    def layout(self) -> InputLayout:
+        """What the nets read of a step (``reward_net.inputs``)."""
+        return self._input_layout  # type: ignore[attr-defined]
+
+    @property
+    def inputs(self) -> str:
+        """The nets' ``reward_net.inputs`` kind."""
+        return self.layout.inputs
+
+    def inputs_of(
+        self,
+        states: np.ndarray,
+        actions: np.ndarray | None = None,
+        previous_states: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """The nets' inputs (n, F) of a batch of steps: reached observations ``states``
+        (n, D), their ``actions`` (n, A) and the observations ``previous_states`` (n, D)
+        they began from (:func:`~snake_trex.preference.reward_inputs.assemble`;
+        ValueError when the nets need what is not given)."""
+        return assemble(self.layout, states, actions, previous_states)
+
     def net_outputs(self, states: np.ndarray) -> np.ndarray:
-        """r̂ of every net for a batch of states: (k, n) float64."""
+        """r̂ of every net for a batch of inputs (n, F): (k, n) float64."""
         if self.inference == "numpy":
             return np.stack([f(states).astype(np.float64) for f in self._numpy_nets])  # type: ignore[attr-defined]
         return net_outputs(self.nets, states)
 
     def state_reward(self, states: np.ndarray) -> np.ndarray:
-        """Combined (and bounded) r̂ of the states, without the control cost."""
+        """Combined (and bounded) r̂ of a batch of inputs (n, F), without the control cost."""
         r = combine_ensemble(self.net_outputs(states), self.ensemble, self.std_weight)
         if self.bound is not None:
             r = bound_reward(r, *self.bound)
         return r
 
-    def __call__(self, states: np.ndarray, actions: np.ndarray | None) -> np.ndarray:
-        """The agent's reward of a batch of states reached by ``actions``: (n,) float32.
+    def __call__(
+        self,
+        states: np.ndarray,
+        actions: np.ndarray | None,
+        previous_states: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """The agent's reward of a batch of steps: observations ``states`` (n, D) reached
+        by ``actions`` (n, A) from ``previous_states`` (n, D); (n,) float32. The nets read
+        what their ``inputs`` say (:meth:`inputs_of`).
 
         With ``net_normalization="running_std"`` every call updates the nets' running
         statistics (the agent's stream of states, as in T-REX's wrapper).
         """
+        x = self.inputs_of(states, actions, previous_states)
         if self.net_normalization == "running_std":
             outputs = normalize_by_running_std(
-                self.net_outputs(states),
+                self.net_outputs(x),
                 self._stats,  # type: ignore[attr-defined]
                 self.net_clip,
             )
             r = combine_ensemble(outputs, self.ensemble, self.std_weight)
         else:
-            r = self.state_reward(states)
+            r = self.state_reward(x)
         if self.ctrl_cost and actions is not None:
             r = r - control_cost(actions, self.ctrl_cost)
         return r.astype(np.float32)
@@ -212,6 +268,7 @@ class LearnedReward:
         """The reward's settings, for ``agent.json``."""
         return {
             "n_nets": len(self.nets),
+            "inputs": self.inputs,
             "ensemble": self.ensemble,
             "std_weight": self.std_weight,
             "bound": list(self.bound) if self.bound is not None else None,
@@ -222,9 +279,10 @@ class LearnedReward:
         }
 
 
-def support_bound(reward: LearnedReward, states: Sequence[np.ndarray]) -> LearnedReward:
-    """``reward`` bounded to the range of its per-state r̂ over ``states`` (the demonstrations)."""
-    values = [reward.state_reward(np.asarray(s).reshape(-1, np.shape(s)[-1])) for s in states]
+def support_bound(reward: LearnedReward, inputs: Sequence[np.ndarray]) -> LearnedReward:
+    """``reward`` bounded to the range of its per-step r̂ over ``inputs`` (the
+    demonstrations' steps as the nets read them, (..., F) arrays)."""
+    values = [reward.state_reward(np.asarray(s).reshape(-1, np.shape(s)[-1])) for s in inputs]
     flat = np.concatenate(values) if values else np.empty(0)
     if flat.size == 0:
         raise ValueError("states: need at least one demonstration state for the bound")

@@ -16,6 +16,9 @@ The agent trains on R̂ as in section 5.2, but its 1 M timesteps are cut into
 4. the agent goes on with the updated R̂, the same PPO state and the same running
    statistics (observation and reward normalisation).
 
+The snippets' steps hold what the nets read (``reward_net.inputs``): the agent's
+roll-outs record their actions and episode starts as the demonstrations do.
+
 This is one agent continued across rounds, as online preference learning does (not a
 fresh agent per round). The label budget is ``rounds * pairs_per_round``. Each round's
 record (:attr:`RelabelCallback.records`) holds what the agent did (its roll-outs'
@@ -137,7 +140,12 @@ class RelabelCallback(BaseCallback):
         """One round (module docstring, steps 1-3) and its record."""
         agent = self._agent_rollouts()
         pairs, returns = teacher_pairs(
-            agent, self.demonstrations, self.settings.pairs_per_round, self.sub_len, self.rng
+            agent,
+            self.demonstrations,
+            self.settings.pairs_per_round,
+            self.sub_len,
+            self.rng,
+            inputs=self.reward.inputs,
         )
         agent_member = is_agent(pairs)
         flat = pairs.states.reshape(-1, pairs.states.shape[-1])
@@ -146,7 +154,7 @@ class RelabelCallback(BaseCallback):
         )
         advantage = [
             float(o[agent_member].mean() - o[~agent_member].mean()) for o in outputs
-        ]  # r̂ per state: agent's snippets minus the demonstrations'
+        ]  # r̂ per step: agent's snippets minus the demonstrations'
         agreement = [teacher_agreement(o.sum(-1), pairs.labels) for o in outputs]  # ĝ = Σ r̂
         self.labels.append(pairs)
         histories = []

@@ -11,7 +11,14 @@ episode's end ``info["episode_learned_return"]`` holds Σ r̂ of that episode, b
 any normalisation (the learning curves log it beside the ground-truth return).
 
 The reward may be one net (the thesis) or a :class:`~snake_trex.rl.learned_reward.LearnedReward`
-(ensembles, bounds, control cost); the actions of the step are passed to it.
+(ensembles, bounds, control cost); the actions of the step are passed to it, and the
+observations the step began from: the observation the previous step returned (for an
+environment whose episode ended there, already the next episode's first) or the one
+``reset`` returned. So a net reading the action (``reward_net.inputs:
+observation_action``) scores the step's (s', a) and a transition net its (s, s'), as
+training cut them from the demonstrations (:mod:`snake_trex.preference.reward_inputs`).
+The wrapper checks at construction that the nets' inputs fit the environments'
+observation and action sizes.
 
 Normalising the learned reward (T-REX divided it by a running std of the discounted
 return and clipped it to +-10) is SB3's ``VecNormalize(norm_reward=True, clip_reward=10)``
@@ -29,22 +36,40 @@ from snake_trex.rl.learned_reward import LearnedReward
 
 
 class LearnedRewardVecEnv(VecEnvWrapper):
-    """Replace the reward of ``venv`` by R̂(state) (one batched call per step)."""
+    """Replace the reward of ``venv`` by R̂ of each step (one batched call per step)."""
 
     def __init__(self, venv: VecEnv, reward: torch.nn.Module | LearnedReward) -> None:
         super().__init__(venv)
         self.reward = reward if isinstance(reward, LearnedReward) else LearnedReward((reward,))
-        self._states = np.empty((venv.num_envs, *venv.observation_space.shape), dtype=np.float32)
+        layout = self.reward.layout
+        obs_shape = venv.observation_space.shape
+        action_shape = venv.action_space.shape
+        if obs_shape != (layout.obs_dim,) or (
+            layout.reads_actions and action_shape != (layout.action_dim,)
+        ):
+            raise ValueError(
+                f"{layout.describe()}, but the environments' observations have shape "
+                f"{obs_shape} and actions {action_shape}"
+            )
+        self._states = np.empty((venv.num_envs, *obs_shape), dtype=np.float32)
+        self._previous = np.empty_like(self._states)
         self._actions: np.ndarray | None = None
         self._episode_learned = np.zeros(venv.num_envs)
 
     def reset(self) -> np.ndarray:
         self._episode_learned[:] = 0.0
-        return self.venv.reset()
+        obs = self.venv.reset()
+        self._previous[:] = obs
+        return obs
 
-    def learned_reward(self, states: np.ndarray, actions: np.ndarray | None = None) -> np.ndarray:
-        """R̂ of a batch of states, shape (n,) float32; no autograd."""
-        return self.reward(states, actions)
+    def learned_reward(
+        self,
+        states: np.ndarray,
+        actions: np.ndarray | None = None,
+        previous_states: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """R̂ of a batch of steps, shape (n,) float32; no autograd."""
+        return self.reward(states, actions, previous_states)
 
     def step_async(self, actions: np.ndarray) -> None:
         self._actions = np.asarray(actions)
@@ -56,7 +81,8 @@ class LearnedRewardVecEnv(VecEnvWrapper):
         states[:] = obs
         for i in np.flatnonzero(dones):
             states[i] = infos[i]["terminal_observation"]
-        rewards = self.learned_reward(states, self._actions)
+        rewards = self.learned_reward(states, self._actions, self._previous)
+        self._previous[:] = obs  # the next step begins here (a done env: its reset state)
         self._episode_learned += rewards
         for i, (info, r) in enumerate(zip(infos, ground_truth, strict=True)):
             info["ground_truth_reward"] = float(r)

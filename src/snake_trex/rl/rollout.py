@@ -3,7 +3,11 @@
 Per step the roll-out stores the observation *reached* by the step (the state the
 step's reward belongs to; the learned-reward wrapper scores the same state), the
 distance d, the total reward r (eq. 2.30a) and the power reward r^p (eq. 2.29a; the
-snake only).
+snake only), and the step itself: the action the environment received and whether the
+step began an episode, with the observations the episodes began from (format 4 of
+:mod:`snake_trex.preference.trajectories`; what reward nets reading actions or
+transitions need, ``reward_net.inputs``). Recording them draws nothing: the states and
+rewards are the same bytes as before they were recorded.
 
 Whether the checkpoints act deterministically (the Gaussian's mean) or sample, and the
 target velocity of the roll-outs (the snake's; None for a standard task), are
@@ -90,12 +94,18 @@ def rollout(
     obs, _ = env.reset(seed=seed, options=options)
     n = settings.steps
     states = np.empty((n, obs.shape[0]), dtype=np.float32)
+    actions = np.empty((n, *env.action_space.shape), dtype=np.float32)
     distance = np.empty(n)
     reward = np.empty(n)
     power: np.ndarray | None = np.empty(n)
     terminated = np.zeros(n, dtype=bool)
+    episode_start = np.zeros(n, dtype=bool)
+    episode_start[0] = True
+    start_states = [np.asarray(obs, dtype=np.float32)]
     for k in range(n):
-        obs, r, ended, truncated, info = env.step(actor.act(obs.astype(np.float64), rng))
+        action = actor.act(obs.astype(np.float64), rng)
+        actions[k] = action
+        obs, r, ended, truncated, info = env.step(action)
         states[k] = obs
         distance[k] = info["distance"]
         reward[k] = r
@@ -107,7 +117,19 @@ def rollout(
         terminated[k] = ended
         if (ended or truncated) and k < n - 1:
             obs, _ = env.reset(options=options)
-    return Trajectory(states, distance, reward, power, timestep, terminated)
+            episode_start[k + 1] = True
+            start_states.append(np.asarray(obs, dtype=np.float32))
+    return Trajectory(
+        states,
+        distance,
+        reward,
+        power,
+        timestep,
+        terminated,
+        actions=actions,
+        episode_start=episode_start,
+        start_states=np.stack(start_states),
+    )
 
 
 def rollout_checkpoints(

@@ -94,27 +94,53 @@ def g_hat_and_labels(
 
 @st.composite
 def trajectories(
-    draw: st.DrawFn, min_length: int = 2, max_length: int = 20, timestep: int | None = None
+    draw: st.DrawFn,
+    min_length: int = 2,
+    max_length: int = 20,
+    timestep: int | None = None,
+    action_dim: int | None = None,
 ) -> Trajectory:
-    """A small random :class:`Trajectory` with finite values."""
+    """A small random :class:`Trajectory` with finite values; with ``action_dim``, with
+    its steps too: actions, terminations and resets (each terminated step is followed by
+    an episode start, and other steps may begin one: a time limit) and start states."""
     length = draw(st.integers(min_value=min_length, max_value=max_length))
-    states = draw(hnp.arrays(np.float32, (length, OBS_DIM), elements=st.floats(-10, 10, width=32)))
+    values = st.floats(-10, 10, width=32)
+    states = draw(hnp.arrays(np.float32, (length, OBS_DIM), elements=values))
     per_step = hnp.arrays(np.float64, length, elements=finite_floats(-10.0, 10.0))
+    fields = {
+        "states": states,
+        "distance": draw(per_step),
+        "reward": draw(per_step),
+        "power_reward": draw(per_step),
+        "timestep": draw(st.integers(0, 10**7)) if timestep is None else timestep,
+    }
+    if action_dim is None:
+        return Trajectory(**fields)
+    terminated = draw(hnp.arrays(np.bool_, length))
+    episode_start = draw(hnp.arrays(np.bool_, length))
+    episode_start[0] = True
+    episode_start[1:] |= terminated[:-1]
+    n_starts = int(episode_start.sum())
     return Trajectory(
-        states=states,
-        distance=draw(per_step),
-        reward=draw(per_step),
-        power_reward=draw(per_step),
-        timestep=draw(st.integers(0, 10**7)) if timestep is None else timestep,
+        **fields,
+        terminated=terminated,
+        actions=draw(hnp.arrays(np.float32, (length, action_dim), elements=values)),
+        episode_start=episode_start,
+        start_states=draw(hnp.arrays(np.float32, (n_starts, OBS_DIM), elements=values)),
     )
 
 
 @st.composite
 def trajectory_sets(
-    draw: st.DrawFn, min_size: int = 1, max_size: int = 5, max_length: int = 12
+    draw: st.DrawFn,
+    min_size: int = 1,
+    max_size: int = 5,
+    max_length: int = 12,
+    action_dim: int | None = None,
 ) -> list[Trajectory]:
-    """Trajectories of one common length with distinct timesteps (one file's content)."""
+    """Trajectories of one common length with distinct timesteps (one file's content);
+    with their steps when ``action_dim`` is given."""
     n = draw(st.integers(min_value=min_size, max_value=max_size))
     length = draw(st.integers(min_value=2, max_value=max_length))
     steps = draw(st.lists(st.integers(0, 10**7), min_size=n, max_size=n, unique=True))
-    return [draw(trajectories(min_length=length, max_length=length, timestep=t)) for t in steps]
+    return [draw(trajectories(length, length, timestep=t, action_dim=action_dim)) for t in steps]

@@ -15,7 +15,9 @@ States (27 values, float32): ``s_0, s_1`` have mean ``drift * q_i * ramp(t)``;
 ``s_2`` has standard deviation ``exp(-q_i)`` (better policies waste less power);
 dims 3..25 are nuisance noise; ``s_26`` is a constant target velocity of 0.1 m/s.
 Per-step ``reward`` is :func:`true_reward`, ``distance`` is ``0.01 * max(s_0, 0)``
-and ``power_reward`` is ``exp(-s_2^2)``.
+and ``power_reward`` is ``exp(-s_2^2)``. With ``action_dim`` > 0 a trajectory also has
+its steps (``reward_net.inputs`` beyond the observation): standard-normal actions
+clipped to [-1, 1], drawn after the states, and one episode from a start state of noise.
 """
 
 from __future__ import annotations
@@ -46,6 +48,8 @@ class SyntheticConfig:
     drift: float = 1.0
     noise: float = 0.5
     warmup: int = 100
+    action_dim: int = 0
+    """Actions per step; 0: the trajectories are recorded without their steps."""
 
 
 def make_trajectory(
@@ -60,12 +64,23 @@ def make_trajectory(
     states[:, 2] = np.exp(-quality) * rng.standard_normal(length)
     states[:, OBS_DIM - 1] = TARGET_VELOCITY
     states = states.astype(np.float32)
+    steps = {}
+    if config.action_dim:
+        actions = np.clip(rng.standard_normal((length, config.action_dim)), -1.0, 1.0)
+        start = config.noise * rng.standard_normal((1, OBS_DIM))
+        start[:, OBS_DIM - 1] = TARGET_VELOCITY
+        steps = {
+            "actions": actions.astype(np.float32),
+            "episode_start": np.arange(length) == 0,
+            "start_states": start.astype(np.float32),
+        }
     return Trajectory(
         states=states,
         distance=0.01 * np.maximum(states[:, 0].astype(np.float64), 0.0),
         reward=true_reward(states),
         power_reward=np.exp(-(states[:, 2].astype(np.float64) ** 2)),
         timestep=int(timestep),
+        **steps,
     )
 
 
