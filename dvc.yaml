@@ -175,6 +175,7 @@ stages:
       - src/snake_trex/preference/noise_ranking.py
       - src/snake_trex/preference/prefnet.py
       - src/snake_trex/preference/relabel.py
+      - src/snake_trex/preference/reward_inputs.py
       - src/snake_trex/preference/subtrajectories.py
       - src/snake_trex/preference/train_config.py
       - src/snake_trex/preference/training.py
@@ -215,6 +216,7 @@ stages:
       - src/snake_trex/pipeline/__init__.py
       - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/reward_inputs.py
       - src/snake_trex/preference/train_config.py
       - src/snake_trex/preference/trajectories.py
       - src/snake_trex/rl
@@ -247,6 +249,8 @@ stages:
       - src/snake_trex/envs
       - src/snake_trex/io.py
       - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/prefnet.py
+      - src/snake_trex/preference/reward_inputs.py
       - src/snake_trex/preference/train_config.py
       - src/snake_trex/preference/trajectories.py
       - src/snake_trex/rl
@@ -280,6 +284,7 @@ stages:
       - src/snake_trex/pipeline/__init__.py
       - src/snake_trex/pipeline/provenance.py
       - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/reward_inputs.py
       - src/snake_trex/preference/train_config.py
       - src/snake_trex/preference/trajectories.py
       - src/snake_trex/rl
@@ -317,6 +322,7 @@ stages:
       - src/snake_trex/io.py
       - src/snake_trex/preference/__init__.py
       - src/snake_trex/preference/prefnet.py
+      - src/snake_trex/preference/reward_inputs.py
       - src/snake_trex/preference/train_config.py
       - src/snake_trex/preference/trajectories.py
       - src/snake_trex/rl

@@ -129,6 +129,7 @@ stages:
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -174,6 +175,7 @@ stages:
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
@@ -227,6 +229,7 @@ stages:
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -282,6 +285,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -345,6 +349,7 @@ stages:
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -390,6 +395,7 @@ stages:
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
@@ -440,6 +446,7 @@ stages:
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -495,6 +502,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -557,6 +565,7 @@ stages:
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -602,6 +611,7 @@ stages:
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
@@ -652,6 +662,7 @@ stages:
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -707,6 +718,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -769,6 +781,7 @@ stages:
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -814,6 +827,7 @@ stages:
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
@@ -864,6 +878,7 @@ stages:
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -919,6 +934,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -981,6 +997,7 @@ stages:
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -1026,6 +1043,7 @@ stages:
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
@@ -1076,6 +1094,7 @@ stages:
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -1131,6 +1150,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -1193,6 +1213,7 @@ stages:
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -1238,6 +1259,7 @@ stages:
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
@@ -1288,6 +1310,7 @@ stages:
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -1343,6 +1366,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -1396,6 +1420,7 @@ stages:
     - ../src/snake_trex/envs/tasks.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -1448,6 +1473,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -1638,6 +1664,7 @@ stages:
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -1683,6 +1710,7 @@ stages:
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
@@ -1736,6 +1764,7 @@ stages:
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -1791,6 +1820,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -1854,6 +1884,7 @@ stages:
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -1899,6 +1930,7 @@ stages:
     - ../src/snake_trex/preference/labels.py
     - ../src/snake_trex/preference/losses.py
     - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
@@ -1949,6 +1981,7 @@ stages:
     - ../src/snake_trex/preference/noise_ranking.py
     - ../src/snake_trex/preference/prefnet.py
     - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/training.py
@@ -2004,6 +2037,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -2057,6 +2091,7 @@ stages:
     - ../src/snake_trex/envs/tasks.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -2109,6 +2144,7 @@ stages:
     - ../src/snake_trex/pipeline/__init__.py
     - ../src/snake_trex/pipeline/provenance.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
     - ../src/snake_trex/preference/train_config.py
     - ../src/snake_trex/preference/trajectories.py
     - ../src/snake_trex/rl/__init__.py
@@ -2189,6 +2225,8 @@ stages:
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
     - ../src/snake_trex/commands/calibration.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/report/__init__.py
     - ../src/snake_trex/report/calibration_page.py

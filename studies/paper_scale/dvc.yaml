@@ -117,6 +117,7 @@ stages:
     - ../../src/snake_trex/preference/losses.py
     - ../../src/snake_trex/preference/noise_ranking.py
     - ../../src/snake_trex/preference/prefnet.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/subtrajectories.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/training.py
@@ -161,6 +162,7 @@ stages:
     - ../../src/snake_trex/preference/labels.py
     - ../../src/snake_trex/preference/losses.py
     - ../../src/snake_trex/preference/prefnet.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/subtrajectories.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
@@ -207,6 +209,7 @@ stages:
     - ../../src/snake_trex/preference/noise_ranking.py
     - ../../src/snake_trex/preference/prefnet.py
     - ../../src/snake_trex/preference/relabel.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/subtrajectories.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/training.py
@@ -264,6 +267,7 @@ stages:
     - ../../src/snake_trex/pipeline/__init__.py
     - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py
@@ -317,6 +321,7 @@ stages:
     - ../../src/snake_trex/envs/tasks.py
     - ../../src/snake_trex/io.py
     - ../../src/snake_trex/preference/__init__.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py
@@ -387,6 +392,7 @@ stages:
     - ../../src/snake_trex/pipeline/__init__.py
     - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py
@@ -446,6 +452,7 @@ stages:
     - ../../src/snake_trex/io.py
     - ../../src/snake_trex/preference/__init__.py
     - ../../src/snake_trex/preference/prefnet.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py

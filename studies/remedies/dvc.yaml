@@ -164,6 +164,7 @@ stages:
     - ../../src/snake_trex/preference/losses.py
     - ../../src/snake_trex/preference/noise_ranking.py
     - ../../src/snake_trex/preference/prefnet.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/subtrajectories.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/training.py
@@ -208,6 +209,7 @@ stages:
     - ../../src/snake_trex/preference/labels.py
     - ../../src/snake_trex/preference/losses.py
     - ../../src/snake_trex/preference/prefnet.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/subtrajectories.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
@@ -254,6 +256,7 @@ stages:
     - ../../src/snake_trex/preference/noise_ranking.py
     - ../../src/snake_trex/preference/prefnet.py
     - ../../src/snake_trex/preference/relabel.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/subtrajectories.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/training.py
@@ -311,6 +314,7 @@ stages:
     - ../../src/snake_trex/pipeline/__init__.py
     - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py
@@ -364,6 +368,7 @@ stages:
     - ../../src/snake_trex/envs/tasks.py
     - ../../src/snake_trex/io.py
     - ../../src/snake_trex/preference/__init__.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py
@@ -434,6 +439,7 @@ stages:
     - ../../src/snake_trex/pipeline/__init__.py
     - ../../src/snake_trex/pipeline/provenance.py
     - ../../src/snake_trex/preference/__init__.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py
@@ -493,6 +499,7 @@ stages:
     - ../../src/snake_trex/io.py
     - ../../src/snake_trex/preference/__init__.py
     - ../../src/snake_trex/preference/prefnet.py
+    - ../../src/snake_trex/preference/reward_inputs.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/preference/trajectories.py
     - ../../src/snake_trex/rl/__init__.py
