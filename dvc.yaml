@@ -216,7 +216,7 @@ stages:
       - policy.min_distance
       - policy.evaluation_seeds
       - policy.table_protocol
-    outs:
+    plots:  # a plot, not an uncached out: DVC's run-cache keeps only such stages
       - repro/curves/policy/${item.approach}_${item.agent}.tsv:
           cache: false
     metrics:
@@ -281,7 +281,7 @@ stages:
       - policy.min_distance
       - policy.evaluation_seeds
       - policy.table_protocol
-    outs:
+    plots:  # a plot, not an uncached out: DVC's run-cache keeps only such stages
       - repro/curves/control/${item.kind}.tsv:
           cache: false
     metrics:
@@ -318,7 +318,7 @@ stages:
       - data
       - reward_net
       - policy
-    outs:
+    plots:  # a table, declared a plot so that DVC's run-cache keeps the stage
       - repro/probe/probe.csv:
           cache: false
 

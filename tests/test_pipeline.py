@@ -11,6 +11,7 @@ import sys
 from pathlib import Path
 
 import pytest
+import yaml
 
 from conftest import ROOT, tracked_files
 from snake_trex.report.tables import TABLE_SPECS
@@ -236,3 +237,38 @@ def test_stages_spread_over_two_machines(smoke_repo: Path, tmp_path: Path) -> No
         assert f"Running stage '{stage}'" not in assembled.stdout, stage
         assert f"Stage '{stage}' is cached" in assembled.stdout, stage
     assert run(final, "dvc", "status").stdout.strip().endswith("up to date.")
+
+
+REPORT_STAGES = {"tables", "figures", "media", "compare", "controls", "results"}
+"""The stages whose committed outputs are plain files in git (``outs`` with ``cache:
+false``): DVC keeps no run-cache entry for them, so they run again in a new clone."""
+
+
+@pytest.mark.slow
+def test_nets_finishing_in_another_order_restore_every_agent(
+    smoke_repo: Path, tmp_path: Path
+) -> None:
+    """A second clone sharing the cache, whose nets and agents 'finished' in the reverse
+    order (the .gitignore files DVC writes list them by finish order), restores every
+    stage from the run-cache, with the same dep hashes: it runs only the report stages."""
+    run = lambda cwd, *cmd: subprocess.run(cmd, cwd=cwd, env=_env(), capture_output=True, text=True)  # noqa: E731
+    clone = tmp_path / "clone"
+    clone.mkdir()
+    _clone(smoke_repo, clone, with_results=False)
+    for folder in ("models/reward", "models/policy", "models/control"):
+        ignore = clone / folder / ".gitignore"
+        ignore.write_text("".join(reversed(ignore.read_text().splitlines(keepends=True))))
+    cache = str(smoke_repo / ".dvc" / "cache")
+    assert run(clone, "dvc", "cache", "dir", "--local", cache).returncode == 0
+    out = run(clone, "dvc", "repro")
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
+    ran = {line.split("'")[1].split("@")[0] for line in out.stdout.splitlines()
+           if line.startswith("Running stage")}  # fmt: skip
+    assert ran == REPORT_STAGES, out.stdout[-3000:]
+    assert "Stage 'policy@pair-0' is cached" in out.stdout
+
+    def dep_hashes(repo: Path) -> dict:
+        lock = yaml.safe_load((repo / "dvc.lock").read_text())["stages"]
+        return {(s, d["path"]): d["md5"] for s, v in lock.items() for d in v.get("deps", [])}
+
+    assert dep_hashes(clone) == dep_hashes(smoke_repo)

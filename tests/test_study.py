@@ -4,6 +4,7 @@ pipeline run as DVC experiments in a scratch copy."""
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import os
@@ -11,6 +12,7 @@ import shutil
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
 
 import pytest
 import yaml
@@ -345,6 +347,33 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
     # the study table's relabel.csv: one row per round of the relabelled agent
     rounds = (repo / "results" / "relabel.csv").read_text().splitlines()
     assert len(rounds) == 1 + 9 and all(line.startswith("relabel,pair_0,") for line in rounds[1:])
+    # machine B: a clone of the shared git remote pulls both experiments (git refs, their
+    # cached outputs, the run-cache) and reads them as its own; then re-running the
+    # baseline there runs no stage at all (everything restored from the run-cache)
+    origin, storage, clone = tmp_path / "origin.git", tmp_path / "storage", tmp_path / "b"
+    run("git", "init", "-q", "--bare", str(origin))
+    run("git", "remote", "add", "origin", str(origin))
+    run("git", "push", "-q", "origin", "HEAD")
+    run("dvc", "remote", "add", "--local", "-d", "storage", str(storage))
+    pushed = run("repro", "study-push", "--study", "studies/remedies/study.yaml",
+                 "--git-remote", "origin")  # fmt: skip
+    assert "2 experiment(s) pushed" in pushed and "not run yet: masked_exploited" in pushed
+    run("git", "clone", "-q", str(origin), str(clone))
+    run_b = functools.partial(_run_in, clone, {**env, "PYTHONPATH": str(repo / "src")})
+    run_b("dvc", "remote", "add", "--local", "-d", "storage", str(storage))
+    bad = _run_in(clone, env, "repro", "study-pull", "--study", "studies/remedies/study.yaml",
+                  "--git-remote", "origin", "drex", check=False)  # fmt: skip
+    assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1, bad.stderr
+    assert "no experiment drex" in bad.stderr
+    run_b("repro", "study-pull", "--study", "studies/remedies/study.yaml",
+          "--git-remote", "origin", "baseline", "relabel")  # fmt: skip
+    (clone / "exp.json").write_text(run_b("dvc", "exp", "show", "--json"))
+    run_b("repro", "study-table", "--study", "studies/remedies/study.yaml",
+          "--exp-json", "exp.json", "--out-dir", "results")  # fmt: skip
+    for name in ("study.csv", "relabel.csv", "relabel/probe.csv", "curves/relabel/pair_0.tsv"):
+        assert (clone / "results" / name).read_text() == (repo / "results" / name).read_text()
+    again = run_b("dvc", "exp", "run", "-n", "again", "studies/remedies/dvc.yaml")
+    assert "Running stage" not in again, again[-3000:]
     # a later session on a new machine (no experiment refs): the table carried from results/
     (repo / "none.json").write_text("[]")
     run("repro", "study-table", "--study", "studies/remedies/study.yaml",
@@ -365,6 +394,14 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
     for name in ("probe.csv", "attribution.csv"):  # the probe stage's tables, kept and carried
         kept = (repo / "results" / "relabel" / name).read_text()
         assert kept.startswith("net,") and (repo / "later" / "relabel" / name).read_text() == kept
+
+
+def _run_in(cwd: Path, env: dict, *cmd: str, check: bool = True) -> Any:
+    result = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
+    if not check:
+        return result
+    assert result.returncode == 0, (cmd, result.stdout[-3000:], result.stderr[-3000:])
+    return result.stdout
 
 
 def _exp_rev(shown: list, name: str) -> str:
@@ -462,3 +499,45 @@ def test_relabel_rows_average_the_per_net_lists_of_each_round() -> None:
     assert rows[0]["teacher_agreement_before"] == pytest.approx(0.3)
     assert rows[1]["timestep"] is None
     assert relabel_rows("baseline", "pair_0", {"agent": 0}) == []  # no rounds, no rows
+
+
+def test_sharing_names_a_bad_variant_or_remote_in_one_line(tmp_path: Path) -> None:
+    """study-push / study-pull: an undeclared variant is refused before DVC is called, and
+    a git remote that cannot be reached ends in one line naming it."""
+    runner = CliRunner()
+    args = ["--study", str(REMEDIES / "study.yaml"), "--git-remote"]
+    result = runner.invoke(app, ["study-pull", *args, "origin", "nonsense"])
+    assert result.exit_code == 2 and "unknown variant(s) nonsense" in result.output
+    subprocess.run(["git", "init", "-q"], cwd=tmp_path, check=True)
+    subprocess.run(["dvc", "init", "-q"], cwd=tmp_path, check=True, env=_path_env())
+    missing = tmp_path / "no-such-remote.git"
+    out = subprocess.run(
+        [sys.executable, "-m", "snake_trex.cli", "study-pull", *args, str(missing)],
+        cwd=tmp_path, capture_output=True, text=True, env=_path_env(),
+    )  # fmt: skip
+    assert out.returncode == 2, out.stderr
+    assert len(out.stderr.strip().splitlines()) == 1 and "Traceback" not in out.stderr
+    assert f"git remote '{missing}': cannot list experiments" in out.stderr
+
+
+def test_a_finished_experiment_whose_files_are_missing_is_named(tmp_path: Path) -> None:
+    """study-table over an experiment (pulled, say) whose commit lacks its agents' files."""
+    done = {"walking": 0, "mean_true_return": 1.0, "n_agents": 1, "yardstick_passes": True,
+            "agents": {"pair_0": {}}, "ground_truth": {"ground_truth_0": {}}}  # fmt: skip
+    shown = _exp_show({"baseline": done})
+    (tmp_path / "exp.json").write_text(json.dumps(shown))
+    out = tmp_path / "out"
+    result = CliRunner().invoke(
+        app,
+        ["study-table", "--study", str(STUDY / "study.yaml"), "--exp-json",
+         str(tmp_path / "exp.json"), "--out-dir", str(out)],
+    )  # fmt: skip
+    assert result.exit_code == 2, result.output
+    assert "variant baseline (experiment 0000000): metrics/demonstrations.json is missing" in (
+        result.output
+    )
+    assert not out.exists()
+
+
+def _path_env() -> dict[str, str]:
+    return {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}

@@ -503,7 +503,7 @@ stages:
     - data
     - reward_net
     - policy
-    outs:
+    plots:
     - probe/probe.csv:
         cache: false
     - probe/attribution.csv:

@@ -129,7 +129,9 @@ def study_table(
     base = study.parent.name
     records = experiment_records(shown, f"{base}/params.yaml", f"{base}/metrics/{SUMMARY_NAME}")
     earlier = _previous_table(previous) if previous is not None else ({}, [])
-    for record in records.values():
+    for name, record in records.items():
+        if record.get("summary") is not None:  # finished here or pulled: its files must be there
+            _check_experiment_files(study.parent, name, record)
         demos = _at_rev(study.parent, record.get("rev"), "metrics/demonstrations.json")
         if demos is not None and record["params"]:
             try:
@@ -187,7 +189,7 @@ def study_table(
         for name in PROBE_FILES:
             if records[variant].get("carried"):
                 kept = previous / variant / name if previous is not None else None
-                text = kept.read_text(encoding="utf-8") if kept and kept.is_file() else None
+                text = _read_kept(kept) if kept and kept.is_file() else None
             else:
                 text = _text_at_rev(study.parent, records[variant].get("rev"), f"probe/{name}")
             if text is not None:
@@ -201,6 +203,23 @@ def study_table(
     carried = [v for v in done if records[v].get("carried")]
     note = f" ({len(carried)} carried from {previous}: {', '.join(carried)})" if carried else ""
     typer.echo(f"{len(done)} of {len(rows)} variants have results{note} -> {out_dir}")
+
+
+def _check_experiment_files(study_dir: Path, name: str, record: dict) -> None:
+    """Exit 2 naming the first file a finished experiment's commit lacks: the roll-out's
+    summary and every agent's and ground-truth control's metrics and curve (a pulled
+    experiment whose git objects did not all arrive, or a commit of another study)."""
+    summary = record["summary"]
+    agents = [f"policy/{a}" for a in summary.get("agents", {})]
+    agents += [f"control/{a}" for a in summary.get("ground_truth", {})]
+    files = ["metrics/demonstrations.json"]
+    files += [f"{kind}/{agent}.{ext}" for agent in agents
+              for kind, ext in (("metrics", "json"), ("curves", "tsv"))]  # fmt: skip
+    rev = record.get("rev")
+    for file in files:
+        if _text_at_rev(study_dir, rev, file) is None:
+            at = f"experiment {rev[:7]}" if rev else "an experiment without a commit"
+            raise fail(f"variant {name} ({at}): {file} is missing from its commit")
 
 
 def _previous_table(previous: Path) -> tuple[dict, list[dict]]:
@@ -282,6 +301,14 @@ def _stored_curves(directory: Path) -> dict[str, str]:
         raise fail(f"{directory}: cannot read learning curves ({err})") from None
 
 
+def _read_kept(path: Path) -> str:
+    """A probe table an earlier study table kept; exit 2 naming it if it cannot be read."""
+    try:
+        return path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as err:
+        raise fail(f"{path}: cannot read a kept probe table ({err})") from None
+
+
 def _parse_curves(variant: str, texts: dict[str, str]) -> dict:
     """Learning curves (:func:`snake_trex.rl.curves.read_curve`) from their TSV texts."""
     import tempfile
@@ -315,6 +342,67 @@ def _csv(rows: list[dict], columns: list[str]) -> str:
     return buffer.getvalue()
 
 
+def _share(direction: str, study: Path, git_remote: str, variants: list[str], rev: str,
+           dvc_remote: str | None, stage_b: bool) -> None:  # fmt: skip
+    """``study-push`` / ``study-pull``: the declared variants' experiments through DVC."""
+    from snake_trex.io import YamlError, read_yaml
+    from snake_trex.pipeline.study_share import ShareError, choose, experiment_names, share
+
+    try:
+        declaration = read_yaml(study, mapping=True)
+    except YamlError as err:
+        raise fail(str(err)) from None
+    declared = declaration.get("variants")
+    if not isinstance(declared, dict) or not declared:
+        raise fail(f"{study}: 'variants' must be a non-empty mapping")
+    try:
+        names = experiment_names(choose(list(declared), variants), stage_b)
+        done = share(direction, git_remote, names, rev, Path.cwd(), dvc_remote,
+                     strict=bool(variants))  # fmt: skip
+    except ShareError as err:
+        raise fail(str(err)) from None
+    verb = "pushed to" if direction == "push" else "pulled from"
+    note = f"; not run yet: {', '.join(done.absent)}" if done.absent else ""
+    moved = ", ".join(done.moved)
+    typer.echo(f"{len(done.moved)} experiment(s) {verb} {git_remote}: {moved}{note}")
+
+
+STUDY_OPTION = typer.Option(..., help="The study's declaration (study.yaml).")
+GIT_REMOTE_OPTION = typer.Option(..., "--git-remote", help="Git remote name or URL.")
+VARIANTS_ARGUMENT = typer.Argument(None, help="Declared variants (default: every one).")
+REV_OPTION = typer.Option("HEAD", help="The baseline commit the experiments were run from.")
+DVC_REMOTE_OPTION = typer.Option(None, "--dvc-remote", help="DVC remote (default: the default).")
+STAGE_B_OPTION = typer.Option(False, "--stage-b", help="The stage-B experiments (<variant>-b).")
+
+
+def study_push(
+    study: Path = STUDY_OPTION,
+    git_remote: str = GIT_REMOTE_OPTION,
+    variants: list[str] | None = VARIANTS_ARGUMENT,
+    rev: str = REV_OPTION,
+    dvc_remote: str | None = DVC_REMOTE_OPTION,
+    stage_b: bool = STAGE_B_OPTION,
+) -> None:
+    """Push this clone's experiments of a study (``dvc exp push --run-cache``): the git
+    refs to ``--git-remote``, their outputs and run-cache to the DVC remote."""
+    _share("push", study, git_remote, variants or [], rev, dvc_remote, stage_b)
+
+
+def study_pull(
+    study: Path = STUDY_OPTION,
+    git_remote: str = GIT_REMOTE_OPTION,
+    variants: list[str] | None = VARIANTS_ARGUMENT,
+    rev: str = REV_OPTION,
+    dvc_remote: str | None = DVC_REMOTE_OPTION,
+    stage_b: bool = STAGE_B_OPTION,
+) -> None:
+    """Pull a study's experiments that other machines pushed (``dvc exp pull
+    --run-cache``), so that ``dvc exp show`` and ``repro study-table`` read them here."""
+    _share("pull", study, git_remote, variants or [], rev, dvc_remote, stage_b)
+
+
 def register(app: typer.Typer) -> None:
     app.command("study-summary")(study_summary)
     app.command("study-table")(study_table)
+    app.command("study-push")(study_push)
+    app.command("study-pull")(study_pull)

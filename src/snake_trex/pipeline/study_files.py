@@ -141,7 +141,9 @@ def study_stages(study_dir: Path, noise_demonstrations: bool = False) -> dict:
             "--policy-dir models/policy --out probe/probe.csv --attribution probe/attribution.csv",
             "deps": ["data/demonstrations.npz", "models/reward", "models/policy", *deps("probe")],
             "params": ["env", "rollout", "data", "reward_net", "policy"],
-            "outs": [
+            # plots, not uncached outs: DVC keeps no run-cache entry for a stage with an
+            # uncached plain out, so a second clone would probe again
+            "plots": [
                 {"probe/probe.csv": {"cache": False}},
                 {"probe/attribution.csv": {"cache": False}},
             ],
