@@ -474,7 +474,7 @@ stages:
     - data
     - reward_net
     - policy
-    outs:
+    plots:
     - probe/probe.csv:
         cache: false
     - probe/attribution.csv:

@@ -521,7 +521,7 @@ stages:
     - data
     - reward_net
     - policy
-    outs:
+    plots:
     - probe/probe.csv:
         cache: false
     - probe/attribution.csv:
