@@ -10,6 +10,7 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_envs.py
       - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/rl.py
       - src/snake_trex/config.py
@@ -43,6 +44,7 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_envs.py
       - src/snake_trex/commands/_metrics.py
       - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/rl.py
@@ -162,6 +164,7 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_envs.py
       - src/snake_trex/commands/_demonstrations.py
       - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/rl.py
@@ -207,6 +210,7 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_envs.py
       - src/snake_trex/commands/_metrics.py
       - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/rl.py
@@ -243,6 +247,7 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_envs.py
       - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/rl.py
       - src/snake_trex/config.py
@@ -275,6 +280,7 @@ stages:
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_envs.py
       - src/snake_trex/commands/_metrics.py
       - src/snake_trex/commands/_params.py
       - src/snake_trex/commands/rl.py

@@ -15,6 +15,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
@@ -54,6 +55,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_metrics.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
@@ -210,6 +212,7 @@ stages:
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
     - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
@@ -269,6 +272,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_metrics.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
@@ -427,6 +431,7 @@ stages:
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
     - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
@@ -486,6 +491,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_metrics.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
@@ -643,6 +649,7 @@ stages:
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
     - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
@@ -702,6 +709,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_metrics.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
@@ -859,6 +867,7 @@ stages:
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
     - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
@@ -918,6 +927,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_metrics.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
@@ -1075,6 +1085,7 @@ stages:
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
     - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
@@ -1134,6 +1145,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_metrics.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
@@ -1291,6 +1303,7 @@ stages:
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
     - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
@@ -1350,6 +1363,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_metrics.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
@@ -1407,6 +1421,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
@@ -1457,6 +1472,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_metrics.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
@@ -1550,6 +1566,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
@@ -1589,6 +1606,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_metrics.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
@@ -1745,6 +1763,7 @@ stages:
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
     - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
@@ -1804,6 +1823,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_metrics.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
@@ -1962,6 +1982,7 @@ stages:
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
     - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
@@ -2021,6 +2042,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_metrics.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
@@ -2078,6 +2100,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
     - ../src/snake_trex/config.py
@@ -2128,6 +2151,7 @@ stages:
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
     - ../src/snake_trex/commands/_metrics.py
     - ../src/snake_trex/commands/_params.py
     - ../src/snake_trex/commands/rl.py
@@ -2225,8 +2249,6 @@ stages:
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
     - ../src/snake_trex/commands/calibration.py
-    - ../src/snake_trex/envs/__init__.py
-    - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/report/__init__.py
     - ../src/snake_trex/report/calibration_page.py

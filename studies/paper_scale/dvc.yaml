@@ -12,6 +12,7 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_envs.py
     - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
@@ -49,6 +50,7 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_envs.py
     - ../../src/snake_trex/commands/_metrics.py
     - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
@@ -190,6 +192,7 @@ stages:
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
     - ../../src/snake_trex/commands/_demonstrations.py
+    - ../../src/snake_trex/commands/_envs.py
     - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
@@ -251,6 +254,7 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_envs.py
     - ../../src/snake_trex/commands/_metrics.py
     - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
@@ -308,6 +312,7 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_envs.py
     - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
@@ -376,6 +381,7 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_envs.py
     - ../../src/snake_trex/commands/_metrics.py
     - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py

@@ -12,6 +12,7 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_envs.py
     - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
@@ -49,6 +50,7 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_envs.py
     - ../../src/snake_trex/commands/_metrics.py
     - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
@@ -96,6 +98,7 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_envs.py
     - ../../src/snake_trex/commands/_metrics.py
     - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
@@ -237,6 +240,7 @@ stages:
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
     - ../../src/snake_trex/commands/_demonstrations.py
+    - ../../src/snake_trex/commands/_envs.py
     - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
@@ -298,6 +302,7 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_envs.py
     - ../../src/snake_trex/commands/_metrics.py
     - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
@@ -355,6 +360,7 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_envs.py
     - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py
     - ../../src/snake_trex/config.py
@@ -423,6 +429,7 @@ stages:
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
+    - ../../src/snake_trex/commands/_envs.py
     - ../../src/snake_trex/commands/_metrics.py
     - ../../src/snake_trex/commands/_params.py
     - ../../src/snake_trex/commands/rl.py

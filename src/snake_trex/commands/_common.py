@@ -8,10 +8,8 @@ modules of their own, imported inside the commands that use them (``_params``,
 
 from __future__ import annotations
 
-import contextlib
 import json
 import logging
-from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -39,20 +37,6 @@ def fail(message: str) -> typer.Exit:
     """Print ``message`` as an error and return the exit to raise (code 2: bad input)."""
     typer.echo(f"error: {message}", err=True)
     return typer.Exit(2)
-
-
-@contextlib.contextmanager
-def task_envs_or_exit() -> Iterator[None]:
-    """Around the code where a command makes its environments: a task they cannot be made
-    of (:class:`~snake_trex.envs.task_ids.TaskError`, e.g. one without an x position) ends
-    in one line naming ``env.task``, exit 2. The environments are made before any step is
-    trained or rolled out and before any output is written."""
-    from snake_trex.envs.task_ids import TaskError
-
-    try:
-        yield
-    except TaskError as err:
-        raise fail(f"env.task: {err}") from None
 
 
 def read_json(path: Path) -> Any:

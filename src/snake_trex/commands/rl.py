@@ -13,7 +13,6 @@ from snake_trex.commands._common import (
     fail,
     read_json,
     setup_logging,
-    task_envs_or_exit,
     write_json,
 )
 
@@ -63,6 +62,7 @@ def demonstrate(
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
     """Train the PPO demonstrator on the ground-truth reward (section 4.1, table A.1)."""
+    from snake_trex.commands._envs import task_envs_or_exit
     from snake_trex.commands._params import load_params_or_exit
 
     setup_logging()
@@ -99,6 +99,7 @@ def rollout(
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
     """Roll every checkpoint out for one Λ-step episode (section 4.1, steps 2-4)."""
+    from snake_trex.commands._envs import task_envs_or_exit
     from snake_trex.commands._metrics import write_metrics
     from snake_trex.commands._params import load_params_or_exit
 
@@ -163,6 +164,7 @@ def rollout_noise(
     action replaces the policy's with probability ε. The file's timesteps are the
     roll-outs' running index (docs/preference.md, "D-REX").
     """
+    from snake_trex.commands._envs import task_envs_or_exit
     from snake_trex.commands._metrics import write_metrics
     from snake_trex.commands._params import load_params_or_exit
 
@@ -220,6 +222,7 @@ def _load_net(path: Path, p, sizes: tuple[int, int]):  # type: ignore[no-untyped
 def _task_sizes(p) -> tuple[int, int]:  # type: ignore[no-untyped-def]
     """The observation and action sizes of the params' task (to refuse a reward net of
     another)."""
+    from snake_trex.commands._envs import task_envs_or_exit
     from snake_trex.envs.tasks import task_shapes
 
     with task_envs_or_exit():
@@ -296,6 +299,7 @@ def _relabel_callback(p, approach: str, reward, seeds: list[int], demonstrations
 
 def _train(p, reward, ppo, seed: int, agent_dir: Path, progress: bool, steps=None, callbacks=()):  # type: ignore[no-untyped-def]
     """One agent (or control) with the policy stage's settings; its curve in its directory."""
+    from snake_trex.commands._envs import task_envs_or_exit
     from snake_trex.rl.policy import train_policy as train_agent  # not the command below
 
     with task_envs_or_exit():
@@ -424,6 +428,7 @@ def evaluate_policy(
     With --curve, the agent's learning curve (``curve.tsv`` in its directory) is copied
     there too (the committed, plotted copy under repro/curves/).
     """
+    from snake_trex.commands._envs import task_envs_or_exit
     from snake_trex.commands._metrics import write_metrics
     from snake_trex.commands._params import load_params_or_exit
 
