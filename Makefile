@@ -73,11 +73,12 @@ study-table: $(STAMP)
 		--out-dir $(STUDY_RESULTS) \
 		$(if $(wildcard $(STUDY_RESULTS)/experiments.json),--previous $(STUDY_RESULTS))
 
-## Run the whole test suite (lint included).
+## Run the whole test suite (lint included) on both cores: pytest-xdist, each integration
+## pipeline's tests kept on one worker (--dist loadgroup), the 15 slowest tests printed.
 test: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
-	$(BIN)/pytest
+	$(BIN)/pytest -n 2 --dist loadgroup --durations=15
 
 lint: $(STAMP)
 	$(BIN)/ruff check . && $(BIN)/ruff format --check .

@@ -25,7 +25,7 @@ policy:
   n_steps_total: 1024
   batch_size: 128
   n_epochs: 2
-  agents: [0, 1]
+  agents: [0]  # one agent per approach: the tests need the shape of every output, not a spread
   min_distance: 0.0
 evaluation:
   random_permutations: 500

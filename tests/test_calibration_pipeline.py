@@ -20,6 +20,8 @@ import pytest
 
 from conftest import ROOT, tracked_files
 
+pytestmark = pytest.mark.xdist_group("calibration_dag")  # one worker makes the fixture once
+
 TARGETS = ("evaluate_trex_hopper@trex_pair-0", "evaluate_thesis_hopper@pair-0")
 
 

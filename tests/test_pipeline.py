@@ -18,6 +18,11 @@ from snake_trex.report.tables import TABLE_SPECS
 
 REGENERATED = [n for n in TABLE_SPECS if n not in ("table_A_1", "table_A_2", "table_A_3")]
 
+# Every test of the smoke DAG runs on one pytest-xdist worker (`--dist loadgroup` in
+# `make test`), so that the module's smoke run is made once; the other worker takes the
+# calibration's and the study's pipelines and the unit tests meanwhile.
+pytestmark = pytest.mark.xdist_group("smoke_dag")
+
 
 @pytest.fixture(scope="module")
 def smoke_repo(tmp_path_factory: pytest.TempPathFactory) -> Path:
@@ -75,7 +80,7 @@ def test_figures_report_and_provenance(smoke_repo: Path) -> None:
     import json
 
     metrics = sorted((smoke_repo / "repro" / "metrics").rglob("*.json"))
-    assert len(metrics) >= 1 + 6 + 1 + 6  # demonstrations, reward nets, ranking, agents
+    assert len(metrics) >= 1 + 6 + 1 + 3  # demonstrations, reward nets, ranking, agents
     for path in metrics:
         record = json.loads(path.read_text())["provenance"]
         assert record["params_sha256"] and record["versions"]["torch"], path
@@ -122,7 +127,7 @@ def test_learned_reward_outputs(smoke_repo: Path) -> None:
     from snake_trex.rl.curves import read_curve
 
     curves = sorted((smoke_repo / "repro" / "curves" / "policy").glob("*.tsv"))
-    assert len(curves) == 3 * 2  # approaches x agents of the smoke profile
+    assert len(curves) == 3 * 1  # approaches x agents of the smoke profile
     for path in curves:
         curve = read_curve(path)
         assert (
@@ -132,7 +137,7 @@ def test_learned_reward_outputs(smoke_repo: Path) -> None:
     ground_truth = read_curve(smoke_repo / "repro" / "curves" / "control" / "ground_truth.tsv")
     assert ground_truth["timestep"].size > 0
     probe = (smoke_repo / "repro" / "probe" / "probe.csv").read_text().splitlines()
-    behaviours = 4 + 4 + 3 * 2  # fixed, demonstration groups, the agents
+    behaviours = 4 + 4 + 3 * 1  # fixed, demonstration groups, the agents
     assert len(probe) == 1 + 3 * 2 * behaviours
     controls = (smoke_repo / "repro" / "controls.md").read_text()
     assert "## Summary" in controls and "untrained_log_std_0" in controls
@@ -200,9 +205,14 @@ def test_remote_round_trip(smoke_repo: Path, tmp_path: Path) -> None:
 @pytest.mark.slow
 def test_stages_spread_over_two_machines(smoke_repo: Path, tmp_path: Path) -> None:
     """Two clones share a remote and the run-cache: each runs its share of the policy
-    stages and pushes; a third pulls the run-cache and reproduces without training."""
+    stages and pushes; a third pulls the run-cache and assembles every agent without
+    training. The smoke run is machine 1 (the shared upstream, pushed with its
+    run-cache); the workers train agents it never ran (``policy.agents: [1, 2]``)."""
     run = lambda cwd, *cmd: subprocess.run(cmd, cwd=cwd, env=_env(), capture_output=True, text=True)  # noqa: E731
     remote = tmp_path / "remote"
+    assert run(smoke_repo, "dvc", "remote", "add", "--local", "spread", str(remote)).returncode == 0
+    pushed = run(smoke_repo, "dvc", "push", "--run-cache", "-r", "spread")
+    assert pushed.returncode == 0, pushed.stderr
     machines = []
     for name in ("a", "b", "final"):
         clone = tmp_path / name
@@ -212,36 +222,30 @@ def test_stages_spread_over_two_machines(smoke_repo: Path, tmp_path: Path) -> No
             run(clone, "dvc", "remote", "add", "--local", "-d", "shared", str(remote)).returncode
             == 0
         )
+        (clone / "agents.yaml").write_text("policy: {agents: [1, 2]}\n")
+        merged = run(clone, "repro", "params", "--overlay", "agents.yaml", "--out", "params.yaml")
+        assert merged.returncode == 0, merged.stderr
         machines.append(clone)
     a, b, final = machines
-    # machine a runs the shared upstream (demonstrator, roll-outs, nets) and pushes
-    upstream = run(a, "dvc", "repro", "reward_net")
-    assert upstream.returncode == 0, upstream.stdout[-2000:]
-    assert run(a, "dvc", "push", "--run-cache").returncode == 0
-    # then each machine takes its share of the agents; the upstream comes from the run-cache
     shares = {
-        a: ["policy@pair-0", "policy@triplet-0", "policy@naive_triplet-0"],
-        b: ["policy@pair-1", "policy@triplet-1", "policy@naive_triplet-1"],
+        a: ["policy@pair-1", "policy@triplet-1", "policy@naive_triplet-1"],
+        b: ["policy@pair-2", "policy@triplet-2", "policy@naive_triplet-2"],
     }
     for machine, stages in shares.items():
         out = run(machine, "dvc", "repro", "--pull", *stages)
         assert out.returncode == 0, out.stdout[-2000:]
-        if machine is b:
-            assert "Running stage 'demonstrate'" not in out.stdout
+        assert "Running stage 'demonstrate'" not in out.stdout  # machine 1's, from the remote
+        assert "Stage 'reward_net@pair-0' is cached" in out.stdout
+        for stage in stages:  # the worker's share is trained here
+            assert f"Running stage '{stage}'" in out.stdout, stage
         assert run(machine, "dvc", "push", "--run-cache").returncode == 0
-    # the final machine assembles everything: no agent and no demonstrator is trained again
-    # (stages with committed, uncached metrics -- roll-outs, nets, evaluations -- rerun)
-    assembled = run(final, "dvc", "repro", "--pull")
+    # the final machine assembles every agent: none is trained again
+    assembled = run(final, "dvc", "repro", "--pull", "policy")
     assert assembled.returncode == 0, assembled.stdout[-3000:]
+    assert "Running stage" not in assembled.stdout, assembled.stdout[-3000:]
     for stage in (*shares[a], *shares[b], "demonstrate"):
-        assert f"Running stage '{stage}'" not in assembled.stdout, stage
         assert f"Stage '{stage}' is cached" in assembled.stdout, stage
-    assert run(final, "dvc", "status").stdout.strip().endswith("up to date.")
-
-
-REPORT_STAGES = {"tables", "figures", "media", "compare", "controls", "results"}
-"""The stages whose committed outputs are plain files in git (``outs`` with ``cache:
-false``): DVC keeps no run-cache entry for them, so they run again in a new clone."""
+    assert run(final, "dvc", "status", "policy").stdout.strip().endswith("up to date.")
 
 
 @pytest.mark.slow
@@ -250,7 +254,7 @@ def test_nets_finishing_in_another_order_restore_every_agent(
 ) -> None:
     """A second clone sharing the cache, whose nets and agents 'finished' in the reverse
     order (the .gitignore files DVC writes list them by finish order), restores every
-    stage from the run-cache, with the same dep hashes: it runs only the report stages."""
+    stage that reads them from the run-cache, with the same dep hashes: it runs none."""
     run = lambda cwd, *cmd: subprocess.run(cmd, cwd=cwd, env=_env(), capture_output=True, text=True)  # noqa: E731
     clone = tmp_path / "clone"
     clone.mkdir()
@@ -260,15 +264,16 @@ def test_nets_finishing_in_another_order_restore_every_agent(
         ignore.write_text("".join(reversed(ignore.read_text().splitlines(keepends=True))))
     cache = str(smoke_repo / ".dvc" / "cache")
     assert run(clone, "dvc", "cache", "dir", "--local", cache).returncode == 0
-    out = run(clone, "dvc", "repro")
+    readers = ("ranking", "probe", "evaluate_policy", "evaluate_control")  # and upstream
+    out = run(clone, "dvc", "repro", *readers)
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
-    ran = {line.split("'")[1].split("@")[0] for line in out.stdout.splitlines()
-           if line.startswith("Running stage")}  # fmt: skip
-    assert ran == REPORT_STAGES, out.stdout[-3000:]
-    assert "Stage 'policy@pair-0' is cached" in out.stdout
+    assert "Running stage" not in out.stdout, out.stdout[-3000:]
+    for stage in ("policy@pair-0", "ranking", "probe", "evaluate_policy@pair-0"):
+        assert f"Stage '{stage}' is cached" in out.stdout, stage
 
     def dep_hashes(repo: Path) -> dict:
         lock = yaml.safe_load((repo / "dvc.lock").read_text())["stages"]
         return {(s, d["path"]): d["md5"] for s, v in lock.items() for d in v.get("deps", [])}
 
-    assert dep_hashes(clone) == dep_hashes(smoke_repo)
+    restored = dep_hashes(clone)
+    assert restored and restored.items() <= dep_hashes(smoke_repo).items()

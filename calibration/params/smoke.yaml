@@ -2,7 +2,8 @@
 # these tiny budgets (`make calibrate-smoke`, tests/test_calibration_pipeline.py). Numbers
 # it produces mean nothing; only that every stage runs.
 demonstrator:
-  total_timesteps: 40960
+  total_timesteps: 8192  # 8 checkpoints, one every 1,024 steps: n_train + n_test
+  checkpoint_every: 1024
   n_steps_total: 1024
   batch_size: 128
   n_epochs: 2
