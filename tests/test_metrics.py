@@ -209,7 +209,9 @@ def test_kendall_is_tau_b_of_the_pairs(xy: tuple[np.ndarray, np.ndarray]) -> Non
         return
     assert kendall(x, y) == pytest.approx(_kendall_by_pairs(x, y), abs=1e-12)
     assert kendall(x, y) == pytest.approx(kendall(y, x), abs=1e-12)
-    assert kendall(x, np.cbrt(y)) == pytest.approx(kendall(x, y), abs=1e-12)  # ranks only
+    z = np.cbrt(y)  # a monotone map; it may merge floats within rounding of each other
+    if np.unique(z).size == np.unique(y).size:
+        assert kendall(x, z) == pytest.approx(kendall(x, y), abs=1e-12)  # ranks only
 
 
 def test_kendall_examples() -> None:

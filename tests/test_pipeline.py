@@ -206,8 +206,9 @@ def test_remote_round_trip(smoke_repo: Path, tmp_path: Path) -> None:
 def test_stages_spread_over_two_machines(smoke_repo: Path, tmp_path: Path) -> None:
     """Two clones share a remote and the run-cache: each runs its share of the policy
     stages and pushes; a third pulls the run-cache and assembles every agent without
-    training. The smoke run is machine 1 (the shared upstream, pushed with its
-    run-cache); the workers train agents it never ran (``policy.agents: [1, 2]``)."""
+    training. The smoke run is machine 1: it ran the shared upstream and pushed its
+    outputs and run-cache, and its dvc.lock and committed metrics are in the clones (git);
+    the workers train agents it never ran (``policy.agents: [1, 2]``)."""
     run = lambda cwd, *cmd: subprocess.run(cmd, cwd=cwd, env=_env(), capture_output=True, text=True)  # noqa: E731
     remote = tmp_path / "remote"
     assert run(smoke_repo, "dvc", "remote", "add", "--local", "spread", str(remote)).returncode == 0
@@ -217,7 +218,7 @@ def test_stages_spread_over_two_machines(smoke_repo: Path, tmp_path: Path) -> No
     for name in ("a", "b", "final"):
         clone = tmp_path / name
         clone.mkdir()
-        _clone(smoke_repo, clone, with_results=False)
+        _clone(smoke_repo, clone, with_results=True)
         assert (
             run(clone, "dvc", "remote", "add", "--local", "-d", "shared", str(remote)).returncode
             == 0
@@ -234,16 +235,14 @@ def test_stages_spread_over_two_machines(smoke_repo: Path, tmp_path: Path) -> No
     for machine, stages in shares.items():
         out = run(machine, "dvc", "repro", "--pull", *stages)
         assert out.returncode == 0, out.stdout[-2000:]
-        assert "Running stage 'demonstrate'" not in out.stdout  # machine 1's, from the remote
-        assert "Stage 'reward_net@pair-0' is cached" in out.stdout
-        for stage in stages:  # the worker's share is trained here
-            assert f"Running stage '{stage}'" in out.stdout, stage
+        ran = {line for line in out.stdout.splitlines() if line.startswith("Running stage")}
+        assert ran == {f"Running stage '{stage}':" for stage in stages}, out.stdout[-3000:]
         assert run(machine, "dvc", "push", "--run-cache").returncode == 0
-    # the final machine assembles every agent: none is trained again
+    # the final machine assembles every agent: none is trained again, nothing runs
     assembled = run(final, "dvc", "repro", "--pull", "policy")
     assert assembled.returncode == 0, assembled.stdout[-3000:]
     assert "Running stage" not in assembled.stdout, assembled.stdout[-3000:]
-    for stage in (*shares[a], *shares[b], "demonstrate"):
+    for stage in (*shares[a], *shares[b]):
         assert f"Stage '{stage}' is cached" in assembled.stdout, stage
     assert run(final, "dvc", "status", "policy").stdout.strip().endswith("up to date.")
 

@@ -349,8 +349,7 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
     rounds = (repo / "results" / "relabel.csv").read_text().splitlines()
     assert len(rounds) == 1 + 9 and all(line.startswith("relabel,pair_0,") for line in rounds[1:])
     # machine B: a clone of the shared git remote pulls both experiments (git refs, their
-    # cached outputs, the run-cache) and reads them as its own; then re-running the
-    # baseline there runs no stage at all (everything restored from the run-cache)
+    # cached outputs, the run-cache) and reads them as its own
     origin, storage, clone = tmp_path / "origin.git", tmp_path / "storage", tmp_path / "b"
     run("git", "init", "-q", "--bare", str(origin))
     run("git", "remote", "add", "origin", str(origin))
@@ -373,6 +372,10 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
           "--exp-json", "exp.json", "--out-dir", "results")  # fmt: skip
     for name in ("study.csv", "relabel.csv", "relabel/probe.csv", "curves/relabel/pair_0.tsv"):
         assert (clone / "results" / name).read_text() == (repo / "results" / name).read_text()
+    # B sharing A's cache (one machine, two clones): every stage is restored, none runs.
+    # (Through the DVC remote alone, the stages whose committed metrics and curves are
+    # plain files in git would run again: `--run-cache` pushes only DVC-cached outputs.)
+    run_b("dvc", "cache", "dir", "--local", str(repo / ".dvc" / "cache"))
     again = run_b("dvc", "exp", "run", "-n", "again", "studies/remedies/dvc.yaml")
     assert "Running stage" not in again, again[-3000:]
     # a later session on a new machine (no experiment refs): the table carried from results/
