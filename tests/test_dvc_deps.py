@@ -149,13 +149,9 @@ def test_every_output_lies_under_the_outputs_provenance_ignores() -> None:
 @pytest.mark.parametrize(
     "pipeline", [CALIBRATION, STUDY, REMEDIES], ids=["calibration", "study", "remedies"]
 )
-def test_generated_pipelines_are_what_their_generator_writes(pipeline) -> None:  # type: ignore[no-untyped-def]
-    import subprocess
-    import sys
+def test_generated_pipelines_are_what_their_generator_writes(pipeline, capsys) -> None:  # type: ignore[no-untyped-def]
+    import runpy
 
-    check = subprocess.run(
-        [sys.executable, str(pipeline / "generate.py"), "--check"],
-        capture_output=True,
-        text=True,
-    )
-    assert check.returncode == 0, check.stdout + check.stderr
+    # in this process (the deps' imports are loaded already), as `generate.py --check`
+    generator = runpy.run_path(str(pipeline / "generate.py"), run_name="generator")
+    assert generator["main"](True) == 0, capsys.readouterr().out

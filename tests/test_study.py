@@ -284,9 +284,10 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
     run("repro", "params", "--base", params, "--overlay", "params/smoke.yaml", "--out", params)
     tiny = (
         repo / "tiny.yaml"
-    )  # one net, one agent, 10 PPO batches (9 rounds fit), 6 noise roll-outs
+    )  # one net, one agent, 10 PPO batches of 256 steps (9 rounds fit), 6 noise roll-outs
     tiny.write_text(
-        "reward_net: {seeds: [0]}\npolicy: {agents: [0], total_timesteps: 10240}\n"
+        "reward_net: {seeds: [0]}\n"
+        "policy: {agents: [0], total_timesteps: 2560, n_steps_total: 256, batch_size: 64}\n"
         "noise_rollout: {levels: [0.0, 0.5, 1.0], episodes_per_level: 2}\n"
     )
     run("repro", "params", "--base", params, "--overlay", str(tiny), "--out", params)
