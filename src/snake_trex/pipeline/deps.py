@@ -15,6 +15,7 @@ a stale result can never be called up to date by ``dvc repro``.
 from __future__ import annotations
 
 import ast
+import functools
 import importlib.util
 import inspect
 import os
@@ -70,6 +71,14 @@ def _is_command_module(name: str) -> bool:
     return name.startswith(COMMANDS + ".") and not name.rsplit(".", 1)[1].startswith("_")
 
 
+@functools.cache
+def _file_imports(path: Path, mtime_ns: int, mod: str) -> frozenset[str]:
+    """The project imports of module ``mod`` in ``path`` (its top-level ones for a command
+    module), parsed once per version of the file (the generators ask for every stage)."""
+    tree = ast.parse(path.read_text())
+    return frozenset(_imports(_top_level(tree) if _is_command_module(mod) else tree, mod))
+
+
 def reached_modules(start: Iterable[tuple[ast.AST, str]]) -> set[str]:
     """Every project module reachable from the imports in the given parsed sources."""
     todo: list[str] = []
@@ -85,8 +94,7 @@ def reached_modules(start: Iterable[tuple[ast.AST, str]]) -> set[str]:
             if path is None:
                 continue  # a name imported from a module, not a module itself
             seen.add(mod)
-            tree = ast.parse(path.read_text())
-            todo.extend(_imports(_top_level(tree) if _is_command_module(mod) else tree, mod))
+            todo.extend(_file_imports(path, path.stat().st_mtime_ns, mod))
             if mod == f"{PACKAGE}.cli":  # registers every command module dynamically
                 package = importlib.util.find_spec(COMMANDS)
                 assert package is not None and package.submodule_search_locations
