@@ -11,6 +11,7 @@ env:
   a2: 0.2                  # eq. 2.28a, a2 = 0.2 (2.4.3)
   b1: 0.6                  # eq. 2.29a, b1 = 0.6 (2.4.3)
   r_max: 1.0               # eq. 2.29a; the maximum power return over 1000 steps in table 5.3 implies 1
+  time_feature: false      # no time feature in the policies' observation (the thesis; refused for the snake)
 
 demonstrator:              # table A.1 (PPO1 names -> SB3, see snake_trex.rl.ppo)
   total_timesteps: 1500000 # max_timesteps 1.5 million (A.1, 4.1)

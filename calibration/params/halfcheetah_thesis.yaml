@@ -6,6 +6,7 @@
 
 env:
   task: HalfCheetah-v5     # Gymnasium's task, its own reward and 1000-step time limit
+  time_feature: false      # the thesis' PPO: no time feature in the policies' observation
 
 demonstrator:              # the thesis' PPO (table A.1) on the task's true reward
   total_timesteps: 500000  # 100 checkpoints; the training ones (first 60, <= 300 k steps)

@@ -23,6 +23,7 @@ from pydantic import (
     StrictInt,
     StrictStr,
     ValidationError,
+    ValidationInfo,
     field_validator,
     model_validator,
 )
@@ -64,9 +65,16 @@ class EnvParams(_Section):
 
     The snake's keys have no value here but "absent" (None): they are required for the
     snake and refused for a standard task (:meth:`_keys_of_the_task`).
+
+    ``time_feature`` (issue 28): whether the policies' environments append sb3-contrib's
+    time feature (rl-baselines3-zoo's Swimmer setting); the reward nets never see it.
+    Refused for the snake, whose episode length is set per roll-out (``rollout.steps``)
+    and whose probe and pictures make it without wrappers, and for a task without a
+    time limit (the feature is the remaining fraction of it).
     """
 
     task: StrictStr
+    time_feature: bool
     episode_length: int | None = Field(None, gt=0)
     timestep: float | None = Field(None, gt=0, allow_inf_nan=False)
     frame_skip: int | None = Field(None, gt=0)
@@ -84,6 +92,25 @@ class EnvParams(_Section):
             check_task_id(value)
         except TaskError as err:
             raise ValueError(str(err)) from None
+        return value
+
+    @field_validator("time_feature")
+    @classmethod
+    def _time_feature_of_the_task(cls, value: bool, info: ValidationInfo) -> bool:
+        task = info.data.get("task")
+        if not value or task is None:  # a bad task is reported by its own key
+            return value
+        from snake_trex.envs.task_ids import is_snake
+
+        if is_snake(task):
+            raise ValueError(
+                "the snake takes no time feature: its episode length is set per roll-out "
+                "and its probe and pictures make it without wrappers"
+            )
+        import gymnasium as gym
+
+        if gym.envs.registry[task].max_episode_steps is None:
+            raise ValueError(f"task {task!r} has no time limit for the time feature to count down")
         return value
 
     @model_validator(mode="after")

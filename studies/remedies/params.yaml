@@ -10,6 +10,7 @@ env:
   a2: 0.2
   b1: 0.6
   r_max: 1.0
+  time_feature: false
 demonstrator:
   total_timesteps: 1500000
   n_steps_total: 2048

@@ -18,6 +18,17 @@ naming the task; the commands turn it into one line, exit 2, where they make the
 environments. :func:`check_x_position` applies construction's x-position rule to the
 task's class alone, for environments made in other processes (SB3's ``SubprocVecEnv``),
 whose errors would not reach the caller.
+
+**The time feature** (``env.time_feature``, issue 28): sb3-contrib's
+``TimeFeatureWrapper`` appends the remaining fraction of the episode, 1 - t / T (T the
+task's time limit), to a standard task's observation, as rl-baselines3-zoo's PPO
+settings for Swimmer have it (its gamma 0.9999 needs the time to be observable). Only
+the policies see it: the demonstrator, the agents and the controls train with it, and
+every roll-out or evaluation of their checkpoints runs in the same wrapped environment.
+What is *recorded* (the trajectories' states) and what the reward nets score is the
+task's own observation, the time feature dropped (:func:`task_observation`): T-REX's
+nets saw the task's observation, and a net that saw the time could rank snippets by
+when they were cut. The snake takes no time feature (params validation refuses it).
 """
 
 from __future__ import annotations
@@ -46,9 +57,11 @@ __all__ = [
     "XDistance",
     "check_task_id",
     "check_x_position",
+    "has_time_feature",
     "is_snake",
     "make_task_env",
     "monitor_keywords",
+    "task_observation",
     "task_shapes",
 ]
 
@@ -115,21 +128,50 @@ class XDistance(gym.Wrapper):
         return obs, float(reward), terminated, truncated, info
 
 
-def make_task_env(task: str = SNAKE, **kwargs: Any) -> gym.Env:
+def make_task_env(task: str = SNAKE, time_feature: bool = False, **kwargs: Any) -> gym.Env:
     """The environment of ``task``: the snake with ``kwargs`` (section 2.4), or the
-    Gymnasium task ``gymnasium.make(task)`` (no kwargs) with :class:`XDistance`."""
+    Gymnasium task ``gymnasium.make(task)`` (no kwargs) with :class:`XDistance`, and with
+    ``time_feature`` sb3-contrib's ``TimeFeatureWrapper`` inside it (module docstring)."""
     if is_snake(task):
+        if time_feature:
+            raise TaskError("task 'snake' takes no time feature")
         from snake_trex.envs.snake import PlanarSnakeEnv
 
         return PlanarSnakeEnv(**kwargs)
     check_task_id(task)
     if kwargs:
         raise TaskError(f"task {task!r} takes no environment options, got {sorted(kwargs)}")
-    return XDistance(gym.make(task))
+    env = gym.make(task)
+    if time_feature:
+        from sb3_contrib.common.wrappers import TimeFeatureWrapper
+
+        # its T: the task's own time limit (env.spec.max_episode_steps, 1000 for MuJoCo)
+        env = TimeFeatureWrapper(env)
+    return XDistance(env)
 
 
-def task_shapes(task: str, **kwargs: Any) -> tuple[tuple[int, ...], tuple[int, ...]]:
-    """Observation and action shapes of ``task``."""
+def has_time_feature(env: gym.Env) -> bool:
+    """Whether ``env`` (any wrapper of it) appends sb3-contrib's time feature."""
+    from sb3_contrib.common.wrappers import TimeFeatureWrapper
+    from stable_baselines3.common.env_util import is_wrapped
+
+    return is_wrapped(env, TimeFeatureWrapper)
+
+
+def task_observation(observations: np.ndarray, time_feature: bool) -> np.ndarray:
+    """The task's own observation(s) of a (batch of) observation(s): with the time
+    feature, its last entry (where ``TimeFeatureWrapper`` appends it) dropped."""
+    return observations[..., :-1] if time_feature else observations
+
+
+def task_shapes(
+    task: str, time_feature: bool = False, **kwargs: Any
+) -> tuple[tuple[int, ...], tuple[int, ...]]:
+    """Observation and action shapes of ``task``: the task's own observation, what its
+    trajectories record and its reward nets read, whether or not its policies see the
+    time feature (``time_feature`` is checked, not added)."""
+    if time_feature and is_snake(task):
+        raise TaskError("task 'snake' takes no time feature")
     env = make_task_env(task, **kwargs)
     try:
         return tuple(env.observation_space.shape), tuple(env.action_space.shape)

@@ -65,8 +65,10 @@ def load_checkpoint(
     """Load a checkpoint's policy and its frozen observation normalisation around ``venv``.
 
     ``venv`` defaults to one ground-truth environment of ``env_kwargs`` (its ``task``;
-    the snake by default). A checkpoint whose observation or action shapes are not the
-    environment's (one of another task) raises :class:`CheckpointFileError`; the
+    the snake by default; with its ``time_feature``, as the policy was trained). A
+    checkpoint whose observation or action shapes are not the environment's (one of
+    another task, or trained with the time feature for one without) raises
+    :class:`CheckpointFileError`; the
     statistics are not updated (``training=False``), as for evaluation.
     """
     from snake_trex.rl.ppo import make_vec_env
@@ -88,9 +90,11 @@ def load_checkpoint(
         need = tuple(getattr(base, f"{kind}_space").shape)
         if have != need:
             task = (env_kwargs or {}).get("task", "snake")
+            timed = (env_kwargs or {}).get("time_feature", False)
+            what = f"{task}'s with the time feature" if timed else f"{task}'s"
             raise CheckpointFileError(
-                f"{ckpt.model_path}: a policy for {kind}s of shape {have}, but {task}'s are "
-                f"{need} (a checkpoint of another task?)"
+                f"{ckpt.model_path}: a policy for {kind}s of shape {have}, but {what} are "
+                f"{need} (a checkpoint of another task, or of another env.time_feature?)"
             )
     try:
         vec_normalize = VecNormalize.load(str(ckpt.vecnormalize_path), base)

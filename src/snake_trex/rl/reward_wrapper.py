@@ -20,6 +20,12 @@ training cut them from the demonstrations (:mod:`snake_trex.preference.reward_in
 The wrapper checks at construction that the nets' inputs fit the environments'
 observation and action sizes.
 
+Environments with the time feature (``env.time_feature``, :mod:`snake_trex.envs.tasks`)
+give the policy the task's observation with the remaining time appended; the nets were
+trained on the demonstrations' recorded states, the task's own observation without it,
+so the wrapper drops the feature from every observation it scores (reached, terminal and
+previous alike) and the nets' size is checked against the task's observation.
+
 Normalising the learned reward (T-REX divided it by a running std of the discounted
 return and clipped it to +-10) is SB3's ``VecNormalize(norm_reward=True, clip_reward=10)``
 stacked on top of this wrapper: see :func:`snake_trex.rl.policy.make_learned_reward_env`.
@@ -32,7 +38,18 @@ import torch
 from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvStepReturn
 
+from snake_trex.envs.tasks import task_observation
 from snake_trex.rl.learned_reward import LearnedReward
+
+
+def _time_feature(venv: VecEnv) -> bool:
+    """Whether ``venv``'s environments append the time feature (all or none of them)."""
+    from sb3_contrib.common.wrappers import TimeFeatureWrapper
+
+    wrapped = set(venv.env_is_wrapped(TimeFeatureWrapper))
+    if len(wrapped) != 1:
+        raise ValueError("venv: some environments have the time feature and some do not")
+    return wrapped.pop()
 
 
 class LearnedRewardVecEnv(VecEnvWrapper):
@@ -42,14 +59,17 @@ class LearnedRewardVecEnv(VecEnvWrapper):
         super().__init__(venv)
         self.reward = reward if isinstance(reward, LearnedReward) else LearnedReward((reward,))
         layout = self.reward.layout
-        obs_shape = venv.observation_space.shape
+        self.time_feature = _time_feature(venv)
+        seen = np.empty(venv.observation_space.shape)  # what the policy sees of a step
+        obs_shape = task_observation(seen, self.time_feature).shape  # what the nets read
         action_shape = venv.action_space.shape
         if obs_shape != (layout.obs_dim,) or (
             layout.reads_actions and action_shape != (layout.action_dim,)
         ):
+            dropped = " (the time feature dropped)" if self.time_feature else ""
             raise ValueError(
                 f"{layout.describe()}, but the environments' observations have shape "
-                f"{obs_shape} and actions {action_shape}"
+                f"{obs_shape}{dropped} and actions {action_shape}"
             )
         self._states = np.empty((venv.num_envs, *obs_shape), dtype=np.float32)
         self._previous = np.empty_like(self._states)
@@ -59,7 +79,7 @@ class LearnedRewardVecEnv(VecEnvWrapper):
     def reset(self) -> np.ndarray:
         self._episode_learned[:] = 0.0
         obs = self.venv.reset()
-        self._previous[:] = obs
+        self._previous[:] = task_observation(obs, self.time_feature)
         return obs
 
     def learned_reward(
@@ -78,11 +98,13 @@ class LearnedRewardVecEnv(VecEnvWrapper):
     def step_wait(self) -> VecEnvStepReturn:
         obs, ground_truth, dones, infos = self.venv.step_wait()
         states = self._states
-        states[:] = obs
+        timed = self.time_feature
+        states[:] = task_observation(obs, timed)
         for i in np.flatnonzero(dones):
-            states[i] = infos[i]["terminal_observation"]
+            states[i] = task_observation(infos[i]["terminal_observation"], timed)
         rewards = self.learned_reward(states, self._actions, self._previous)
-        self._previous[:] = obs  # the next step begins here (a done env: its reset state)
+        # the next step begins here (a done env: its reset state)
+        self._previous[:] = task_observation(obs, timed)
         self._episode_learned += rewards
         for i, (info, r) in enumerate(zip(infos, ground_truth, strict=True)):
             info["ground_truth_reward"] = float(r)

@@ -9,6 +9,11 @@ step began an episode, with the observations the episodes began from (format 4 o
 transitions need, ``reward_net.inputs``). Recording them draws nothing: the states and
 rewards are the same bytes as before they were recorded.
 
+In an environment with the time feature (``env.time_feature``,
+:mod:`snake_trex.envs.tasks`) the actor acts on the observation with the feature, as it
+was trained, and the trajectory records the task's own observation without it, the
+states the reward nets are trained on and score.
+
 Whether the checkpoints act deterministically (the Gaussian's mean) or sample, and the
 target velocity of the roll-outs (the snake's; None for a standard task), are
 parameters (docs/rl.md, "Demonstrations").
@@ -37,7 +42,7 @@ import gymnasium as gym
 import numpy as np
 
 from snake_trex.envs.snake import EPISODE_LENGTH
-from snake_trex.envs.tasks import make_task_env
+from snake_trex.envs.tasks import has_time_feature, make_task_env, task_observation
 from snake_trex.preference.trajectories import Trajectory
 from snake_trex.rl.actor import NumpyGaussianActor
 from snake_trex.rl.checkpoints import Checkpoint, load_checkpoint
@@ -93,8 +98,9 @@ def rollout(
     if settings.target_velocity is not None:
         options = {"target_velocity": settings.target_velocity}
     obs, _ = env.reset(seed=seed, options=options)
+    timed = has_time_feature(env)  # the actor sees the time feature, the record does not
     n = settings.steps
-    states = np.empty((n, obs.shape[0]), dtype=np.float32)
+    states = np.empty((n, task_observation(obs, timed).shape[0]), dtype=np.float32)
     actions = np.empty((n, *env.action_space.shape), dtype=np.float32)
     distance = np.empty(n)
     reward = np.empty(n)
@@ -102,12 +108,12 @@ def rollout(
     terminated = np.zeros(n, dtype=bool)
     episode_start = np.zeros(n, dtype=bool)
     episode_start[0] = True
-    start_states = [np.asarray(obs, dtype=np.float32)]
+    start_states = [np.asarray(task_observation(obs, timed), dtype=np.float32)]
     for k in range(n):
         action = actor.act(obs.astype(np.float64), rng)
         actions[k] = action
         obs, r, ended, truncated, info = env.step(action)
-        states[k] = obs
+        states[k] = task_observation(obs, timed)
         distance[k] = info["distance"]
         reward[k] = r
         if power is not None:
@@ -119,7 +125,7 @@ def rollout(
         if (ended or truncated) and k < n - 1:
             obs, _ = env.reset(options=options)
             episode_start[k + 1] = True
-            start_states.append(np.asarray(obs, dtype=np.float32))
+            start_states.append(np.asarray(task_observation(obs, timed), dtype=np.float32))
     return Trajectory(
         states,
         distance,
