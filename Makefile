@@ -35,8 +35,9 @@ smoke: $(STAMP)
 	cd $(SMOKE_DIR) && git init -q && repro params --overlay params/smoke.yaml --out params.yaml \
 		&& repro run-pipeline --jobs 2 && dvc repro && repro compare-tables --format markdown --no-fail
 
-## The calibration pipeline (docs/calibration.md): the chain on HalfCheetah-v5 and Hopper-v5,
-## T-REX's recipe beside the thesis' set-up, two stages at a time; not part of `make repro`.
+## The calibration pipeline (docs/calibration.md): the chain on HalfCheetah-v5, Hopper-v5 and
+## Swimmer-v5, T-REX's recipe beside the thesis' set-up, two stages at a time; not part of
+## `make repro`.
 calibrate: $(STAMP)
 	$(BIN)/repro run-pipeline --jobs 2 --root calibration --timing results/timing.json \
 		--logs results/logs

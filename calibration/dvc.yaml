@@ -1,7 +1,8 @@
 # The calibration pipeline (issue 19, docs/calibration.md): the thesis' chain on
 # Gymnasium's HalfCheetah-v5 and Hopper-v5, where T-REX is known to beat its
-# demonstrations, with T-REX's recipe (trex) beside the thesis' set-up (thesis) on the
-# same demonstrations. Run with `make calibrate`, not by `make repro`.
+# demonstrations, and on Swimmer-v5, the snake-like task (issue 28), with T-REX's recipe
+# (trex) beside the thesis' set-up (thesis) on the same demonstrations. Run with
+# `make calibrate`, not by `make repro`.
 # Written by calibration/generate.py: edit that, not this file. Paths are relative to
 # this directory. Source deps: every file a stage's `repro` command can reach
 # (tests/test_dvc_deps.py checks this file too, and that the generator writes it so).
@@ -2238,12 +2239,692 @@ stages:
     metrics:
     - results/hopper/summary.json:
         cache: false
+  demonstrate_swimmer:
+    cmd: repro demonstrate --params params/swimmer_thesis.yaml --out data/swimmer/checkpoints --no-progress
+    deps:
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/demonstrator.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/swimmer_thesis.yaml:
+      - env
+      - demonstrator
+    outs:
+    - data/swimmer/checkpoints
+  rollout_swimmer:
+    cmd: repro rollout --params params/swimmer_thesis.yaml --checkpoints data/swimmer/checkpoints --out
+      data/swimmer/demonstrations.npz --summary results/swimmer/metrics/demonstrations.json --curve results/swimmer/curves/demonstrator.tsv
+      --no-progress
+    deps:
+    - data/swimmer/checkpoints
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/swimmer_thesis.yaml:
+      - env
+      - rollout
+    outs:
+    - data/swimmer/demonstrations.npz
+    metrics:
+    - results/swimmer/metrics/demonstrations.json:
+        cache: false
+    plots:
+    - results/swimmer/curves/demonstrator.tsv:
+        cache: false
+  reward_net_trex_swimmer:
+    matrix:
+      approach:
+      - trex_pair
+      seed:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+    cmd: repro train-reward --params params/swimmer_trex.yaml --approach ${item.approach} --seed ${item.seed}
+      --demonstrations data/swimmer/demonstrations.npz --out models/swimmer/trex/reward/${item.approach}_${item.seed}.pt
+      --metrics results/swimmer/reward/trex/${item.approach}_${item.seed}.json --no-progress
+    deps:
+    - data/swimmer/demonstrations.npz
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/swimmer_trex.yaml:
+      - data
+      - reward_net
+    outs:
+    - models/swimmer/trex/reward/${item.approach}_${item.seed}.pt
+    metrics:
+    - results/swimmer/reward/trex/${item.approach}_${item.seed}.json:
+        cache: false
+  ranking_trex_swimmer:
+    cmd: repro evaluate-ranking --params params/swimmer_trex.yaml --demonstrations data/swimmer/demonstrations.npz
+      --reward-dir models/swimmer/trex/reward --out results/swimmer/ranking/trex.json
+    deps:
+    - data/swimmer/demonstrations.npz
+    - models/swimmer/trex/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/metrics.py
+    - ../src/snake_trex/evaluation/ranking.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/swimmer_trex.yaml:
+      - data
+      - reward_net
+      - evaluation
+    metrics:
+    - results/swimmer/ranking/trex.json:
+        cache: false
+  policy_trex_swimmer:
+    matrix: &id015
+      approach:
+      - trex_pair
+      agent:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+    cmd: repro train-policy --params params/swimmer_trex.yaml --approach ${item.approach} --agent ${item.agent}
+      --reward-dir models/swimmer/trex/reward --demonstrations data/swimmer/demonstrations.npz --out models/swimmer/trex/policy
+      --no-progress
+    deps:
+    - models/swimmer/trex/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/relabel.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/swimmer_trex.yaml:
+      - env
+      - data
+      - rollout
+      - reward_net
+      - policy
+      - relabel
+    outs:
+    - models/swimmer/trex/policy/${item.approach}_${item.agent}
+  evaluate_trex_swimmer:
+    matrix: *id015
+    cmd: repro evaluate-policy --params params/swimmer_trex.yaml --policy models/swimmer/trex/policy/${item.approach}_${item.agent}
+      --out results/swimmer/metrics/trex/${item.approach}_${item.agent}.json --curve results/swimmer/curves/trex/${item.approach}_${item.agent}.tsv
+    deps:
+    - models/swimmer/trex/policy/${item.approach}_${item.agent}
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/swimmer_trex.yaml:
+      - env
+      - rollout
+      - policy
+    metrics:
+    - results/swimmer/metrics/trex/${item.approach}_${item.agent}.json:
+        cache: false
+    plots:
+    - results/swimmer/curves/trex/${item.approach}_${item.agent}.tsv:
+        cache: false
+        x: timestep
+        y: ground_truth_return
+  reward_net_thesis_swimmer:
+    matrix:
+      approach: &id016
+      - pair
+      - naive_triplet
+      seed:
+      - 0
+      - 1
+      - 2
+    cmd: repro train-reward --params params/swimmer_thesis.yaml --approach ${item.approach} --seed ${item.seed}
+      --demonstrations data/swimmer/demonstrations.npz --out models/swimmer/thesis/reward/${item.approach}_${item.seed}.pt
+      --metrics results/swimmer/reward/thesis/${item.approach}_${item.seed}.json --no-progress
+    deps:
+    - data/swimmer/demonstrations.npz
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/swimmer_thesis.yaml:
+      - data
+      - reward_net
+    outs:
+    - models/swimmer/thesis/reward/${item.approach}_${item.seed}.pt
+    metrics:
+    - results/swimmer/reward/thesis/${item.approach}_${item.seed}.json:
+        cache: false
+  ranking_thesis_swimmer:
+    cmd: repro evaluate-ranking --params params/swimmer_thesis.yaml --demonstrations data/swimmer/demonstrations.npz
+      --reward-dir models/swimmer/thesis/reward --out results/swimmer/ranking/thesis.json
+    deps:
+    - data/swimmer/demonstrations.npz
+    - models/swimmer/thesis/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/metrics.py
+    - ../src/snake_trex/evaluation/ranking.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/swimmer_thesis.yaml:
+      - data
+      - reward_net
+      - evaluation
+    metrics:
+    - results/swimmer/ranking/thesis.json:
+        cache: false
+  policy_thesis_swimmer:
+    matrix: &id017
+      approach: *id016
+      agent:
+      - 0
+      - 1
+      - 2
+    cmd: repro train-policy --params params/swimmer_thesis.yaml --approach ${item.approach} --agent ${item.agent}
+      --reward-dir models/swimmer/thesis/reward --demonstrations data/swimmer/demonstrations.npz --out
+      models/swimmer/thesis/policy --no-progress
+    deps:
+    - models/swimmer/thesis/reward/${item.approach}_${item.agent}.pt
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/relabel.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/swimmer_thesis.yaml:
+      - env
+      - data
+      - rollout
+      - reward_net
+      - policy
+      - relabel
+    outs:
+    - models/swimmer/thesis/policy/${item.approach}_${item.agent}
+  evaluate_thesis_swimmer:
+    matrix: *id017
+    cmd: repro evaluate-policy --params params/swimmer_thesis.yaml --policy models/swimmer/thesis/policy/${item.approach}_${item.agent}
+      --out results/swimmer/metrics/thesis/${item.approach}_${item.agent}.json --curve results/swimmer/curves/thesis/${item.approach}_${item.agent}.tsv
+    deps:
+    - models/swimmer/thesis/policy/${item.approach}_${item.agent}
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/swimmer_thesis.yaml:
+      - env
+      - rollout
+      - policy
+    metrics:
+    - results/swimmer/metrics/thesis/${item.approach}_${item.agent}.json:
+        cache: false
+    plots:
+    - results/swimmer/curves/thesis/${item.approach}_${item.agent}.tsv:
+        cache: false
+        x: timestep
+        y: ground_truth_return
+  control_swimmer:
+    matrix:
+      kind:
+      - untrained
+      - ground_truth
+    cmd: repro train-control --params params/swimmer_thesis.yaml --kind ${item.kind} --out models/swimmer/control
+      --no-progress
+    deps:
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/swimmer_thesis.yaml:
+      - env
+      - rollout
+      - policy
+      - controls
+    outs:
+    - models/swimmer/control/${item.kind}
+  evaluate_control_swimmer:
+    matrix:
+      kind:
+      - untrained
+      - ground_truth
+    cmd: repro evaluate-policy --params params/swimmer_thesis.yaml --policy models/swimmer/control/${item.kind}
+      --out results/swimmer/metrics/control/${item.kind}.json --curve results/swimmer/curves/control/${item.kind}.tsv
+    deps:
+    - models/swimmer/control/${item.kind}
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/swimmer_thesis.yaml:
+      - env
+      - rollout
+      - policy
+    metrics:
+    - results/swimmer/metrics/control/${item.kind}.json:
+        cache: false
+    plots:
+    - results/swimmer/curves/control/${item.kind}.tsv:
+        cache: false
+        x: timestep
+        y: ground_truth_return
+  report_swimmer:
+    cmd: repro calibration-report --results results --task swimmer --params params/swimmer_thesis.yaml
+      --out-dir results/swimmer
+    deps:
+    - results/swimmer/metrics
+    - results/swimmer/curves
+    - results/swimmer/ranking
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/calibration.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/report/__init__.py
+    - ../src/snake_trex/report/calibration.py
+    - ../src/snake_trex/report/calibration_files.py
+    - ../src/snake_trex/report/calibration_render.py
+    - ../src/snake_trex/report/calibration_summary.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/swimmer_thesis.yaml:
+      - data
+    outs:
+    - results/swimmer/agents.csv:
+        cache: false
+    - results/swimmer/agents.png:
+        cache: false
+    - results/swimmer/section.md:
+        cache: false
+    metrics:
+    - results/swimmer/summary.json:
+        cache: false
   results:
     cmd: repro calibration-page --section results/halfcheetah/section.md --section results/hopper/section.md
-      --out results/results.md
+      --section results/swimmer/section.md --out results/results.md
     deps:
     - results/halfcheetah/section.md
     - results/hopper/section.md
+    - results/swimmer/section.md
     - ../src/snake_trex/__init__.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py

@@ -24,10 +24,11 @@ from snake_trex.pipeline.generated import stages_yaml, write_or_check
 ROOT = Path(__file__).resolve().parents[1]
 HERE = ROOT / "calibration"
 
-TASKS = ("halfcheetah", "hopper")
+TASKS = ("halfcheetah", "hopper", "swimmer")  # swimmer: issue 28, the snake-like task
 SWITCHES: dict[str, tuple[str, ...]] = {
     "halfcheetah": ("labels", "loss", "training", "wrapper"),
     "hopper": (),
+    "swimmer": (),
 }
 """The thesis' set-up with one piece of T-REX's recipe switched in, per task (run where
 (b) misses the goal and (a) reaches it; docs/calibration.md)."""
@@ -215,8 +216,9 @@ def stages() -> dict:
 
 HEADER = """# The calibration pipeline (issue 19, docs/calibration.md): the thesis' chain on
 # Gymnasium's HalfCheetah-v5 and Hopper-v5, where T-REX is known to beat its
-# demonstrations, with T-REX's recipe (trex) beside the thesis' set-up (thesis) on the
-# same demonstrations. Run with `make calibrate`, not by `make repro`.
+# demonstrations, and on Swimmer-v5, the snake-like task (issue 28), with T-REX's recipe
+# (trex) beside the thesis' set-up (thesis) on the same demonstrations. Run with
+# `make calibrate`, not by `make repro`.
 # Written by calibration/generate.py: edit that, not this file. Paths are relative to
 # this directory. Source deps: every file a stage's `repro` command can reach
 # (tests/test_dvc_deps.py checks this file too, and that the generator writes it so).

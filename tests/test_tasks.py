@@ -113,7 +113,7 @@ def _task_params(**overrides: dict) -> dict:
 
 
 def test_params_of_a_task_refuse_the_snakes_keys_and_the_snake_needs_them() -> None:
-    assert parse_params(_task_params()).env.kwargs() == {"task": "Hopper-v5"}
+    assert parse_params(_task_params()).env.kwargs() == {"task": "Hopper-v5", "time_feature": False}
     cases = [
         ({"env": {"a1": 0.2}}, r"env: .*a1: the snake's keys; task 'Hopper-v5' takes none"),
         ({"rollout": {"target_velocity": 0.1}}, r"rollout.target_velocity: the snake's key"),
@@ -144,7 +144,7 @@ def test_the_calibration_settings_share_their_demonstrations() -> None:
     """Within a task the two settings differ only in preference learning and the wrapper."""
     from snake_trex.config import read_yaml
 
-    for task in ("halfcheetah", "hopper"):
+    for task in ("halfcheetah", "hopper", "swimmer"):
         trex = read_yaml(CALIBRATION / f"{task}_trex.yaml")
         thesis = read_yaml(CALIBRATION / f"{task}_thesis.yaml")
         for section in ("env", "demonstrator", "rollout", "controls", "evaluation"):

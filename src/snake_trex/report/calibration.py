@@ -1,7 +1,7 @@
 """The calibration pipeline's report of one task: T-REX's recipe and the thesis' set-up.
 
 The calibration pipeline (docs/calibration.md) runs the snake pipeline's chain on
-Gymnasium tasks (HalfCheetah, Hopper) in two settings, ``trex`` (T-REX's recipe) and
+Gymnasium tasks (HalfCheetah, Hopper, Swimmer) in two settings, ``trex`` (T-REX's recipe) and
 ``thesis`` (the thesis' set-up). :func:`build_report` turns one task's inputs (read by
 :mod:`~snake_trex.report.calibration_files`) into its numbers
 (:mod:`~snake_trex.report.calibration_summary`) and their CSV, figure and Markdown
