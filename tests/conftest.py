@@ -5,6 +5,8 @@ from __future__ import annotations
 import subprocess
 from pathlib import Path
 
+import numpy as np
+import pytest
 from hypothesis import settings
 
 from snake_trex.envs import use_offscreen_gl
@@ -30,3 +32,20 @@ def tracked_files() -> list[str]:
 # Examples run numpy / torch code whose first call can be slow: no per-example deadline.
 settings.register_profile("snake-trex", deadline=None)
 settings.load_profile("snake-trex")
+
+
+@pytest.fixture
+def indifferent_approach():  # type: ignore[no-untyped-def]
+    """A pair approach, registered for one test, whose labels give no order (0.5, 0.5):
+    what ``plackett_luce`` must refuse (issue 27)."""
+    from snake_trex.preference.approaches import APPROACHES, Approach, register_approach
+
+    approach = Approach(
+        name="test_only_indifferent",
+        tuple_size=2,
+        label_fn=lambda t: np.full(np.shape(t), 0.5, np.float32),
+        orders=False,
+    )
+    register_approach(approach)
+    yield approach
+    APPROACHES.pop(approach.name, None)

@@ -89,10 +89,9 @@ def test_bad_parameters_name_the_key(tmp_path: Path) -> None:
         assert result.exit_code == 2 and key in result.output
 
 
-def test_a_loss_that_does_not_fit_the_approaches_is_refused_by_name(tmp_path: Path) -> None:
-    import numpy as np
-
-    from snake_trex.preference.approaches import APPROACHES, Approach, register_approach
+def test_a_loss_that_does_not_fit_the_approaches_is_refused_by_name(
+    tmp_path: Path, indifferent_approach
+) -> None:  # type: ignore[no-untyped-def]
 
     def refused(overrides: dict, expected: str) -> None:
         path = _params_with(tmp_path, overrides)
@@ -118,20 +117,11 @@ def test_a_loss_that_does_not_fit_the_approaches_is_refused_by_name(tmp_path: Pa
     result = runner.invoke(app, ["params", "--base", str(_params_with(tmp_path, listwise))])
     assert result.exit_code == 0, result.output
     # ... but not labels that give no order
-    indifferent = Approach(
-        name="test_only_indifferent",
-        tuple_size=2,
-        label_fn=lambda t: np.full(np.shape(t), 0.5, np.float32),
-        orders=False,
-    )
-    try:
-        register_approach(indifferent)
-        refused(
-            {"reward_net": {"loss": "plackett_luce", "approaches": ["pair", indifferent.name]}},
-            "reward_net.loss: 'plackett_luce' needs labels that order",
-        )
-    finally:
-        APPROACHES.pop(indifferent.name, None)
+    refused(
+        {"reward_net": {"loss": "plackett_luce",
+                        "approaches": ["pair", indifferent_approach.name]}},
+        "reward_net.loss: 'plackett_luce' needs labels that order",
+    )  # fmt: skip
     # an approach no registry knows
     refused({"reward_net": {"approaches": ["pair", "quadruplet"]}}, "reward_net.approaches")
 

@@ -313,7 +313,7 @@ def test_trex_triplets_order_three_trajectories_by_return() -> None:
     assert approach.tuple_size == 3
 
 
-def test_check_names_refuses_a_loss_that_does_not_fit_an_approach() -> None:
+def test_check_names_refuses_a_loss_that_does_not_fit_an_approach(indifferent_approach) -> None:  # type: ignore[no-untyped-def]
     check_names(["pair", "triplet", "naive_triplet", "trex_pair", "trex_triplet"], "plackett_luce")
     check_names(["pair", "trex_triplet"], "thesis_bce")
     with pytest.raises(
@@ -322,19 +322,9 @@ def test_check_names_refuses_a_loss_that_does_not_fit_an_approach() -> None:
         check_names(["pair", "triplet"], "bradley_terry")
     with pytest.raises(ValueError, match=r"^reward_net.approaches: unknown approach\(es\) \['q'\]"):
         check_names(["pair", "q"], "thesis_bce")
-    indifferent = Approach(
-        name="test_only_indifferent",
-        tuple_size=2,
-        label_fn=lambda t: np.full(np.shape(t), 0.5, np.float32),
-        orders=False,
-    )
-    try:
-        register_approach(indifferent)
-        check_names(["test_only_indifferent"], "thesis_bce")
-        with pytest.raises(ValueError, match=r"^reward_net.loss: 'plackett_luce' needs labels"):
-            check_names(["pair", "test_only_indifferent"], "plackett_luce")
-    finally:
-        APPROACHES.pop("test_only_indifferent", None)
+    check_names([indifferent_approach.name], "thesis_bce")
+    with pytest.raises(ValueError, match=r"^reward_net.loss: 'plackett_luce' needs labels"):
+        check_names(["pair", indifferent_approach.name], "plackett_luce")
 
 
 def test_unknown_approach_names_the_known_ones() -> None:
