@@ -206,6 +206,8 @@ def _check_experiment_files(study_dir: Path, name: str, record: dict) -> None:
     summary and every agent's and ground-truth control's metrics and curve (a pulled
     experiment whose git objects did not all arrive, or a commit of another study)."""
     summary = record["summary"]
+    if not isinstance(summary, dict):
+        raise fail(f"variant {name}: its summary metrics are not a mapping")
     agents = [f"policy/{a}" for a in summary.get("agents", {})]
     agents += [f"control/{a}" for a in summary.get("ground_truth", {})]
     files = ["metrics/demonstrations.json"]
