@@ -1,7 +1,9 @@
 # The calibration pipeline (issue 19, docs/calibration.md): the thesis' chain on
 # Gymnasium's HalfCheetah-v5 and Hopper-v5, where T-REX is known to beat its
 # demonstrations, with T-REX's recipe (trex) beside the thesis' set-up (thesis) on the
-# same demonstrations. Run with `make calibrate`, not by `make repro`.
+# same demonstrations, and T-REX's recipe with triplets and the thesis' timestep labels
+# (trex_triplet, trex_timestep_pair, trex_timestep_triplet; issue 27). Run with
+# `make calibrate`, not by `make repro`.
 # Written by calibration/generate.py: edit that, not this file. Paths are relative to
 # this directory. Source deps: every file a stage's `repro` command can reach
 # (tests/test_dvc_deps.py checks this file too, and that the generator writes it so).
@@ -537,17 +539,19 @@ stages:
         cache: false
         x: timestep
         y: ground_truth_return
-  reward_net_switch_labels_halfcheetah:
+  reward_net_trex_triplet_halfcheetah:
     matrix:
-      approach: &id004
-      - trex_pair
+      approach:
+      - trex_triplet
       seed:
       - 0
       - 1
       - 2
-    cmd: repro train-reward --params params/halfcheetah_switch_labels.yaml --approach ${item.approach}
-      --seed ${item.seed} --demonstrations data/halfcheetah/demonstrations.npz --out models/halfcheetah/switch_labels/reward/${item.approach}_${item.seed}.pt
-      --metrics results/halfcheetah/reward/switch_labels/${item.approach}_${item.seed}.json --no-progress
+      - 3
+      - 4
+    cmd: repro train-reward --params params/halfcheetah_trex_triplet.yaml --approach ${item.approach}
+      --seed ${item.seed} --demonstrations data/halfcheetah/demonstrations.npz --out models/halfcheetah/trex_triplet/reward/${item.approach}_${item.seed}.pt
+      --metrics results/halfcheetah/reward/trex_triplet/${item.approach}_${item.seed}.json --no-progress
     deps:
     - data/halfcheetah/demonstrations.npz
     - ../src/snake_trex/__init__.py
@@ -580,20 +584,20 @@ stages:
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/ppo_config.py
     params:
-    - params/halfcheetah_switch_labels.yaml:
+    - params/halfcheetah_trex_triplet.yaml:
       - data
       - reward_net
     outs:
-    - models/halfcheetah/switch_labels/reward/${item.approach}_${item.seed}.pt
+    - models/halfcheetah/trex_triplet/reward/${item.approach}_${item.seed}.pt
     metrics:
-    - results/halfcheetah/reward/switch_labels/${item.approach}_${item.seed}.json:
+    - results/halfcheetah/reward/trex_triplet/${item.approach}_${item.seed}.json:
         cache: false
-  ranking_switch_labels_halfcheetah:
-    cmd: repro evaluate-ranking --params params/halfcheetah_switch_labels.yaml --demonstrations data/halfcheetah/demonstrations.npz
-      --reward-dir models/halfcheetah/switch_labels/reward --out results/halfcheetah/ranking/switch_labels.json
+  ranking_trex_triplet_halfcheetah:
+    cmd: repro evaluate-ranking --params params/halfcheetah_trex_triplet.yaml --demonstrations data/halfcheetah/demonstrations.npz
+      --reward-dir models/halfcheetah/trex_triplet/reward --out results/halfcheetah/ranking/trex_triplet.json
     deps:
     - data/halfcheetah/demonstrations.npz
-    - models/halfcheetah/switch_labels/reward
+    - models/halfcheetah/trex_triplet/reward
     - ../src/snake_trex/__init__.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
@@ -625,25 +629,251 @@ stages:
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/ppo_config.py
     params:
-    - params/halfcheetah_switch_labels.yaml:
+    - params/halfcheetah_trex_triplet.yaml:
       - data
       - reward_net
       - evaluation
     metrics:
-    - results/halfcheetah/ranking/switch_labels.json:
+    - results/halfcheetah/ranking/trex_triplet.json:
         cache: false
-  policy_switch_labels_halfcheetah:
+  policy_trex_triplet_halfcheetah:
+    matrix: &id004
+      approach:
+      - trex_triplet
+      agent:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+    cmd: repro train-policy --params params/halfcheetah_trex_triplet.yaml --approach ${item.approach}
+      --agent ${item.agent} --reward-dir models/halfcheetah/trex_triplet/reward --demonstrations data/halfcheetah/demonstrations.npz
+      --out models/halfcheetah/trex_triplet/policy --no-progress
+    deps:
+    - models/halfcheetah/trex_triplet/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/relabel.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/halfcheetah_trex_triplet.yaml:
+      - env
+      - data
+      - rollout
+      - reward_net
+      - policy
+      - relabel
+    outs:
+    - models/halfcheetah/trex_triplet/policy/${item.approach}_${item.agent}
+  evaluate_trex_triplet_halfcheetah:
+    matrix: *id004
+    cmd: repro evaluate-policy --params params/halfcheetah_trex_triplet.yaml --policy models/halfcheetah/trex_triplet/policy/${item.approach}_${item.agent}
+      --out results/halfcheetah/metrics/trex_triplet/${item.approach}_${item.agent}.json --curve results/halfcheetah/curves/trex_triplet/${item.approach}_${item.agent}.tsv
+    deps:
+    - models/halfcheetah/trex_triplet/policy/${item.approach}_${item.agent}
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/halfcheetah_trex_triplet.yaml:
+      - env
+      - rollout
+      - policy
+    metrics:
+    - results/halfcheetah/metrics/trex_triplet/${item.approach}_${item.agent}.json:
+        cache: false
+    plots:
+    - results/halfcheetah/curves/trex_triplet/${item.approach}_${item.agent}.tsv:
+        cache: false
+        x: timestep
+        y: ground_truth_return
+  reward_net_trex_timestep_pair_halfcheetah:
+    matrix:
+      approach:
+      - pair
+      seed:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+    cmd: repro train-reward --params params/halfcheetah_trex_timestep_pair.yaml --approach ${item.approach}
+      --seed ${item.seed} --demonstrations data/halfcheetah/demonstrations.npz --out models/halfcheetah/trex_timestep_pair/reward/${item.approach}_${item.seed}.pt
+      --metrics results/halfcheetah/reward/trex_timestep_pair/${item.approach}_${item.seed}.json --no-progress
+    deps:
+    - data/halfcheetah/demonstrations.npz
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/halfcheetah_trex_timestep_pair.yaml:
+      - data
+      - reward_net
+    outs:
+    - models/halfcheetah/trex_timestep_pair/reward/${item.approach}_${item.seed}.pt
+    metrics:
+    - results/halfcheetah/reward/trex_timestep_pair/${item.approach}_${item.seed}.json:
+        cache: false
+  ranking_trex_timestep_pair_halfcheetah:
+    cmd: repro evaluate-ranking --params params/halfcheetah_trex_timestep_pair.yaml --demonstrations data/halfcheetah/demonstrations.npz
+      --reward-dir models/halfcheetah/trex_timestep_pair/reward --out results/halfcheetah/ranking/trex_timestep_pair.json
+    deps:
+    - data/halfcheetah/demonstrations.npz
+    - models/halfcheetah/trex_timestep_pair/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/metrics.py
+    - ../src/snake_trex/evaluation/ranking.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/halfcheetah_trex_timestep_pair.yaml:
+      - data
+      - reward_net
+      - evaluation
+    metrics:
+    - results/halfcheetah/ranking/trex_timestep_pair.json:
+        cache: false
+  policy_trex_timestep_pair_halfcheetah:
     matrix: &id005
-      approach: *id004
+      approach:
+      - pair
       agent:
       - 0
       - 1
       - 2
-    cmd: repro train-policy --params params/halfcheetah_switch_labels.yaml --approach ${item.approach}
-      --agent ${item.agent} --reward-dir models/halfcheetah/switch_labels/reward --demonstrations data/halfcheetah/demonstrations.npz
-      --out models/halfcheetah/switch_labels/policy --no-progress
+      - 3
+      - 4
+    cmd: repro train-policy --params params/halfcheetah_trex_timestep_pair.yaml --approach ${item.approach}
+      --agent ${item.agent} --reward-dir models/halfcheetah/trex_timestep_pair/reward --demonstrations
+      data/halfcheetah/demonstrations.npz --out models/halfcheetah/trex_timestep_pair/policy --no-progress
     deps:
-    - models/halfcheetah/switch_labels/reward/${item.approach}_${item.agent}.pt
+    - models/halfcheetah/trex_timestep_pair/reward
     - ../src/snake_trex/__init__.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
@@ -690,7 +920,7 @@ stages:
     - ../src/snake_trex/rl/rollout.py
     - ../src/snake_trex/rl/vec_env.py
     params:
-    - params/halfcheetah_switch_labels.yaml:
+    - params/halfcheetah_trex_timestep_pair.yaml:
       - env
       - data
       - rollout
@@ -698,13 +928,14 @@ stages:
       - policy
       - relabel
     outs:
-    - models/halfcheetah/switch_labels/policy/${item.approach}_${item.agent}
-  evaluate_switch_labels_halfcheetah:
+    - models/halfcheetah/trex_timestep_pair/policy/${item.approach}_${item.agent}
+  evaluate_trex_timestep_pair_halfcheetah:
     matrix: *id005
-    cmd: repro evaluate-policy --params params/halfcheetah_switch_labels.yaml --policy models/halfcheetah/switch_labels/policy/${item.approach}_${item.agent}
-      --out results/halfcheetah/metrics/switch_labels/${item.approach}_${item.agent}.json --curve results/halfcheetah/curves/switch_labels/${item.approach}_${item.agent}.tsv
+    cmd: repro evaluate-policy --params params/halfcheetah_trex_timestep_pair.yaml --policy models/halfcheetah/trex_timestep_pair/policy/${item.approach}_${item.agent}
+      --out results/halfcheetah/metrics/trex_timestep_pair/${item.approach}_${item.agent}.json --curve
+      results/halfcheetah/curves/trex_timestep_pair/${item.approach}_${item.agent}.tsv
     deps:
-    - models/halfcheetah/switch_labels/policy/${item.approach}_${item.agent}
+    - models/halfcheetah/trex_timestep_pair/policy/${item.approach}_${item.agent}
     - ../src/snake_trex/__init__.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
@@ -743,29 +974,32 @@ stages:
     - ../src/snake_trex/rl/rollout.py
     - ../src/snake_trex/rl/vec_env.py
     params:
-    - params/halfcheetah_switch_labels.yaml:
+    - params/halfcheetah_trex_timestep_pair.yaml:
       - env
       - rollout
       - policy
     metrics:
-    - results/halfcheetah/metrics/switch_labels/${item.approach}_${item.agent}.json:
+    - results/halfcheetah/metrics/trex_timestep_pair/${item.approach}_${item.agent}.json:
         cache: false
     plots:
-    - results/halfcheetah/curves/switch_labels/${item.approach}_${item.agent}.tsv:
+    - results/halfcheetah/curves/trex_timestep_pair/${item.approach}_${item.agent}.tsv:
         cache: false
         x: timestep
         y: ground_truth_return
-  reward_net_switch_loss_halfcheetah:
+  reward_net_trex_timestep_triplet_halfcheetah:
     matrix:
-      approach: &id006
-      - pair
+      approach:
+      - triplet
+      - naive_triplet
       seed:
       - 0
       - 1
       - 2
-    cmd: repro train-reward --params params/halfcheetah_switch_loss.yaml --approach ${item.approach} --seed
-      ${item.seed} --demonstrations data/halfcheetah/demonstrations.npz --out models/halfcheetah/switch_loss/reward/${item.approach}_${item.seed}.pt
-      --metrics results/halfcheetah/reward/switch_loss/${item.approach}_${item.seed}.json --no-progress
+      - 3
+      - 4
+    cmd: repro train-reward --params params/halfcheetah_trex_timestep_triplet.yaml --approach ${item.approach}
+      --seed ${item.seed} --demonstrations data/halfcheetah/demonstrations.npz --out models/halfcheetah/trex_timestep_triplet/reward/${item.approach}_${item.seed}.pt
+      --metrics results/halfcheetah/reward/trex_timestep_triplet/${item.approach}_${item.seed}.json --no-progress
     deps:
     - data/halfcheetah/demonstrations.npz
     - ../src/snake_trex/__init__.py
@@ -798,20 +1032,21 @@ stages:
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/ppo_config.py
     params:
-    - params/halfcheetah_switch_loss.yaml:
+    - params/halfcheetah_trex_timestep_triplet.yaml:
       - data
       - reward_net
     outs:
-    - models/halfcheetah/switch_loss/reward/${item.approach}_${item.seed}.pt
+    - models/halfcheetah/trex_timestep_triplet/reward/${item.approach}_${item.seed}.pt
     metrics:
-    - results/halfcheetah/reward/switch_loss/${item.approach}_${item.seed}.json:
+    - results/halfcheetah/reward/trex_timestep_triplet/${item.approach}_${item.seed}.json:
         cache: false
-  ranking_switch_loss_halfcheetah:
-    cmd: repro evaluate-ranking --params params/halfcheetah_switch_loss.yaml --demonstrations data/halfcheetah/demonstrations.npz
-      --reward-dir models/halfcheetah/switch_loss/reward --out results/halfcheetah/ranking/switch_loss.json
+  ranking_trex_timestep_triplet_halfcheetah:
+    cmd: repro evaluate-ranking --params params/halfcheetah_trex_timestep_triplet.yaml --demonstrations
+      data/halfcheetah/demonstrations.npz --reward-dir models/halfcheetah/trex_timestep_triplet/reward
+      --out results/halfcheetah/ranking/trex_timestep_triplet.json
     deps:
     - data/halfcheetah/demonstrations.npz
-    - models/halfcheetah/switch_loss/reward
+    - models/halfcheetah/trex_timestep_triplet/reward
     - ../src/snake_trex/__init__.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
@@ -843,25 +1078,29 @@ stages:
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/ppo_config.py
     params:
-    - params/halfcheetah_switch_loss.yaml:
+    - params/halfcheetah_trex_timestep_triplet.yaml:
       - data
       - reward_net
       - evaluation
     metrics:
-    - results/halfcheetah/ranking/switch_loss.json:
+    - results/halfcheetah/ranking/trex_timestep_triplet.json:
         cache: false
-  policy_switch_loss_halfcheetah:
-    matrix: &id007
-      approach: *id006
+  policy_trex_timestep_triplet_halfcheetah:
+    matrix: &id006
+      approach:
+      - triplet
+      - naive_triplet
       agent:
       - 0
       - 1
       - 2
-    cmd: repro train-policy --params params/halfcheetah_switch_loss.yaml --approach ${item.approach} --agent
-      ${item.agent} --reward-dir models/halfcheetah/switch_loss/reward --demonstrations data/halfcheetah/demonstrations.npz
-      --out models/halfcheetah/switch_loss/policy --no-progress
+      - 3
+      - 4
+    cmd: repro train-policy --params params/halfcheetah_trex_timestep_triplet.yaml --approach ${item.approach}
+      --agent ${item.agent} --reward-dir models/halfcheetah/trex_timestep_triplet/reward --demonstrations
+      data/halfcheetah/demonstrations.npz --out models/halfcheetah/trex_timestep_triplet/policy --no-progress
     deps:
-    - models/halfcheetah/switch_loss/reward/${item.approach}_${item.agent}.pt
+    - models/halfcheetah/trex_timestep_triplet/reward
     - ../src/snake_trex/__init__.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
@@ -908,7 +1147,7 @@ stages:
     - ../src/snake_trex/rl/rollout.py
     - ../src/snake_trex/rl/vec_env.py
     params:
-    - params/halfcheetah_switch_loss.yaml:
+    - params/halfcheetah_trex_timestep_triplet.yaml:
       - env
       - data
       - rollout
@@ -916,13 +1155,14 @@ stages:
       - policy
       - relabel
     outs:
-    - models/halfcheetah/switch_loss/policy/${item.approach}_${item.agent}
-  evaluate_switch_loss_halfcheetah:
-    matrix: *id007
-    cmd: repro evaluate-policy --params params/halfcheetah_switch_loss.yaml --policy models/halfcheetah/switch_loss/policy/${item.approach}_${item.agent}
-      --out results/halfcheetah/metrics/switch_loss/${item.approach}_${item.agent}.json --curve results/halfcheetah/curves/switch_loss/${item.approach}_${item.agent}.tsv
+    - models/halfcheetah/trex_timestep_triplet/policy/${item.approach}_${item.agent}
+  evaluate_trex_timestep_triplet_halfcheetah:
+    matrix: *id006
+    cmd: repro evaluate-policy --params params/halfcheetah_trex_timestep_triplet.yaml --policy models/halfcheetah/trex_timestep_triplet/policy/${item.approach}_${item.agent}
+      --out results/halfcheetah/metrics/trex_timestep_triplet/${item.approach}_${item.agent}.json --curve
+      results/halfcheetah/curves/trex_timestep_triplet/${item.approach}_${item.agent}.tsv
     deps:
-    - models/halfcheetah/switch_loss/policy/${item.approach}_${item.agent}
+    - models/halfcheetah/trex_timestep_triplet/policy/${item.approach}_${item.agent}
     - ../src/snake_trex/__init__.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
@@ -961,451 +1201,15 @@ stages:
     - ../src/snake_trex/rl/rollout.py
     - ../src/snake_trex/rl/vec_env.py
     params:
-    - params/halfcheetah_switch_loss.yaml:
+    - params/halfcheetah_trex_timestep_triplet.yaml:
       - env
       - rollout
       - policy
     metrics:
-    - results/halfcheetah/metrics/switch_loss/${item.approach}_${item.agent}.json:
+    - results/halfcheetah/metrics/trex_timestep_triplet/${item.approach}_${item.agent}.json:
         cache: false
     plots:
-    - results/halfcheetah/curves/switch_loss/${item.approach}_${item.agent}.tsv:
-        cache: false
-        x: timestep
-        y: ground_truth_return
-  reward_net_switch_training_halfcheetah:
-    matrix:
-      approach: &id008
-      - pair
-      seed:
-      - 0
-      - 1
-      - 2
-    cmd: repro train-reward --params params/halfcheetah_switch_training.yaml --approach ${item.approach}
-      --seed ${item.seed} --demonstrations data/halfcheetah/demonstrations.npz --out models/halfcheetah/switch_training/reward/${item.approach}_${item.seed}.pt
-      --metrics results/halfcheetah/reward/switch_training/${item.approach}_${item.seed}.json --no-progress
-    deps:
-    - data/halfcheetah/demonstrations.npz
-    - ../src/snake_trex/__init__.py
-    - ../src/snake_trex/cli.py
-    - ../src/snake_trex/commands/__init__.py
-    - ../src/snake_trex/commands/_common.py
-    - ../src/snake_trex/commands/_demonstrations.py
-    - ../src/snake_trex/commands/_metrics.py
-    - ../src/snake_trex/commands/_params.py
-    - ../src/snake_trex/commands/reward.py
-    - ../src/snake_trex/config.py
-    - ../src/snake_trex/envs/__init__.py
-    - ../src/snake_trex/envs/input_groups.py
-    - ../src/snake_trex/envs/task_ids.py
-    - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
-    - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/approaches.py
-    - ../src/snake_trex/preference/labels.py
-    - ../src/snake_trex/preference/losses.py
-    - ../src/snake_trex/preference/noise_ranking.py
-    - ../src/snake_trex/preference/prefnet.py
-    - ../src/snake_trex/preference/reward_inputs.py
-    - ../src/snake_trex/preference/subtrajectories.py
-    - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/training.py
-    - ../src/snake_trex/preference/trajectories.py
-    - ../src/snake_trex/registry.py
-    - ../src/snake_trex/rl/__init__.py
-    - ../src/snake_trex/rl/ppo_config.py
-    params:
-    - params/halfcheetah_switch_training.yaml:
-      - data
-      - reward_net
-    outs:
-    - models/halfcheetah/switch_training/reward/${item.approach}_${item.seed}.pt
-    metrics:
-    - results/halfcheetah/reward/switch_training/${item.approach}_${item.seed}.json:
-        cache: false
-  ranking_switch_training_halfcheetah:
-    cmd: repro evaluate-ranking --params params/halfcheetah_switch_training.yaml --demonstrations data/halfcheetah/demonstrations.npz
-      --reward-dir models/halfcheetah/switch_training/reward --out results/halfcheetah/ranking/switch_training.json
-    deps:
-    - data/halfcheetah/demonstrations.npz
-    - models/halfcheetah/switch_training/reward
-    - ../src/snake_trex/__init__.py
-    - ../src/snake_trex/cli.py
-    - ../src/snake_trex/commands/__init__.py
-    - ../src/snake_trex/commands/_common.py
-    - ../src/snake_trex/commands/_demonstrations.py
-    - ../src/snake_trex/commands/_metrics.py
-    - ../src/snake_trex/commands/_params.py
-    - ../src/snake_trex/commands/reward.py
-    - ../src/snake_trex/config.py
-    - ../src/snake_trex/envs/__init__.py
-    - ../src/snake_trex/envs/input_groups.py
-    - ../src/snake_trex/envs/task_ids.py
-    - ../src/snake_trex/evaluation/__init__.py
-    - ../src/snake_trex/evaluation/metrics.py
-    - ../src/snake_trex/evaluation/ranking.py
-    - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
-    - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/approaches.py
-    - ../src/snake_trex/preference/labels.py
-    - ../src/snake_trex/preference/losses.py
-    - ../src/snake_trex/preference/prefnet.py
-    - ../src/snake_trex/preference/reward_inputs.py
-    - ../src/snake_trex/preference/subtrajectories.py
-    - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/trajectories.py
-    - ../src/snake_trex/registry.py
-    - ../src/snake_trex/rl/__init__.py
-    - ../src/snake_trex/rl/ppo_config.py
-    params:
-    - params/halfcheetah_switch_training.yaml:
-      - data
-      - reward_net
-      - evaluation
-    metrics:
-    - results/halfcheetah/ranking/switch_training.json:
-        cache: false
-  policy_switch_training_halfcheetah:
-    matrix: &id009
-      approach: *id008
-      agent:
-      - 0
-      - 1
-      - 2
-    cmd: repro train-policy --params params/halfcheetah_switch_training.yaml --approach ${item.approach}
-      --agent ${item.agent} --reward-dir models/halfcheetah/switch_training/reward --demonstrations data/halfcheetah/demonstrations.npz
-      --out models/halfcheetah/switch_training/policy --no-progress
-    deps:
-    - models/halfcheetah/switch_training/reward/${item.approach}_${item.agent}.pt
-    - ../src/snake_trex/__init__.py
-    - ../src/snake_trex/cli.py
-    - ../src/snake_trex/commands/__init__.py
-    - ../src/snake_trex/commands/_common.py
-    - ../src/snake_trex/commands/_demonstrations.py
-    - ../src/snake_trex/commands/_envs.py
-    - ../src/snake_trex/commands/_params.py
-    - ../src/snake_trex/commands/rl.py
-    - ../src/snake_trex/config.py
-    - ../src/snake_trex/envs/__init__.py
-    - ../src/snake_trex/envs/curriculum.py
-    - ../src/snake_trex/envs/input_groups.py
-    - ../src/snake_trex/envs/model.py
-    - ../src/snake_trex/envs/rewards.py
-    - ../src/snake_trex/envs/snake.py
-    - ../src/snake_trex/envs/task_ids.py
-    - ../src/snake_trex/envs/tasks.py
-    - ../src/snake_trex/io.py
-    - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/approaches.py
-    - ../src/snake_trex/preference/labels.py
-    - ../src/snake_trex/preference/losses.py
-    - ../src/snake_trex/preference/noise_ranking.py
-    - ../src/snake_trex/preference/prefnet.py
-    - ../src/snake_trex/preference/relabel.py
-    - ../src/snake_trex/preference/reward_inputs.py
-    - ../src/snake_trex/preference/subtrajectories.py
-    - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/training.py
-    - ../src/snake_trex/preference/trajectories.py
-    - ../src/snake_trex/registry.py
-    - ../src/snake_trex/rl/__init__.py
-    - ../src/snake_trex/rl/actor.py
-    - ../src/snake_trex/rl/checkpoints.py
-    - ../src/snake_trex/rl/curves.py
-    - ../src/snake_trex/rl/learned_reward.py
-    - ../src/snake_trex/rl/policy.py
-    - ../src/snake_trex/rl/ppo.py
-    - ../src/snake_trex/rl/ppo_config.py
-    - ../src/snake_trex/rl/ppo_maths.py
-    - ../src/snake_trex/rl/ppo_update.py
-    - ../src/snake_trex/rl/relabel.py
-    - ../src/snake_trex/rl/reward_wrapper.py
-    - ../src/snake_trex/rl/rollout.py
-    - ../src/snake_trex/rl/vec_env.py
-    params:
-    - params/halfcheetah_switch_training.yaml:
-      - env
-      - data
-      - rollout
-      - reward_net
-      - policy
-      - relabel
-    outs:
-    - models/halfcheetah/switch_training/policy/${item.approach}_${item.agent}
-  evaluate_switch_training_halfcheetah:
-    matrix: *id009
-    cmd: repro evaluate-policy --params params/halfcheetah_switch_training.yaml --policy models/halfcheetah/switch_training/policy/${item.approach}_${item.agent}
-      --out results/halfcheetah/metrics/switch_training/${item.approach}_${item.agent}.json --curve results/halfcheetah/curves/switch_training/${item.approach}_${item.agent}.tsv
-    deps:
-    - models/halfcheetah/switch_training/policy/${item.approach}_${item.agent}
-    - ../src/snake_trex/__init__.py
-    - ../src/snake_trex/cli.py
-    - ../src/snake_trex/commands/__init__.py
-    - ../src/snake_trex/commands/_common.py
-    - ../src/snake_trex/commands/_envs.py
-    - ../src/snake_trex/commands/_metrics.py
-    - ../src/snake_trex/commands/_params.py
-    - ../src/snake_trex/commands/rl.py
-    - ../src/snake_trex/config.py
-    - ../src/snake_trex/envs/__init__.py
-    - ../src/snake_trex/envs/curriculum.py
-    - ../src/snake_trex/envs/input_groups.py
-    - ../src/snake_trex/envs/model.py
-    - ../src/snake_trex/envs/rewards.py
-    - ../src/snake_trex/envs/snake.py
-    - ../src/snake_trex/envs/task_ids.py
-    - ../src/snake_trex/envs/tasks.py
-    - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
-    - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/reward_inputs.py
-    - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/trajectories.py
-    - ../src/snake_trex/rl/__init__.py
-    - ../src/snake_trex/rl/actor.py
-    - ../src/snake_trex/rl/checkpoints.py
-    - ../src/snake_trex/rl/curves.py
-    - ../src/snake_trex/rl/learned_reward.py
-    - ../src/snake_trex/rl/policy.py
-    - ../src/snake_trex/rl/ppo.py
-    - ../src/snake_trex/rl/ppo_config.py
-    - ../src/snake_trex/rl/ppo_maths.py
-    - ../src/snake_trex/rl/ppo_update.py
-    - ../src/snake_trex/rl/reward_wrapper.py
-    - ../src/snake_trex/rl/rollout.py
-    - ../src/snake_trex/rl/vec_env.py
-    params:
-    - params/halfcheetah_switch_training.yaml:
-      - env
-      - rollout
-      - policy
-    metrics:
-    - results/halfcheetah/metrics/switch_training/${item.approach}_${item.agent}.json:
-        cache: false
-    plots:
-    - results/halfcheetah/curves/switch_training/${item.approach}_${item.agent}.tsv:
-        cache: false
-        x: timestep
-        y: ground_truth_return
-  reward_net_switch_wrapper_halfcheetah:
-    matrix:
-      approach: &id010
-      - pair
-      seed:
-      - 0
-      - 1
-      - 2
-    cmd: repro train-reward --params params/halfcheetah_switch_wrapper.yaml --approach ${item.approach}
-      --seed ${item.seed} --demonstrations data/halfcheetah/demonstrations.npz --out models/halfcheetah/switch_wrapper/reward/${item.approach}_${item.seed}.pt
-      --metrics results/halfcheetah/reward/switch_wrapper/${item.approach}_${item.seed}.json --no-progress
-    deps:
-    - data/halfcheetah/demonstrations.npz
-    - ../src/snake_trex/__init__.py
-    - ../src/snake_trex/cli.py
-    - ../src/snake_trex/commands/__init__.py
-    - ../src/snake_trex/commands/_common.py
-    - ../src/snake_trex/commands/_demonstrations.py
-    - ../src/snake_trex/commands/_metrics.py
-    - ../src/snake_trex/commands/_params.py
-    - ../src/snake_trex/commands/reward.py
-    - ../src/snake_trex/config.py
-    - ../src/snake_trex/envs/__init__.py
-    - ../src/snake_trex/envs/input_groups.py
-    - ../src/snake_trex/envs/task_ids.py
-    - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
-    - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/approaches.py
-    - ../src/snake_trex/preference/labels.py
-    - ../src/snake_trex/preference/losses.py
-    - ../src/snake_trex/preference/noise_ranking.py
-    - ../src/snake_trex/preference/prefnet.py
-    - ../src/snake_trex/preference/reward_inputs.py
-    - ../src/snake_trex/preference/subtrajectories.py
-    - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/training.py
-    - ../src/snake_trex/preference/trajectories.py
-    - ../src/snake_trex/registry.py
-    - ../src/snake_trex/rl/__init__.py
-    - ../src/snake_trex/rl/ppo_config.py
-    params:
-    - params/halfcheetah_switch_wrapper.yaml:
-      - data
-      - reward_net
-    outs:
-    - models/halfcheetah/switch_wrapper/reward/${item.approach}_${item.seed}.pt
-    metrics:
-    - results/halfcheetah/reward/switch_wrapper/${item.approach}_${item.seed}.json:
-        cache: false
-  ranking_switch_wrapper_halfcheetah:
-    cmd: repro evaluate-ranking --params params/halfcheetah_switch_wrapper.yaml --demonstrations data/halfcheetah/demonstrations.npz
-      --reward-dir models/halfcheetah/switch_wrapper/reward --out results/halfcheetah/ranking/switch_wrapper.json
-    deps:
-    - data/halfcheetah/demonstrations.npz
-    - models/halfcheetah/switch_wrapper/reward
-    - ../src/snake_trex/__init__.py
-    - ../src/snake_trex/cli.py
-    - ../src/snake_trex/commands/__init__.py
-    - ../src/snake_trex/commands/_common.py
-    - ../src/snake_trex/commands/_demonstrations.py
-    - ../src/snake_trex/commands/_metrics.py
-    - ../src/snake_trex/commands/_params.py
-    - ../src/snake_trex/commands/reward.py
-    - ../src/snake_trex/config.py
-    - ../src/snake_trex/envs/__init__.py
-    - ../src/snake_trex/envs/input_groups.py
-    - ../src/snake_trex/envs/task_ids.py
-    - ../src/snake_trex/evaluation/__init__.py
-    - ../src/snake_trex/evaluation/metrics.py
-    - ../src/snake_trex/evaluation/ranking.py
-    - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
-    - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/approaches.py
-    - ../src/snake_trex/preference/labels.py
-    - ../src/snake_trex/preference/losses.py
-    - ../src/snake_trex/preference/prefnet.py
-    - ../src/snake_trex/preference/reward_inputs.py
-    - ../src/snake_trex/preference/subtrajectories.py
-    - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/trajectories.py
-    - ../src/snake_trex/registry.py
-    - ../src/snake_trex/rl/__init__.py
-    - ../src/snake_trex/rl/ppo_config.py
-    params:
-    - params/halfcheetah_switch_wrapper.yaml:
-      - data
-      - reward_net
-      - evaluation
-    metrics:
-    - results/halfcheetah/ranking/switch_wrapper.json:
-        cache: false
-  policy_switch_wrapper_halfcheetah:
-    matrix: &id011
-      approach: *id010
-      agent:
-      - 0
-      - 1
-      - 2
-    cmd: repro train-policy --params params/halfcheetah_switch_wrapper.yaml --approach ${item.approach}
-      --agent ${item.agent} --reward-dir models/halfcheetah/switch_wrapper/reward --demonstrations data/halfcheetah/demonstrations.npz
-      --out models/halfcheetah/switch_wrapper/policy --no-progress
-    deps:
-    - models/halfcheetah/switch_wrapper/reward
-    - ../src/snake_trex/__init__.py
-    - ../src/snake_trex/cli.py
-    - ../src/snake_trex/commands/__init__.py
-    - ../src/snake_trex/commands/_common.py
-    - ../src/snake_trex/commands/_demonstrations.py
-    - ../src/snake_trex/commands/_envs.py
-    - ../src/snake_trex/commands/_params.py
-    - ../src/snake_trex/commands/rl.py
-    - ../src/snake_trex/config.py
-    - ../src/snake_trex/envs/__init__.py
-    - ../src/snake_trex/envs/curriculum.py
-    - ../src/snake_trex/envs/input_groups.py
-    - ../src/snake_trex/envs/model.py
-    - ../src/snake_trex/envs/rewards.py
-    - ../src/snake_trex/envs/snake.py
-    - ../src/snake_trex/envs/task_ids.py
-    - ../src/snake_trex/envs/tasks.py
-    - ../src/snake_trex/io.py
-    - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/approaches.py
-    - ../src/snake_trex/preference/labels.py
-    - ../src/snake_trex/preference/losses.py
-    - ../src/snake_trex/preference/noise_ranking.py
-    - ../src/snake_trex/preference/prefnet.py
-    - ../src/snake_trex/preference/relabel.py
-    - ../src/snake_trex/preference/reward_inputs.py
-    - ../src/snake_trex/preference/subtrajectories.py
-    - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/training.py
-    - ../src/snake_trex/preference/trajectories.py
-    - ../src/snake_trex/registry.py
-    - ../src/snake_trex/rl/__init__.py
-    - ../src/snake_trex/rl/actor.py
-    - ../src/snake_trex/rl/checkpoints.py
-    - ../src/snake_trex/rl/curves.py
-    - ../src/snake_trex/rl/learned_reward.py
-    - ../src/snake_trex/rl/policy.py
-    - ../src/snake_trex/rl/ppo.py
-    - ../src/snake_trex/rl/ppo_config.py
-    - ../src/snake_trex/rl/ppo_maths.py
-    - ../src/snake_trex/rl/ppo_update.py
-    - ../src/snake_trex/rl/relabel.py
-    - ../src/snake_trex/rl/reward_wrapper.py
-    - ../src/snake_trex/rl/rollout.py
-    - ../src/snake_trex/rl/vec_env.py
-    params:
-    - params/halfcheetah_switch_wrapper.yaml:
-      - env
-      - data
-      - rollout
-      - reward_net
-      - policy
-      - relabel
-    outs:
-    - models/halfcheetah/switch_wrapper/policy/${item.approach}_${item.agent}
-  evaluate_switch_wrapper_halfcheetah:
-    matrix: *id011
-    cmd: repro evaluate-policy --params params/halfcheetah_switch_wrapper.yaml --policy models/halfcheetah/switch_wrapper/policy/${item.approach}_${item.agent}
-      --out results/halfcheetah/metrics/switch_wrapper/${item.approach}_${item.agent}.json --curve results/halfcheetah/curves/switch_wrapper/${item.approach}_${item.agent}.tsv
-    deps:
-    - models/halfcheetah/switch_wrapper/policy/${item.approach}_${item.agent}
-    - ../src/snake_trex/__init__.py
-    - ../src/snake_trex/cli.py
-    - ../src/snake_trex/commands/__init__.py
-    - ../src/snake_trex/commands/_common.py
-    - ../src/snake_trex/commands/_envs.py
-    - ../src/snake_trex/commands/_metrics.py
-    - ../src/snake_trex/commands/_params.py
-    - ../src/snake_trex/commands/rl.py
-    - ../src/snake_trex/config.py
-    - ../src/snake_trex/envs/__init__.py
-    - ../src/snake_trex/envs/curriculum.py
-    - ../src/snake_trex/envs/input_groups.py
-    - ../src/snake_trex/envs/model.py
-    - ../src/snake_trex/envs/rewards.py
-    - ../src/snake_trex/envs/snake.py
-    - ../src/snake_trex/envs/task_ids.py
-    - ../src/snake_trex/envs/tasks.py
-    - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
-    - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/reward_inputs.py
-    - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/trajectories.py
-    - ../src/snake_trex/rl/__init__.py
-    - ../src/snake_trex/rl/actor.py
-    - ../src/snake_trex/rl/checkpoints.py
-    - ../src/snake_trex/rl/curves.py
-    - ../src/snake_trex/rl/learned_reward.py
-    - ../src/snake_trex/rl/policy.py
-    - ../src/snake_trex/rl/ppo.py
-    - ../src/snake_trex/rl/ppo_config.py
-    - ../src/snake_trex/rl/ppo_maths.py
-    - ../src/snake_trex/rl/ppo_update.py
-    - ../src/snake_trex/rl/reward_wrapper.py
-    - ../src/snake_trex/rl/rollout.py
-    - ../src/snake_trex/rl/vec_env.py
-    params:
-    - params/halfcheetah_switch_wrapper.yaml:
-      - env
-      - rollout
-      - policy
-    metrics:
-    - results/halfcheetah/metrics/switch_wrapper/${item.approach}_${item.agent}.json:
-        cache: false
-    plots:
-    - results/halfcheetah/curves/switch_wrapper/${item.approach}_${item.agent}.tsv:
+    - results/halfcheetah/curves/trex_timestep_triplet/${item.approach}_${item.agent}.tsv:
         cache: false
         x: timestep
         y: ground_truth_return
@@ -1520,7 +1324,9 @@ stages:
         y: ground_truth_return
   report_halfcheetah:
     cmd: repro calibration-report --results results --task halfcheetah --params params/halfcheetah_thesis.yaml
-      --out-dir results/halfcheetah
+      --setting trex=params/halfcheetah_trex.yaml --setting thesis=params/halfcheetah_thesis.yaml --setting
+      trex_triplet=params/halfcheetah_trex_triplet.yaml --setting trex_timestep_pair=params/halfcheetah_trex_timestep_pair.yaml
+      --setting trex_timestep_triplet=params/halfcheetah_trex_timestep_triplet.yaml --out-dir results/halfcheetah
     deps:
     - results/halfcheetah/metrics
     - results/halfcheetah/curves
@@ -1535,24 +1341,41 @@ stages:
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/intervals.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
     - ../src/snake_trex/report/__init__.py
     - ../src/snake_trex/report/calibration.py
     - ../src/snake_trex/report/calibration_files.py
+    - ../src/snake_trex/report/calibration_question.py
+    - ../src/snake_trex/report/calibration_question_render.py
     - ../src/snake_trex/report/calibration_render.py
     - ../src/snake_trex/report/calibration_summary.py
+    - ../src/snake_trex/report/profile_figure.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/curves.py
     - ../src/snake_trex/rl/ppo_config.py
     params:
-    - params/halfcheetah_thesis.yaml:
-      - data
+    - params/halfcheetah_trex.yaml: null
+    - params/halfcheetah_thesis.yaml: null
+    - params/halfcheetah_trex_triplet.yaml: null
+    - params/halfcheetah_trex_timestep_pair.yaml: null
+    - params/halfcheetah_trex_timestep_triplet.yaml: null
     outs:
     - results/halfcheetah/agents.csv:
         cache: false
     - results/halfcheetah/agents.png:
+        cache: false
+    - results/halfcheetah/profiles.png:
         cache: false
     - results/halfcheetah/section.md:
         cache: false
@@ -1744,7 +1567,7 @@ stages:
     - results/hopper/ranking/trex.json:
         cache: false
   policy_trex_hopper:
-    matrix: &id012
+    matrix: &id007
       approach:
       - trex_pair
       agent:
@@ -1814,7 +1637,7 @@ stages:
     outs:
     - models/hopper/trex/policy/${item.approach}_${item.agent}
   evaluate_trex_hopper:
-    matrix: *id012
+    matrix: *id007
     cmd: repro evaluate-policy --params params/hopper_trex.yaml --policy models/hopper/trex/policy/${item.approach}_${item.agent}
       --out results/hopper/metrics/trex/${item.approach}_${item.agent}.json --curve results/hopper/curves/trex/${item.approach}_${item.agent}.tsv
     deps:
@@ -1871,7 +1694,7 @@ stages:
         y: ground_truth_return
   reward_net_thesis_hopper:
     matrix:
-      approach: &id013
+      approach: &id008
       - pair
       - naive_triplet
       seed:
@@ -1966,8 +1789,8 @@ stages:
     - results/hopper/ranking/thesis.json:
         cache: false
   policy_thesis_hopper:
-    matrix: &id014
-      approach: *id013
+    matrix: &id009
+      approach: *id008
       agent:
       - 0
       - 1
@@ -2033,7 +1856,7 @@ stages:
     outs:
     - models/hopper/thesis/policy/${item.approach}_${item.agent}
   evaluate_thesis_hopper:
-    matrix: *id014
+    matrix: *id009
     cmd: repro evaluate-policy --params params/hopper_thesis.yaml --policy models/hopper/thesis/policy/${item.approach}_${item.agent}
       --out results/hopper/metrics/thesis/${item.approach}_${item.agent}.json --curve results/hopper/curves/thesis/${item.approach}_${item.agent}.tsv
     deps:
@@ -2085,6 +1908,677 @@ stages:
         cache: false
     plots:
     - results/hopper/curves/thesis/${item.approach}_${item.agent}.tsv:
+        cache: false
+        x: timestep
+        y: ground_truth_return
+  reward_net_trex_triplet_hopper:
+    matrix:
+      approach:
+      - trex_triplet
+      seed:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+    cmd: repro train-reward --params params/hopper_trex_triplet.yaml --approach ${item.approach} --seed
+      ${item.seed} --demonstrations data/hopper/demonstrations.npz --out models/hopper/trex_triplet/reward/${item.approach}_${item.seed}.pt
+      --metrics results/hopper/reward/trex_triplet/${item.approach}_${item.seed}.json --no-progress
+    deps:
+    - data/hopper/demonstrations.npz
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/hopper_trex_triplet.yaml:
+      - data
+      - reward_net
+    outs:
+    - models/hopper/trex_triplet/reward/${item.approach}_${item.seed}.pt
+    metrics:
+    - results/hopper/reward/trex_triplet/${item.approach}_${item.seed}.json:
+        cache: false
+  ranking_trex_triplet_hopper:
+    cmd: repro evaluate-ranking --params params/hopper_trex_triplet.yaml --demonstrations data/hopper/demonstrations.npz
+      --reward-dir models/hopper/trex_triplet/reward --out results/hopper/ranking/trex_triplet.json
+    deps:
+    - data/hopper/demonstrations.npz
+    - models/hopper/trex_triplet/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/metrics.py
+    - ../src/snake_trex/evaluation/ranking.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/hopper_trex_triplet.yaml:
+      - data
+      - reward_net
+      - evaluation
+    metrics:
+    - results/hopper/ranking/trex_triplet.json:
+        cache: false
+  policy_trex_triplet_hopper:
+    matrix: &id010
+      approach:
+      - trex_triplet
+      agent:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+    cmd: repro train-policy --params params/hopper_trex_triplet.yaml --approach ${item.approach} --agent
+      ${item.agent} --reward-dir models/hopper/trex_triplet/reward --demonstrations data/hopper/demonstrations.npz
+      --out models/hopper/trex_triplet/policy --no-progress
+    deps:
+    - models/hopper/trex_triplet/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/relabel.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/hopper_trex_triplet.yaml:
+      - env
+      - data
+      - rollout
+      - reward_net
+      - policy
+      - relabel
+    outs:
+    - models/hopper/trex_triplet/policy/${item.approach}_${item.agent}
+  evaluate_trex_triplet_hopper:
+    matrix: *id010
+    cmd: repro evaluate-policy --params params/hopper_trex_triplet.yaml --policy models/hopper/trex_triplet/policy/${item.approach}_${item.agent}
+      --out results/hopper/metrics/trex_triplet/${item.approach}_${item.agent}.json --curve results/hopper/curves/trex_triplet/${item.approach}_${item.agent}.tsv
+    deps:
+    - models/hopper/trex_triplet/policy/${item.approach}_${item.agent}
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/hopper_trex_triplet.yaml:
+      - env
+      - rollout
+      - policy
+    metrics:
+    - results/hopper/metrics/trex_triplet/${item.approach}_${item.agent}.json:
+        cache: false
+    plots:
+    - results/hopper/curves/trex_triplet/${item.approach}_${item.agent}.tsv:
+        cache: false
+        x: timestep
+        y: ground_truth_return
+  reward_net_trex_timestep_pair_hopper:
+    matrix:
+      approach:
+      - pair
+      seed:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+    cmd: repro train-reward --params params/hopper_trex_timestep_pair.yaml --approach ${item.approach}
+      --seed ${item.seed} --demonstrations data/hopper/demonstrations.npz --out models/hopper/trex_timestep_pair/reward/${item.approach}_${item.seed}.pt
+      --metrics results/hopper/reward/trex_timestep_pair/${item.approach}_${item.seed}.json --no-progress
+    deps:
+    - data/hopper/demonstrations.npz
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/hopper_trex_timestep_pair.yaml:
+      - data
+      - reward_net
+    outs:
+    - models/hopper/trex_timestep_pair/reward/${item.approach}_${item.seed}.pt
+    metrics:
+    - results/hopper/reward/trex_timestep_pair/${item.approach}_${item.seed}.json:
+        cache: false
+  ranking_trex_timestep_pair_hopper:
+    cmd: repro evaluate-ranking --params params/hopper_trex_timestep_pair.yaml --demonstrations data/hopper/demonstrations.npz
+      --reward-dir models/hopper/trex_timestep_pair/reward --out results/hopper/ranking/trex_timestep_pair.json
+    deps:
+    - data/hopper/demonstrations.npz
+    - models/hopper/trex_timestep_pair/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/metrics.py
+    - ../src/snake_trex/evaluation/ranking.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/hopper_trex_timestep_pair.yaml:
+      - data
+      - reward_net
+      - evaluation
+    metrics:
+    - results/hopper/ranking/trex_timestep_pair.json:
+        cache: false
+  policy_trex_timestep_pair_hopper:
+    matrix: &id011
+      approach:
+      - pair
+      agent:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+    cmd: repro train-policy --params params/hopper_trex_timestep_pair.yaml --approach ${item.approach}
+      --agent ${item.agent} --reward-dir models/hopper/trex_timestep_pair/reward --demonstrations data/hopper/demonstrations.npz
+      --out models/hopper/trex_timestep_pair/policy --no-progress
+    deps:
+    - models/hopper/trex_timestep_pair/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/relabel.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/hopper_trex_timestep_pair.yaml:
+      - env
+      - data
+      - rollout
+      - reward_net
+      - policy
+      - relabel
+    outs:
+    - models/hopper/trex_timestep_pair/policy/${item.approach}_${item.agent}
+  evaluate_trex_timestep_pair_hopper:
+    matrix: *id011
+    cmd: repro evaluate-policy --params params/hopper_trex_timestep_pair.yaml --policy models/hopper/trex_timestep_pair/policy/${item.approach}_${item.agent}
+      --out results/hopper/metrics/trex_timestep_pair/${item.approach}_${item.agent}.json --curve results/hopper/curves/trex_timestep_pair/${item.approach}_${item.agent}.tsv
+    deps:
+    - models/hopper/trex_timestep_pair/policy/${item.approach}_${item.agent}
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/hopper_trex_timestep_pair.yaml:
+      - env
+      - rollout
+      - policy
+    metrics:
+    - results/hopper/metrics/trex_timestep_pair/${item.approach}_${item.agent}.json:
+        cache: false
+    plots:
+    - results/hopper/curves/trex_timestep_pair/${item.approach}_${item.agent}.tsv:
+        cache: false
+        x: timestep
+        y: ground_truth_return
+  reward_net_trex_timestep_triplet_hopper:
+    matrix:
+      approach:
+      - triplet
+      - naive_triplet
+      seed:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+    cmd: repro train-reward --params params/hopper_trex_timestep_triplet.yaml --approach ${item.approach}
+      --seed ${item.seed} --demonstrations data/hopper/demonstrations.npz --out models/hopper/trex_timestep_triplet/reward/${item.approach}_${item.seed}.pt
+      --metrics results/hopper/reward/trex_timestep_triplet/${item.approach}_${item.seed}.json --no-progress
+    deps:
+    - data/hopper/demonstrations.npz
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/hopper_trex_timestep_triplet.yaml:
+      - data
+      - reward_net
+    outs:
+    - models/hopper/trex_timestep_triplet/reward/${item.approach}_${item.seed}.pt
+    metrics:
+    - results/hopper/reward/trex_timestep_triplet/${item.approach}_${item.seed}.json:
+        cache: false
+  ranking_trex_timestep_triplet_hopper:
+    cmd: repro evaluate-ranking --params params/hopper_trex_timestep_triplet.yaml --demonstrations data/hopper/demonstrations.npz
+      --reward-dir models/hopper/trex_timestep_triplet/reward --out results/hopper/ranking/trex_timestep_triplet.json
+    deps:
+    - data/hopper/demonstrations.npz
+    - models/hopper/trex_timestep_triplet/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/metrics.py
+    - ../src/snake_trex/evaluation/ranking.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/hopper_trex_timestep_triplet.yaml:
+      - data
+      - reward_net
+      - evaluation
+    metrics:
+    - results/hopper/ranking/trex_timestep_triplet.json:
+        cache: false
+  policy_trex_timestep_triplet_hopper:
+    matrix: &id012
+      approach:
+      - triplet
+      - naive_triplet
+      agent:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+    cmd: repro train-policy --params params/hopper_trex_timestep_triplet.yaml --approach ${item.approach}
+      --agent ${item.agent} --reward-dir models/hopper/trex_timestep_triplet/reward --demonstrations data/hopper/demonstrations.npz
+      --out models/hopper/trex_timestep_triplet/policy --no-progress
+    deps:
+    - models/hopper/trex_timestep_triplet/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/relabel.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/hopper_trex_timestep_triplet.yaml:
+      - env
+      - data
+      - rollout
+      - reward_net
+      - policy
+      - relabel
+    outs:
+    - models/hopper/trex_timestep_triplet/policy/${item.approach}_${item.agent}
+  evaluate_trex_timestep_triplet_hopper:
+    matrix: *id012
+    cmd: repro evaluate-policy --params params/hopper_trex_timestep_triplet.yaml --policy models/hopper/trex_timestep_triplet/policy/${item.approach}_${item.agent}
+      --out results/hopper/metrics/trex_timestep_triplet/${item.approach}_${item.agent}.json --curve results/hopper/curves/trex_timestep_triplet/${item.approach}_${item.agent}.tsv
+    deps:
+    - models/hopper/trex_timestep_triplet/policy/${item.approach}_${item.agent}
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/hopper_trex_timestep_triplet.yaml:
+      - env
+      - rollout
+      - policy
+    metrics:
+    - results/hopper/metrics/trex_timestep_triplet/${item.approach}_${item.agent}.json:
+        cache: false
+    plots:
+    - results/hopper/curves/trex_timestep_triplet/${item.approach}_${item.agent}.tsv:
         cache: false
         x: timestep
         y: ground_truth_return
@@ -2198,8 +2692,10 @@ stages:
         x: timestep
         y: ground_truth_return
   report_hopper:
-    cmd: repro calibration-report --results results --task hopper --params params/hopper_thesis.yaml --out-dir
-      results/hopper
+    cmd: repro calibration-report --results results --task hopper --params params/hopper_thesis.yaml --setting
+      trex=params/hopper_trex.yaml --setting thesis=params/hopper_thesis.yaml --setting trex_triplet=params/hopper_trex_triplet.yaml
+      --setting trex_timestep_pair=params/hopper_trex_timestep_pair.yaml --setting trex_timestep_triplet=params/hopper_trex_timestep_triplet.yaml
+      --out-dir results/hopper
     deps:
     - results/hopper/metrics
     - results/hopper/curves
@@ -2214,24 +2710,41 @@ stages:
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/intervals.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
     - ../src/snake_trex/report/__init__.py
     - ../src/snake_trex/report/calibration.py
     - ../src/snake_trex/report/calibration_files.py
+    - ../src/snake_trex/report/calibration_question.py
+    - ../src/snake_trex/report/calibration_question_render.py
     - ../src/snake_trex/report/calibration_render.py
     - ../src/snake_trex/report/calibration_summary.py
+    - ../src/snake_trex/report/profile_figure.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/curves.py
     - ../src/snake_trex/rl/ppo_config.py
     params:
-    - params/hopper_thesis.yaml:
-      - data
+    - params/hopper_trex.yaml: null
+    - params/hopper_thesis.yaml: null
+    - params/hopper_trex_triplet.yaml: null
+    - params/hopper_trex_timestep_pair.yaml: null
+    - params/hopper_trex_timestep_triplet.yaml: null
     outs:
     - results/hopper/agents.csv:
         cache: false
     - results/hopper/agents.png:
+        cache: false
+    - results/hopper/profiles.png:
         cache: false
     - results/hopper/section.md:
         cache: false

@@ -1,7 +1,7 @@
 """The calibration pipeline (calibration/dvc.yaml, issue 19) runs: a smoke profile of its
 Hopper chain, where episodes end early, through DVC in a scratch copy.
 
-The whole pipeline's smoke profile (84 stages, about 6 minutes on 2 cores) is
+The whole pipeline's smoke profile (211 stages) is
 ``make calibrate-smoke``; here the stages one T-REX agent and one thesis agent need run:
 demonstrator, roll-outs, the five T-REX nets and one Pair net, both agents, their
 evaluation.

@@ -107,17 +107,54 @@ def make_results(
     return root / "results"
 
 
-@pytest.fixture
-def params(tmp_path: Path) -> Path:
-    data = merge_overrides(read_yaml(ROOT / "params.yaml"), {"data": {"n_train": N_TRAIN}})
-    path = tmp_path / "params.yaml"
-    path.write_text(yaml.safe_dump(data))
+STATISTICS = {"bootstrap_reps": 40, "confidence": 0.95, "seed": 0, "profile_points": 11}
+"""The report's statistics in the tests: few resamples (the bookkeeping, not coverage)."""
+
+
+def _params_file(path: Path, overrides: dict) -> Path:
+    path.write_text(yaml.safe_dump(merge_overrides(read_yaml(ROOT / "params.yaml"), overrides)))
     return path
 
 
-def _run(results: Path, params: Path, out: Path):  # type: ignore[no-untyped-def]
-    args = ["calibration-report", "--results", str(results), "--task", TASK]
+@pytest.fixture
+def params(tmp_path: Path) -> Path:
+    """The report's params: n_train and statistics."""
+    return _params_file(
+        tmp_path / "params.yaml", {"data": {"n_train": N_TRAIN}, "statistics": STATISTICS}
+    )
+
+
+def declare(directory: Path, **settings: dict) -> list[str]:
+    """``--setting`` options of params files that declare each setting's keys."""
+    args = []
+    for name, overrides in settings.items():
+        n = len(list(directory.glob(f"setting_{name}_*.yaml")))  # a new file every call
+        path = _params_file(directory / f"setting_{name}_{n}.yaml", overrides)
+        args += ["--setting", f"{name}={path}"]
+    return args
+
+
+def two_settings(directory: Path) -> list[str]:
+    """The settings of :func:`make_results`: trex (5 Pair agents), thesis (2)."""
+    return declare(
+        directory,
+        trex={"reward_net": {"approaches": ["pair"]}},
+        thesis={"reward_net": {"approaches": ["pair"]}, "policy": {"agents": [0, 1]}},
+    )
+
+
+def _run(results: Path, params: Path, out: Path, settings: list[str] | None = None):  # type: ignore[no-untyped-def]
+    if settings is None:
+        settings = two_settings(params.parent)
+    args = ["calibration-report", "--results", str(results), "--task", TASK, *settings]
     return runner.invoke(app, [*args, "--params", str(params), "--out-dir", str(out)])
+
+
+EXPECTED = {
+    "trex": [("pair", a) for a in range(5)],
+    "thesis": [("pair", 0), ("pair", 1)],
+}
+"""What :func:`two_settings` declares, for ``load_task``."""
 
 
 def _row(setting: str, agent: int, ret: float) -> AgentRow:
@@ -147,7 +184,7 @@ def test_learned_return_end_is_the_mean_of_the_last_ten_episodes() -> None:
 def test_agent_rows(tmp_path: Path) -> None:
     from snake_trex.report.calibration_summary import agent_rows
 
-    inputs = load_task(make_results(tmp_path), TASK)
+    inputs = load_task(make_results(tmp_path), TASK, EXPECTED)
     rows = agent_rows(TASK, inputs.agents, inputs.learned_returns)
     assert [(r.setting, r.agent) for r in rows] == [("trex", a) for a in range(5)] + [
         ("thesis", 0),

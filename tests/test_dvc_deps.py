@@ -20,12 +20,15 @@ STUDY = ROOT / "studies" / "paper_scale"  # study 2 (issue 20), its paths relati
 STUDY_STAGES = yaml.safe_load((STUDY / "dvc.yaml").read_text())["stages"]
 REMEDIES = ROOT / "studies" / "remedies"  # study 3 (issue 20)
 REMEDIES_STAGES = yaml.safe_load((REMEDIES / "dvc.yaml").read_text())["stages"]
+SWITCHES = ROOT / "studies" / "calibration_switches"  # the calibration's switch study
+SWITCHES_STAGES = yaml.safe_load((SWITCHES / "dvc.yaml").read_text())["stages"]
 COMMANDS = {c.name: c.callback for c in app.registered_commands}
 ALL_STAGES = (
     [(ROOT, name, spec) for name, spec in STAGES.items()]
     + [(CALIBRATION, name, spec) for name, spec in CALIBRATION_STAGES.items()]
     + [(STUDY, name, spec) for name, spec in STUDY_STAGES.items()]
     + [(REMEDIES, name, spec) for name, spec in REMEDIES_STAGES.items()]
+    + [(SWITCHES, name, spec) for name, spec in SWITCHES_STAGES.items()]
 )
 
 
@@ -139,15 +142,15 @@ def test_every_output_lies_under_the_outputs_provenance_ignores() -> None:
         for kind in ("outs", "metrics", "plots"):
             for out in spec.get(kind, []):
                 path = out if isinstance(out, str) else next(iter(out))
-                top = str((root / path).relative_to(ROOT)).split("/")
-                assert top[0] in PIPELINE_OUTPUTS or "/".join(top[:2]) in PIPELINE_OUTPUTS, (
-                    name,
-                    path,
-                )
+                parts = str((root / path).relative_to(ROOT)).split("/")
+                prefixes = {"/".join(parts[: i + 1]) for i in range(len(parts))}
+                assert prefixes & set(PIPELINE_OUTPUTS), (name, path)
 
 
 @pytest.mark.parametrize(
-    "pipeline", [CALIBRATION, STUDY, REMEDIES], ids=["calibration", "study", "remedies"]
+    "pipeline",
+    [CALIBRATION, STUDY, REMEDIES, SWITCHES],
+    ids=["calibration", "study", "remedies", "switches"],
 )
 def test_generated_pipelines_are_what_their_generator_writes(pipeline) -> None:  # type: ignore[no-untyped-def]
     import subprocess

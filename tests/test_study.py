@@ -262,10 +262,10 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
     from DVC's run-cache; then the study table over `dvc exp show --json`."""
     repo = tmp_path / "repo"
     for name in tracked_files():
-        if name.startswith(("repro/", "calibration/", "data/", "models/")) or name.endswith(
-            "dvc.lock"
-        ):
-            continue
+        if name.startswith(
+            ("repro/", "calibration/", "studies/calibration_switches/", "data/", "models/")
+        ) or name.endswith("dvc.lock"):
+            continue  # the switch study reads the calibration's files, not copied here
         target = repo / name
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(ROOT / name, target)

@@ -113,3 +113,12 @@ relabel:                   # issue 20 (h), beyond the thesis and T-REX: off in t
 evaluation:
   random_permutations: 10000
   random_seed: 0
+
+statistics:                # the calibration report's statistics of few agents (issue 27; beyond
+                           # the thesis): rliable's, read only by the report stage
+  bootstrap_reps: 2000     # percentile stratified bootstrap (rliable's default for a profile;
+                           # its 50,000 for an interval take ~1 min per comparison here)
+  confidence: 0.95         # 95 % intervals
+  seed: 0                  # of the bootstrap's resampling (snake_trex.evaluation.intervals)
+  profile_points: 101      # thresholds τ of a performance profile, min(0, lowest score) to
+                           # max(1, highest score)

@@ -290,6 +290,18 @@ class EvaluationParams(_Section):
     random_seed: int = Field(ge=0, lt=2**32)
 
 
+class StatisticsParams(_Section):
+    """The statistics of few agents (Agarwal et al. 2021; beyond the thesis, issue 27),
+    computed by :mod:`snake_trex.evaluation.intervals` for the calibration report: the
+    percentile stratified bootstrap's repetitions, its confidence level, the seed of its
+    resampling, and the number of thresholds τ of a performance profile."""
+
+    bootstrap_reps: int = Field(ge=1)
+    confidence: float = Field(gt=0, lt=1, allow_inf_nan=False)
+    seed: int = Field(ge=0, lt=2**32)
+    profile_points: int = Field(ge=2)
+
+
 class Params(_Section):
     env: EnvParams
     demonstrator: DemonstratorParams
@@ -301,6 +313,9 @@ class Params(_Section):
     controls: ControlParams
     relabel: RelabelParams
     evaluation: EvaluationParams
+    # the calibration report's (calibration/params/<task>_thesis.yaml); absent elsewhere,
+    # and calibration-report refuses a file without it
+    statistics: StatisticsParams | None = None
 
     @model_validator(mode="after")
     def _snake_only_keys(self) -> Params:

@@ -54,6 +54,10 @@ PIPELINE_OUTPUTS: tuple[str, ...] = (
     "calibration/data",
     "calibration/models",
     "calibration/results",
+    # the calibration's switch study (studies/calibration_switches/, docs/calibration.md)
+    "studies/calibration_switches/dvc.lock",
+    "studies/calibration_switches/models",
+    "studies/calibration_switches/results",
 )
 
 

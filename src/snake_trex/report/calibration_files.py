@@ -10,12 +10,13 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 from snake_trex.io import FileProblem
 from snake_trex.report.calibration_summary import (
+    OPTIONAL_RANKING_KEYS,
     AgentMetrics,
     ControlMetrics,
     TaskInputs,
@@ -130,37 +131,52 @@ def _directory(path: Path) -> Path:
     return path
 
 
-def load_task(results: Path, task: str) -> TaskInputs:
-    """Read ``<results>/<task>/``: demonstrations, every setting's agents and curves, controls.
+def load_task(
+    results: Path,
+    task: str,
+    expected: Mapping[str, Sequence[tuple[str, int]]],
+    references: Path | None = None,
+) -> TaskInputs:
+    """Read ``<results>/<task>/``: every declared setting's agents and curves, its ranking
+    files, and from ``references`` (a task's results directory; default the same) the
+    demonstrations and controls.
 
-    Settings are the directories of ``metrics/`` other than ``control``; each must hold
-    at least one agent, and each agent its curve in ``curves/<setting>/``.
+    ``expected`` maps each declared setting to its agents, ``(approach, agent)``. An agent
+    whose metrics file is absent has not run (no error: the report names it); a present
+    file must be declared, and its curve must be there too. A setting directory of
+    ``metrics/`` or a ranking file of no declared setting is refused by name.
     """
     root = _directory(results / task)
+    base = _directory(references) if references is not None else root
     metrics = _directory(root / "metrics")
-    timesteps, returns = load_demonstrations(metrics / "demonstrations.json")
-    settings = sorted(
-        (p.name for p in metrics.iterdir() if p.is_dir() and p.name != "control"),
-        key=setting_key,
-    )
-    if not settings:
-        raise FileProblem(metrics, "no setting directories (e.g. trex/, thesis/)")
+    timesteps, returns = load_demonstrations(base / "metrics" / "demonstrations.json")
+    for path in sorted(metrics.iterdir(), key=lambda p: p.name):
+        if path.is_dir() and path.name != "control" and path.name not in expected:
+            raise FileProblem(path, "results of a setting not declared (--setting)")
     agents: list[AgentMetrics] = []
     learned: dict[tuple[str, str, int], list[float]] = {}
-    for setting in settings:
-        files = sorted((metrics / setting).glob("*.json"))
-        if not files:
-            raise FileProblem(metrics / setting, "no agent metrics (<approach>_<agent>.json)")
+    for setting in sorted(expected, key=setting_key):
+        wanted = {f"{a}_{i}" for a, i in expected[setting]}
+        folder = metrics / setting
+        files = sorted(folder.glob("*.json")) if folder.is_dir() else []
         for path in files:
+            if path.stem not in wanted:
+                raise FileProblem(
+                    path, f"not an agent of setting {setting!r} (its params' approaches x agents)"
+                )
             a = load_agent(path, setting)
             agents.append(a)
             curve = root / "curves" / setting / f"{path.stem}.tsv"
             learned[(setting, a.approach, a.agent)] = load_learned_return(curve)
-    control_dir = _directory(metrics / "control")
+    control_dir = _directory(base / "metrics" / "control")
     controls = {c.kind: c for c in map(load_control, sorted(control_dir.glob("*.json")))}
     if "untrained" not in controls:
         raise FileProblem(control_dir / "untrained.json", "file is missing")
-    rankings = {p.stem: load_ranking(p) for p in sorted((root / "ranking").glob("*.json"))}
+    rankings = {}
+    for path in sorted((root / "ranking").glob("*.json")):
+        if path.stem not in expected:
+            raise FileProblem(path, "ranking of a setting not declared (--setting)")
+        rankings[path.stem] = load_ranking(path)
     return TaskInputs(timesteps, returns, agents, learned, controls, rankings)
 
 
@@ -176,6 +192,9 @@ def load_ranking(path: Path) -> dict[str, list[Mapping[str, Any]]]:
             record = _mapping(records[seed], path, f"nets.{approach}.{seed}")
             for key in ("spearman_train", "spearman_test"):
                 _number(record.get(key), path, f"nets.{approach}.{seed}.{key}")
+            for key in OPTIONAL_RANKING_KEYS:  # absent from files written before them
+                if key in record:
+                    _number(record[key], path, f"nets.{approach}.{seed}.{key}")
             g = record.get("predicted_returns")
             if not isinstance(g, list) or not all(isinstance(x, int | float) for x in g):
                 raise FileProblem(path, f"nets.{approach}.{seed}.predicted_returns: not numbers")

@@ -51,13 +51,24 @@ def format_csv(rows: Iterable[AgentRow]) -> str:
 
 
 def verdict_sentence(verdict: GoalVerdict) -> str:
-    """The verdict as one Markdown line."""
+    """The verdict as one Markdown line (a setting with agents not run has none)."""
+    goal = " (the goal's setting)" if verdict.setting == GOAL_SETTING else ""
+    if verdict.passed is None:
+        run = verdict.n_agents
+        missing = len(verdict.not_run)
+        what = (
+            "not run"
+            if run == 0
+            else f"not run completely ({run} of {run + missing} agents; missing "
+            + ", ".join(verdict.not_run)
+            + ")"
+        )
+        return f"{verdict.setting}{goal}: {what}; no verdict"
     untrained = (
         "all above the untrained control"
         if verdict.all_above_untrained
         else "below the untrained control: " + ", ".join(verdict.below_untrained)
     )
-    goal = " (the goal's setting)" if verdict.setting == GOAL_SETTING else ""
     outcome = "**passed**" if verdict.passed else "**failed**"
     return (
         f"{verdict.setting}{goal}: {verdict.n_above_best_demo} of {verdict.n_agents} agents "

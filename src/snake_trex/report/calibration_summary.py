@@ -101,18 +101,22 @@ class GoalVerdict:
     best_demo: float
     untrained_return: float
     min_above: int
-    passed: bool
+    passed: bool | None
+    """None while an agent of the setting has not run (no verdict on part of it)."""
     below_untrained: tuple[str, ...] = field(default=())
+    not_run: tuple[str, ...] = field(default=())
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
         d["below_untrained"] = list(self.below_untrained)
+        d["not_run"] = list(self.not_run)
         return d
 
 
 @dataclass(frozen=True)
 class RankingRow:
-    """How one setting's nets of one approach rank the demonstrations (means over nets)."""
+    """How one setting's nets of one approach rank the demonstrations (means over nets;
+    NaN for a metric the ranking file does not hold: NDCG and Kendall's τ came later)."""
 
     setting: str
     approach: str
@@ -120,9 +124,17 @@ class RankingRow:
     spearman_train: float
     spearman_test: float
     test_above_train: float
+    ndcg_train: float = math.nan
+    ndcg_test: float = math.nan
+    kendall_train: float = math.nan
+    kendall_test: float = math.nan
 
     def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        """JSON-friendly: a metric the file does not hold is None."""
+        return {
+            k: None if isinstance(v, float) and math.isnan(v) else v
+            for k, v in asdict(self).items()
+        }
 
 
 @dataclass(frozen=True)
@@ -217,12 +229,15 @@ def goal_verdict(
     untrained_return: float,
     setting: str = GOAL_SETTING,
     min_above: int = GOAL_MIN_ABOVE,
+    not_run: Sequence[str] = (),
 ) -> GoalVerdict:
-    """The goal for ``setting`` on the mean-action true return (strict comparisons)."""
+    """The goal for ``setting`` on the mean-action true return (strict comparisons); no
+    verdict (None) without agents or while the agents ``not_run`` (labels) are missing."""
     mine = [r for r in rows if r.setting == setting]
     above = [r for r in mine if r.true_return_mean_action > best_demo]
     below = [r for r in mine if not r.true_return_mean_action > untrained_return]
     all_above = not below
+    passed = None if not mine or not_run else len(above) >= min_above and all_above
     return GoalVerdict(
         setting=setting,
         n_agents=len(mine),
@@ -231,9 +246,21 @@ def goal_verdict(
         best_demo=best_demo,
         untrained_return=untrained_return,
         min_above=min_above,
-        passed=len(above) >= min_above and all_above,
+        passed=passed,
         below_untrained=tuple(r.label for r in below),
+        not_run=tuple(not_run),
     )
+
+
+OPTIONAL_RANKING_KEYS = ("ndcg_train", "ndcg_test", "kendall_train", "kendall_test")
+"""Ranking metrics a net's record may lack (files written before they were added)."""
+
+
+def _held(nets: Sequence[Mapping[str, Any]], key: str) -> float:
+    """Mean of ``key`` over the nets, NaN unless every net's record holds it."""
+    if not nets or any(key not in n for n in nets):
+        return math.nan
+    return _mean([float(n[key]) for n in nets])
 
 
 def ranking_rows(
@@ -258,6 +285,7 @@ def ranking_rows(
                     spearman_train=_mean([float(n["spearman_train"]) for n in nets]),
                     spearman_test=_mean([float(n["spearman_test"]) for n in nets]),
                     test_above_train=_mean(above),
+                    **{key: _held(nets, key) for key in OPTIONAL_RANKING_KEYS},
                 )
             )
     return rows

@@ -211,29 +211,16 @@ def figure_performance_profiles(profiles: Mapping[str, Any], path: Path, title: 
     ``plot_performance_profiles``): per approach, the fraction of its agents with a score
     above τ and its bootstrap band. ``profiles``: approach -> a
     :class:`snake_trex.evaluation.intervals.Profile`, all on one τ grid."""
-    from rliable import plot_utils
+    from snake_trex.report.profile_figure import performance_profile_png
 
-    if not profiles:
-        raise ValueError("profiles: nothing to draw")
     names = list(profiles)
-    taus = np.asarray(profiles[names[0]].taus)
-    if any(not np.array_equal(profiles[n].taus, taus) for n in names):
-        raise ValueError("profiles: every approach needs the same τ grid")
-    fig, ax = plt.subplots(figsize=(6.5, 4))
-    plot_utils.plot_performance_profiles(
-        {_label(n): np.asarray(profiles[n].fraction) for n in names},
-        taus,
-        performance_profile_cis={
-            _label(n): (np.asarray(profiles[n].low), np.asarray(profiles[n].high)) for n in names
-        },
-        ax=ax,
-        colors={_label(n): COLOURS.get(n, OTHER_COLOURS[i % 6]) for i, n in enumerate(names)},
-        xlabel="normalised score τ (0: untrained, 1: ground-truth control)",
-        ylabel="fraction of agents with score > τ",
-        labelsize="medium",
-        ticklabelsize="small",
+    png = performance_profile_png(
+        profiles,
+        title,
+        labels={n: _label(n) for n in names},
+        colours={n: COLOURS.get(n, OTHER_COLOURS[i % 6]) for i, n in enumerate(names)},
     )
-    ax.axvline(1.0, color="grey", ls=":", lw=0.8)
-    ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=8, loc="upper right")
-    _save(fig, path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp.png")
+    tmp.write_bytes(png)
+    tmp.replace(path)
