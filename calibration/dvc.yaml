@@ -1,7 +1,9 @@
 # The calibration pipeline (issue 19, docs/calibration.md): the thesis' chain on
 # Gymnasium's HalfCheetah-v5 and Hopper-v5, where T-REX is known to beat its
 # demonstrations, and on Swimmer-v5, the snake-like task (issue 28), with T-REX's recipe
-# (trex) beside the thesis' set-up (thesis) on the same demonstrations. Run with
+# (trex) beside the thesis' set-up (thesis) on the same demonstrations, and (HalfCheetah,
+# Hopper) T-REX's recipe with triplets and the thesis' timestep labels (trex_triplet,
+# trex_timestep_pair, trex_timestep_triplet; issue 27). Run with
 # `make calibrate`, not by `make repro`.
 # Written by calibration/generate.py: edit that, not this file. Paths are relative to
 # this directory. Source deps: every file a stage's `repro` command can reach
@@ -538,17 +540,19 @@ stages:
         cache: false
         x: timestep
         y: ground_truth_return
-  reward_net_switch_labels_halfcheetah:
+  reward_net_trex_triplet_halfcheetah:
     matrix:
-      approach: &id004
-      - trex_pair
+      approach:
+      - trex_triplet
       seed:
       - 0
       - 1
       - 2
-    cmd: repro train-reward --params params/halfcheetah_switch_labels.yaml --approach ${item.approach}
-      --seed ${item.seed} --demonstrations data/halfcheetah/demonstrations.npz --out models/halfcheetah/switch_labels/reward/${item.approach}_${item.seed}.pt
-      --metrics results/halfcheetah/reward/switch_labels/${item.approach}_${item.seed}.json --no-progress
+      - 3
+      - 4
+    cmd: repro train-reward --params params/halfcheetah_trex_triplet.yaml --approach ${item.approach}
+      --seed ${item.seed} --demonstrations data/halfcheetah/demonstrations.npz --out models/halfcheetah/trex_triplet/reward/${item.approach}_${item.seed}.pt
+      --metrics results/halfcheetah/reward/trex_triplet/${item.approach}_${item.seed}.json --no-progress
     deps:
     - data/halfcheetah/demonstrations.npz
     - ../src/snake_trex/__init__.py
@@ -581,20 +585,20 @@ stages:
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/ppo_config.py
     params:
-    - params/halfcheetah_switch_labels.yaml:
+    - params/halfcheetah_trex_triplet.yaml:
       - data
       - reward_net
     outs:
-    - models/halfcheetah/switch_labels/reward/${item.approach}_${item.seed}.pt
+    - models/halfcheetah/trex_triplet/reward/${item.approach}_${item.seed}.pt
     metrics:
-    - results/halfcheetah/reward/switch_labels/${item.approach}_${item.seed}.json:
+    - results/halfcheetah/reward/trex_triplet/${item.approach}_${item.seed}.json:
         cache: false
-  ranking_switch_labels_halfcheetah:
-    cmd: repro evaluate-ranking --params params/halfcheetah_switch_labels.yaml --demonstrations data/halfcheetah/demonstrations.npz
-      --reward-dir models/halfcheetah/switch_labels/reward --out results/halfcheetah/ranking/switch_labels.json
+  ranking_trex_triplet_halfcheetah:
+    cmd: repro evaluate-ranking --params params/halfcheetah_trex_triplet.yaml --demonstrations data/halfcheetah/demonstrations.npz
+      --reward-dir models/halfcheetah/trex_triplet/reward --out results/halfcheetah/ranking/trex_triplet.json
     deps:
     - data/halfcheetah/demonstrations.npz
-    - models/halfcheetah/switch_labels/reward
+    - models/halfcheetah/trex_triplet/reward
     - ../src/snake_trex/__init__.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
@@ -626,25 +630,251 @@ stages:
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/ppo_config.py
     params:
-    - params/halfcheetah_switch_labels.yaml:
+    - params/halfcheetah_trex_triplet.yaml:
       - data
       - reward_net
       - evaluation
     metrics:
-    - results/halfcheetah/ranking/switch_labels.json:
+    - results/halfcheetah/ranking/trex_triplet.json:
         cache: false
-  policy_switch_labels_halfcheetah:
+  policy_trex_triplet_halfcheetah:
+    matrix: &id004
+      approach:
+      - trex_triplet
+      agent:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+    cmd: repro train-policy --params params/halfcheetah_trex_triplet.yaml --approach ${item.approach}
+      --agent ${item.agent} --reward-dir models/halfcheetah/trex_triplet/reward --demonstrations data/halfcheetah/demonstrations.npz
+      --out models/halfcheetah/trex_triplet/policy --no-progress
+    deps:
+    - models/halfcheetah/trex_triplet/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/relabel.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/halfcheetah_trex_triplet.yaml:
+      - env
+      - data
+      - rollout
+      - reward_net
+      - policy
+      - relabel
+    outs:
+    - models/halfcheetah/trex_triplet/policy/${item.approach}_${item.agent}
+  evaluate_trex_triplet_halfcheetah:
+    matrix: *id004
+    cmd: repro evaluate-policy --params params/halfcheetah_trex_triplet.yaml --policy models/halfcheetah/trex_triplet/policy/${item.approach}_${item.agent}
+      --out results/halfcheetah/metrics/trex_triplet/${item.approach}_${item.agent}.json --curve results/halfcheetah/curves/trex_triplet/${item.approach}_${item.agent}.tsv
+    deps:
+    - models/halfcheetah/trex_triplet/policy/${item.approach}_${item.agent}
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/halfcheetah_trex_triplet.yaml:
+      - env
+      - rollout
+      - policy
+    metrics:
+    - results/halfcheetah/metrics/trex_triplet/${item.approach}_${item.agent}.json:
+        cache: false
+    plots:
+    - results/halfcheetah/curves/trex_triplet/${item.approach}_${item.agent}.tsv:
+        cache: false
+        x: timestep
+        y: ground_truth_return
+  reward_net_trex_timestep_pair_halfcheetah:
+    matrix:
+      approach:
+      - pair
+      seed:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+    cmd: repro train-reward --params params/halfcheetah_trex_timestep_pair.yaml --approach ${item.approach}
+      --seed ${item.seed} --demonstrations data/halfcheetah/demonstrations.npz --out models/halfcheetah/trex_timestep_pair/reward/${item.approach}_${item.seed}.pt
+      --metrics results/halfcheetah/reward/trex_timestep_pair/${item.approach}_${item.seed}.json --no-progress
+    deps:
+    - data/halfcheetah/demonstrations.npz
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/halfcheetah_trex_timestep_pair.yaml:
+      - data
+      - reward_net
+    outs:
+    - models/halfcheetah/trex_timestep_pair/reward/${item.approach}_${item.seed}.pt
+    metrics:
+    - results/halfcheetah/reward/trex_timestep_pair/${item.approach}_${item.seed}.json:
+        cache: false
+  ranking_trex_timestep_pair_halfcheetah:
+    cmd: repro evaluate-ranking --params params/halfcheetah_trex_timestep_pair.yaml --demonstrations data/halfcheetah/demonstrations.npz
+      --reward-dir models/halfcheetah/trex_timestep_pair/reward --out results/halfcheetah/ranking/trex_timestep_pair.json
+    deps:
+    - data/halfcheetah/demonstrations.npz
+    - models/halfcheetah/trex_timestep_pair/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/metrics.py
+    - ../src/snake_trex/evaluation/ranking.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/halfcheetah_trex_timestep_pair.yaml:
+      - data
+      - reward_net
+      - evaluation
+    metrics:
+    - results/halfcheetah/ranking/trex_timestep_pair.json:
+        cache: false
+  policy_trex_timestep_pair_halfcheetah:
     matrix: &id005
-      approach: *id004
+      approach:
+      - pair
       agent:
       - 0
       - 1
       - 2
-    cmd: repro train-policy --params params/halfcheetah_switch_labels.yaml --approach ${item.approach}
-      --agent ${item.agent} --reward-dir models/halfcheetah/switch_labels/reward --demonstrations data/halfcheetah/demonstrations.npz
-      --out models/halfcheetah/switch_labels/policy --no-progress
+      - 3
+      - 4
+    cmd: repro train-policy --params params/halfcheetah_trex_timestep_pair.yaml --approach ${item.approach}
+      --agent ${item.agent} --reward-dir models/halfcheetah/trex_timestep_pair/reward --demonstrations
+      data/halfcheetah/demonstrations.npz --out models/halfcheetah/trex_timestep_pair/policy --no-progress
     deps:
-    - models/halfcheetah/switch_labels/reward/${item.approach}_${item.agent}.pt
+    - models/halfcheetah/trex_timestep_pair/reward
     - ../src/snake_trex/__init__.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
@@ -691,7 +921,7 @@ stages:
     - ../src/snake_trex/rl/rollout.py
     - ../src/snake_trex/rl/vec_env.py
     params:
-    - params/halfcheetah_switch_labels.yaml:
+    - params/halfcheetah_trex_timestep_pair.yaml:
       - env
       - data
       - rollout
@@ -699,13 +929,14 @@ stages:
       - policy
       - relabel
     outs:
-    - models/halfcheetah/switch_labels/policy/${item.approach}_${item.agent}
-  evaluate_switch_labels_halfcheetah:
+    - models/halfcheetah/trex_timestep_pair/policy/${item.approach}_${item.agent}
+  evaluate_trex_timestep_pair_halfcheetah:
     matrix: *id005
-    cmd: repro evaluate-policy --params params/halfcheetah_switch_labels.yaml --policy models/halfcheetah/switch_labels/policy/${item.approach}_${item.agent}
-      --out results/halfcheetah/metrics/switch_labels/${item.approach}_${item.agent}.json --curve results/halfcheetah/curves/switch_labels/${item.approach}_${item.agent}.tsv
+    cmd: repro evaluate-policy --params params/halfcheetah_trex_timestep_pair.yaml --policy models/halfcheetah/trex_timestep_pair/policy/${item.approach}_${item.agent}
+      --out results/halfcheetah/metrics/trex_timestep_pair/${item.approach}_${item.agent}.json --curve
+      results/halfcheetah/curves/trex_timestep_pair/${item.approach}_${item.agent}.tsv
     deps:
-    - models/halfcheetah/switch_labels/policy/${item.approach}_${item.agent}
+    - models/halfcheetah/trex_timestep_pair/policy/${item.approach}_${item.agent}
     - ../src/snake_trex/__init__.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
@@ -744,29 +975,32 @@ stages:
     - ../src/snake_trex/rl/rollout.py
     - ../src/snake_trex/rl/vec_env.py
     params:
-    - params/halfcheetah_switch_labels.yaml:
+    - params/halfcheetah_trex_timestep_pair.yaml:
       - env
       - rollout
       - policy
     metrics:
-    - results/halfcheetah/metrics/switch_labels/${item.approach}_${item.agent}.json:
+    - results/halfcheetah/metrics/trex_timestep_pair/${item.approach}_${item.agent}.json:
         cache: false
     plots:
-    - results/halfcheetah/curves/switch_labels/${item.approach}_${item.agent}.tsv:
+    - results/halfcheetah/curves/trex_timestep_pair/${item.approach}_${item.agent}.tsv:
         cache: false
         x: timestep
         y: ground_truth_return
-  reward_net_switch_loss_halfcheetah:
+  reward_net_trex_timestep_triplet_halfcheetah:
     matrix:
-      approach: &id006
-      - pair
+      approach:
+      - triplet
+      - naive_triplet
       seed:
       - 0
       - 1
       - 2
-    cmd: repro train-reward --params params/halfcheetah_switch_loss.yaml --approach ${item.approach} --seed
-      ${item.seed} --demonstrations data/halfcheetah/demonstrations.npz --out models/halfcheetah/switch_loss/reward/${item.approach}_${item.seed}.pt
-      --metrics results/halfcheetah/reward/switch_loss/${item.approach}_${item.seed}.json --no-progress
+      - 3
+      - 4
+    cmd: repro train-reward --params params/halfcheetah_trex_timestep_triplet.yaml --approach ${item.approach}
+      --seed ${item.seed} --demonstrations data/halfcheetah/demonstrations.npz --out models/halfcheetah/trex_timestep_triplet/reward/${item.approach}_${item.seed}.pt
+      --metrics results/halfcheetah/reward/trex_timestep_triplet/${item.approach}_${item.seed}.json --no-progress
     deps:
     - data/halfcheetah/demonstrations.npz
     - ../src/snake_trex/__init__.py
@@ -799,20 +1033,21 @@ stages:
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/ppo_config.py
     params:
-    - params/halfcheetah_switch_loss.yaml:
+    - params/halfcheetah_trex_timestep_triplet.yaml:
       - data
       - reward_net
     outs:
-    - models/halfcheetah/switch_loss/reward/${item.approach}_${item.seed}.pt
+    - models/halfcheetah/trex_timestep_triplet/reward/${item.approach}_${item.seed}.pt
     metrics:
-    - results/halfcheetah/reward/switch_loss/${item.approach}_${item.seed}.json:
+    - results/halfcheetah/reward/trex_timestep_triplet/${item.approach}_${item.seed}.json:
         cache: false
-  ranking_switch_loss_halfcheetah:
-    cmd: repro evaluate-ranking --params params/halfcheetah_switch_loss.yaml --demonstrations data/halfcheetah/demonstrations.npz
-      --reward-dir models/halfcheetah/switch_loss/reward --out results/halfcheetah/ranking/switch_loss.json
+  ranking_trex_timestep_triplet_halfcheetah:
+    cmd: repro evaluate-ranking --params params/halfcheetah_trex_timestep_triplet.yaml --demonstrations
+      data/halfcheetah/demonstrations.npz --reward-dir models/halfcheetah/trex_timestep_triplet/reward
+      --out results/halfcheetah/ranking/trex_timestep_triplet.json
     deps:
     - data/halfcheetah/demonstrations.npz
-    - models/halfcheetah/switch_loss/reward
+    - models/halfcheetah/trex_timestep_triplet/reward
     - ../src/snake_trex/__init__.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
@@ -844,25 +1079,29 @@ stages:
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/ppo_config.py
     params:
-    - params/halfcheetah_switch_loss.yaml:
+    - params/halfcheetah_trex_timestep_triplet.yaml:
       - data
       - reward_net
       - evaluation
     metrics:
-    - results/halfcheetah/ranking/switch_loss.json:
+    - results/halfcheetah/ranking/trex_timestep_triplet.json:
         cache: false
-  policy_switch_loss_halfcheetah:
-    matrix: &id007
-      approach: *id006
+  policy_trex_timestep_triplet_halfcheetah:
+    matrix: &id006
+      approach:
+      - triplet
+      - naive_triplet
       agent:
       - 0
       - 1
       - 2
-    cmd: repro train-policy --params params/halfcheetah_switch_loss.yaml --approach ${item.approach} --agent
-      ${item.agent} --reward-dir models/halfcheetah/switch_loss/reward --demonstrations data/halfcheetah/demonstrations.npz
-      --out models/halfcheetah/switch_loss/policy --no-progress
+      - 3
+      - 4
+    cmd: repro train-policy --params params/halfcheetah_trex_timestep_triplet.yaml --approach ${item.approach}
+      --agent ${item.agent} --reward-dir models/halfcheetah/trex_timestep_triplet/reward --demonstrations
+      data/halfcheetah/demonstrations.npz --out models/halfcheetah/trex_timestep_triplet/policy --no-progress
     deps:
-    - models/halfcheetah/switch_loss/reward/${item.approach}_${item.agent}.pt
+    - models/halfcheetah/trex_timestep_triplet/reward
     - ../src/snake_trex/__init__.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
@@ -909,7 +1148,7 @@ stages:
     - ../src/snake_trex/rl/rollout.py
     - ../src/snake_trex/rl/vec_env.py
     params:
-    - params/halfcheetah_switch_loss.yaml:
+    - params/halfcheetah_trex_timestep_triplet.yaml:
       - env
       - data
       - rollout
@@ -917,13 +1156,14 @@ stages:
       - policy
       - relabel
     outs:
-    - models/halfcheetah/switch_loss/policy/${item.approach}_${item.agent}
-  evaluate_switch_loss_halfcheetah:
-    matrix: *id007
-    cmd: repro evaluate-policy --params params/halfcheetah_switch_loss.yaml --policy models/halfcheetah/switch_loss/policy/${item.approach}_${item.agent}
-      --out results/halfcheetah/metrics/switch_loss/${item.approach}_${item.agent}.json --curve results/halfcheetah/curves/switch_loss/${item.approach}_${item.agent}.tsv
+    - models/halfcheetah/trex_timestep_triplet/policy/${item.approach}_${item.agent}
+  evaluate_trex_timestep_triplet_halfcheetah:
+    matrix: *id006
+    cmd: repro evaluate-policy --params params/halfcheetah_trex_timestep_triplet.yaml --policy models/halfcheetah/trex_timestep_triplet/policy/${item.approach}_${item.agent}
+      --out results/halfcheetah/metrics/trex_timestep_triplet/${item.approach}_${item.agent}.json --curve
+      results/halfcheetah/curves/trex_timestep_triplet/${item.approach}_${item.agent}.tsv
     deps:
-    - models/halfcheetah/switch_loss/policy/${item.approach}_${item.agent}
+    - models/halfcheetah/trex_timestep_triplet/policy/${item.approach}_${item.agent}
     - ../src/snake_trex/__init__.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
@@ -962,451 +1202,15 @@ stages:
     - ../src/snake_trex/rl/rollout.py
     - ../src/snake_trex/rl/vec_env.py
     params:
-    - params/halfcheetah_switch_loss.yaml:
+    - params/halfcheetah_trex_timestep_triplet.yaml:
       - env
       - rollout
       - policy
     metrics:
-    - results/halfcheetah/metrics/switch_loss/${item.approach}_${item.agent}.json:
+    - results/halfcheetah/metrics/trex_timestep_triplet/${item.approach}_${item.agent}.json:
         cache: false
     plots:
-    - results/halfcheetah/curves/switch_loss/${item.approach}_${item.agent}.tsv:
-        cache: false
-        x: timestep
-        y: ground_truth_return
-  reward_net_switch_training_halfcheetah:
-    matrix:
-      approach: &id008
-      - pair
-      seed:
-      - 0
-      - 1
-      - 2
-    cmd: repro train-reward --params params/halfcheetah_switch_training.yaml --approach ${item.approach}
-      --seed ${item.seed} --demonstrations data/halfcheetah/demonstrations.npz --out models/halfcheetah/switch_training/reward/${item.approach}_${item.seed}.pt
-      --metrics results/halfcheetah/reward/switch_training/${item.approach}_${item.seed}.json --no-progress
-    deps:
-    - data/halfcheetah/demonstrations.npz
-    - ../src/snake_trex/__init__.py
-    - ../src/snake_trex/cli.py
-    - ../src/snake_trex/commands/__init__.py
-    - ../src/snake_trex/commands/_common.py
-    - ../src/snake_trex/commands/_demonstrations.py
-    - ../src/snake_trex/commands/_metrics.py
-    - ../src/snake_trex/commands/_params.py
-    - ../src/snake_trex/commands/reward.py
-    - ../src/snake_trex/config.py
-    - ../src/snake_trex/envs/__init__.py
-    - ../src/snake_trex/envs/input_groups.py
-    - ../src/snake_trex/envs/task_ids.py
-    - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
-    - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/approaches.py
-    - ../src/snake_trex/preference/labels.py
-    - ../src/snake_trex/preference/losses.py
-    - ../src/snake_trex/preference/noise_ranking.py
-    - ../src/snake_trex/preference/prefnet.py
-    - ../src/snake_trex/preference/reward_inputs.py
-    - ../src/snake_trex/preference/subtrajectories.py
-    - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/training.py
-    - ../src/snake_trex/preference/trajectories.py
-    - ../src/snake_trex/registry.py
-    - ../src/snake_trex/rl/__init__.py
-    - ../src/snake_trex/rl/ppo_config.py
-    params:
-    - params/halfcheetah_switch_training.yaml:
-      - data
-      - reward_net
-    outs:
-    - models/halfcheetah/switch_training/reward/${item.approach}_${item.seed}.pt
-    metrics:
-    - results/halfcheetah/reward/switch_training/${item.approach}_${item.seed}.json:
-        cache: false
-  ranking_switch_training_halfcheetah:
-    cmd: repro evaluate-ranking --params params/halfcheetah_switch_training.yaml --demonstrations data/halfcheetah/demonstrations.npz
-      --reward-dir models/halfcheetah/switch_training/reward --out results/halfcheetah/ranking/switch_training.json
-    deps:
-    - data/halfcheetah/demonstrations.npz
-    - models/halfcheetah/switch_training/reward
-    - ../src/snake_trex/__init__.py
-    - ../src/snake_trex/cli.py
-    - ../src/snake_trex/commands/__init__.py
-    - ../src/snake_trex/commands/_common.py
-    - ../src/snake_trex/commands/_demonstrations.py
-    - ../src/snake_trex/commands/_metrics.py
-    - ../src/snake_trex/commands/_params.py
-    - ../src/snake_trex/commands/reward.py
-    - ../src/snake_trex/config.py
-    - ../src/snake_trex/envs/__init__.py
-    - ../src/snake_trex/envs/input_groups.py
-    - ../src/snake_trex/envs/task_ids.py
-    - ../src/snake_trex/evaluation/__init__.py
-    - ../src/snake_trex/evaluation/metrics.py
-    - ../src/snake_trex/evaluation/ranking.py
-    - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
-    - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/approaches.py
-    - ../src/snake_trex/preference/labels.py
-    - ../src/snake_trex/preference/losses.py
-    - ../src/snake_trex/preference/prefnet.py
-    - ../src/snake_trex/preference/reward_inputs.py
-    - ../src/snake_trex/preference/subtrajectories.py
-    - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/trajectories.py
-    - ../src/snake_trex/registry.py
-    - ../src/snake_trex/rl/__init__.py
-    - ../src/snake_trex/rl/ppo_config.py
-    params:
-    - params/halfcheetah_switch_training.yaml:
-      - data
-      - reward_net
-      - evaluation
-    metrics:
-    - results/halfcheetah/ranking/switch_training.json:
-        cache: false
-  policy_switch_training_halfcheetah:
-    matrix: &id009
-      approach: *id008
-      agent:
-      - 0
-      - 1
-      - 2
-    cmd: repro train-policy --params params/halfcheetah_switch_training.yaml --approach ${item.approach}
-      --agent ${item.agent} --reward-dir models/halfcheetah/switch_training/reward --demonstrations data/halfcheetah/demonstrations.npz
-      --out models/halfcheetah/switch_training/policy --no-progress
-    deps:
-    - models/halfcheetah/switch_training/reward/${item.approach}_${item.agent}.pt
-    - ../src/snake_trex/__init__.py
-    - ../src/snake_trex/cli.py
-    - ../src/snake_trex/commands/__init__.py
-    - ../src/snake_trex/commands/_common.py
-    - ../src/snake_trex/commands/_demonstrations.py
-    - ../src/snake_trex/commands/_envs.py
-    - ../src/snake_trex/commands/_params.py
-    - ../src/snake_trex/commands/rl.py
-    - ../src/snake_trex/config.py
-    - ../src/snake_trex/envs/__init__.py
-    - ../src/snake_trex/envs/curriculum.py
-    - ../src/snake_trex/envs/input_groups.py
-    - ../src/snake_trex/envs/model.py
-    - ../src/snake_trex/envs/rewards.py
-    - ../src/snake_trex/envs/snake.py
-    - ../src/snake_trex/envs/task_ids.py
-    - ../src/snake_trex/envs/tasks.py
-    - ../src/snake_trex/io.py
-    - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/approaches.py
-    - ../src/snake_trex/preference/labels.py
-    - ../src/snake_trex/preference/losses.py
-    - ../src/snake_trex/preference/noise_ranking.py
-    - ../src/snake_trex/preference/prefnet.py
-    - ../src/snake_trex/preference/relabel.py
-    - ../src/snake_trex/preference/reward_inputs.py
-    - ../src/snake_trex/preference/subtrajectories.py
-    - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/training.py
-    - ../src/snake_trex/preference/trajectories.py
-    - ../src/snake_trex/registry.py
-    - ../src/snake_trex/rl/__init__.py
-    - ../src/snake_trex/rl/actor.py
-    - ../src/snake_trex/rl/checkpoints.py
-    - ../src/snake_trex/rl/curves.py
-    - ../src/snake_trex/rl/learned_reward.py
-    - ../src/snake_trex/rl/policy.py
-    - ../src/snake_trex/rl/ppo.py
-    - ../src/snake_trex/rl/ppo_config.py
-    - ../src/snake_trex/rl/ppo_maths.py
-    - ../src/snake_trex/rl/ppo_update.py
-    - ../src/snake_trex/rl/relabel.py
-    - ../src/snake_trex/rl/reward_wrapper.py
-    - ../src/snake_trex/rl/rollout.py
-    - ../src/snake_trex/rl/vec_env.py
-    params:
-    - params/halfcheetah_switch_training.yaml:
-      - env
-      - data
-      - rollout
-      - reward_net
-      - policy
-      - relabel
-    outs:
-    - models/halfcheetah/switch_training/policy/${item.approach}_${item.agent}
-  evaluate_switch_training_halfcheetah:
-    matrix: *id009
-    cmd: repro evaluate-policy --params params/halfcheetah_switch_training.yaml --policy models/halfcheetah/switch_training/policy/${item.approach}_${item.agent}
-      --out results/halfcheetah/metrics/switch_training/${item.approach}_${item.agent}.json --curve results/halfcheetah/curves/switch_training/${item.approach}_${item.agent}.tsv
-    deps:
-    - models/halfcheetah/switch_training/policy/${item.approach}_${item.agent}
-    - ../src/snake_trex/__init__.py
-    - ../src/snake_trex/cli.py
-    - ../src/snake_trex/commands/__init__.py
-    - ../src/snake_trex/commands/_common.py
-    - ../src/snake_trex/commands/_envs.py
-    - ../src/snake_trex/commands/_metrics.py
-    - ../src/snake_trex/commands/_params.py
-    - ../src/snake_trex/commands/rl.py
-    - ../src/snake_trex/config.py
-    - ../src/snake_trex/envs/__init__.py
-    - ../src/snake_trex/envs/curriculum.py
-    - ../src/snake_trex/envs/input_groups.py
-    - ../src/snake_trex/envs/model.py
-    - ../src/snake_trex/envs/rewards.py
-    - ../src/snake_trex/envs/snake.py
-    - ../src/snake_trex/envs/task_ids.py
-    - ../src/snake_trex/envs/tasks.py
-    - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
-    - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/reward_inputs.py
-    - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/trajectories.py
-    - ../src/snake_trex/rl/__init__.py
-    - ../src/snake_trex/rl/actor.py
-    - ../src/snake_trex/rl/checkpoints.py
-    - ../src/snake_trex/rl/curves.py
-    - ../src/snake_trex/rl/learned_reward.py
-    - ../src/snake_trex/rl/policy.py
-    - ../src/snake_trex/rl/ppo.py
-    - ../src/snake_trex/rl/ppo_config.py
-    - ../src/snake_trex/rl/ppo_maths.py
-    - ../src/snake_trex/rl/ppo_update.py
-    - ../src/snake_trex/rl/reward_wrapper.py
-    - ../src/snake_trex/rl/rollout.py
-    - ../src/snake_trex/rl/vec_env.py
-    params:
-    - params/halfcheetah_switch_training.yaml:
-      - env
-      - rollout
-      - policy
-    metrics:
-    - results/halfcheetah/metrics/switch_training/${item.approach}_${item.agent}.json:
-        cache: false
-    plots:
-    - results/halfcheetah/curves/switch_training/${item.approach}_${item.agent}.tsv:
-        cache: false
-        x: timestep
-        y: ground_truth_return
-  reward_net_switch_wrapper_halfcheetah:
-    matrix:
-      approach: &id010
-      - pair
-      seed:
-      - 0
-      - 1
-      - 2
-    cmd: repro train-reward --params params/halfcheetah_switch_wrapper.yaml --approach ${item.approach}
-      --seed ${item.seed} --demonstrations data/halfcheetah/demonstrations.npz --out models/halfcheetah/switch_wrapper/reward/${item.approach}_${item.seed}.pt
-      --metrics results/halfcheetah/reward/switch_wrapper/${item.approach}_${item.seed}.json --no-progress
-    deps:
-    - data/halfcheetah/demonstrations.npz
-    - ../src/snake_trex/__init__.py
-    - ../src/snake_trex/cli.py
-    - ../src/snake_trex/commands/__init__.py
-    - ../src/snake_trex/commands/_common.py
-    - ../src/snake_trex/commands/_demonstrations.py
-    - ../src/snake_trex/commands/_metrics.py
-    - ../src/snake_trex/commands/_params.py
-    - ../src/snake_trex/commands/reward.py
-    - ../src/snake_trex/config.py
-    - ../src/snake_trex/envs/__init__.py
-    - ../src/snake_trex/envs/input_groups.py
-    - ../src/snake_trex/envs/task_ids.py
-    - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
-    - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/approaches.py
-    - ../src/snake_trex/preference/labels.py
-    - ../src/snake_trex/preference/losses.py
-    - ../src/snake_trex/preference/noise_ranking.py
-    - ../src/snake_trex/preference/prefnet.py
-    - ../src/snake_trex/preference/reward_inputs.py
-    - ../src/snake_trex/preference/subtrajectories.py
-    - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/training.py
-    - ../src/snake_trex/preference/trajectories.py
-    - ../src/snake_trex/registry.py
-    - ../src/snake_trex/rl/__init__.py
-    - ../src/snake_trex/rl/ppo_config.py
-    params:
-    - params/halfcheetah_switch_wrapper.yaml:
-      - data
-      - reward_net
-    outs:
-    - models/halfcheetah/switch_wrapper/reward/${item.approach}_${item.seed}.pt
-    metrics:
-    - results/halfcheetah/reward/switch_wrapper/${item.approach}_${item.seed}.json:
-        cache: false
-  ranking_switch_wrapper_halfcheetah:
-    cmd: repro evaluate-ranking --params params/halfcheetah_switch_wrapper.yaml --demonstrations data/halfcheetah/demonstrations.npz
-      --reward-dir models/halfcheetah/switch_wrapper/reward --out results/halfcheetah/ranking/switch_wrapper.json
-    deps:
-    - data/halfcheetah/demonstrations.npz
-    - models/halfcheetah/switch_wrapper/reward
-    - ../src/snake_trex/__init__.py
-    - ../src/snake_trex/cli.py
-    - ../src/snake_trex/commands/__init__.py
-    - ../src/snake_trex/commands/_common.py
-    - ../src/snake_trex/commands/_demonstrations.py
-    - ../src/snake_trex/commands/_metrics.py
-    - ../src/snake_trex/commands/_params.py
-    - ../src/snake_trex/commands/reward.py
-    - ../src/snake_trex/config.py
-    - ../src/snake_trex/envs/__init__.py
-    - ../src/snake_trex/envs/input_groups.py
-    - ../src/snake_trex/envs/task_ids.py
-    - ../src/snake_trex/evaluation/__init__.py
-    - ../src/snake_trex/evaluation/metrics.py
-    - ../src/snake_trex/evaluation/ranking.py
-    - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
-    - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/approaches.py
-    - ../src/snake_trex/preference/labels.py
-    - ../src/snake_trex/preference/losses.py
-    - ../src/snake_trex/preference/prefnet.py
-    - ../src/snake_trex/preference/reward_inputs.py
-    - ../src/snake_trex/preference/subtrajectories.py
-    - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/trajectories.py
-    - ../src/snake_trex/registry.py
-    - ../src/snake_trex/rl/__init__.py
-    - ../src/snake_trex/rl/ppo_config.py
-    params:
-    - params/halfcheetah_switch_wrapper.yaml:
-      - data
-      - reward_net
-      - evaluation
-    metrics:
-    - results/halfcheetah/ranking/switch_wrapper.json:
-        cache: false
-  policy_switch_wrapper_halfcheetah:
-    matrix: &id011
-      approach: *id010
-      agent:
-      - 0
-      - 1
-      - 2
-    cmd: repro train-policy --params params/halfcheetah_switch_wrapper.yaml --approach ${item.approach}
-      --agent ${item.agent} --reward-dir models/halfcheetah/switch_wrapper/reward --demonstrations data/halfcheetah/demonstrations.npz
-      --out models/halfcheetah/switch_wrapper/policy --no-progress
-    deps:
-    - models/halfcheetah/switch_wrapper/reward
-    - ../src/snake_trex/__init__.py
-    - ../src/snake_trex/cli.py
-    - ../src/snake_trex/commands/__init__.py
-    - ../src/snake_trex/commands/_common.py
-    - ../src/snake_trex/commands/_demonstrations.py
-    - ../src/snake_trex/commands/_envs.py
-    - ../src/snake_trex/commands/_params.py
-    - ../src/snake_trex/commands/rl.py
-    - ../src/snake_trex/config.py
-    - ../src/snake_trex/envs/__init__.py
-    - ../src/snake_trex/envs/curriculum.py
-    - ../src/snake_trex/envs/input_groups.py
-    - ../src/snake_trex/envs/model.py
-    - ../src/snake_trex/envs/rewards.py
-    - ../src/snake_trex/envs/snake.py
-    - ../src/snake_trex/envs/task_ids.py
-    - ../src/snake_trex/envs/tasks.py
-    - ../src/snake_trex/io.py
-    - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/approaches.py
-    - ../src/snake_trex/preference/labels.py
-    - ../src/snake_trex/preference/losses.py
-    - ../src/snake_trex/preference/noise_ranking.py
-    - ../src/snake_trex/preference/prefnet.py
-    - ../src/snake_trex/preference/relabel.py
-    - ../src/snake_trex/preference/reward_inputs.py
-    - ../src/snake_trex/preference/subtrajectories.py
-    - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/training.py
-    - ../src/snake_trex/preference/trajectories.py
-    - ../src/snake_trex/registry.py
-    - ../src/snake_trex/rl/__init__.py
-    - ../src/snake_trex/rl/actor.py
-    - ../src/snake_trex/rl/checkpoints.py
-    - ../src/snake_trex/rl/curves.py
-    - ../src/snake_trex/rl/learned_reward.py
-    - ../src/snake_trex/rl/policy.py
-    - ../src/snake_trex/rl/ppo.py
-    - ../src/snake_trex/rl/ppo_config.py
-    - ../src/snake_trex/rl/ppo_maths.py
-    - ../src/snake_trex/rl/ppo_update.py
-    - ../src/snake_trex/rl/relabel.py
-    - ../src/snake_trex/rl/reward_wrapper.py
-    - ../src/snake_trex/rl/rollout.py
-    - ../src/snake_trex/rl/vec_env.py
-    params:
-    - params/halfcheetah_switch_wrapper.yaml:
-      - env
-      - data
-      - rollout
-      - reward_net
-      - policy
-      - relabel
-    outs:
-    - models/halfcheetah/switch_wrapper/policy/${item.approach}_${item.agent}
-  evaluate_switch_wrapper_halfcheetah:
-    matrix: *id011
-    cmd: repro evaluate-policy --params params/halfcheetah_switch_wrapper.yaml --policy models/halfcheetah/switch_wrapper/policy/${item.approach}_${item.agent}
-      --out results/halfcheetah/metrics/switch_wrapper/${item.approach}_${item.agent}.json --curve results/halfcheetah/curves/switch_wrapper/${item.approach}_${item.agent}.tsv
-    deps:
-    - models/halfcheetah/switch_wrapper/policy/${item.approach}_${item.agent}
-    - ../src/snake_trex/__init__.py
-    - ../src/snake_trex/cli.py
-    - ../src/snake_trex/commands/__init__.py
-    - ../src/snake_trex/commands/_common.py
-    - ../src/snake_trex/commands/_envs.py
-    - ../src/snake_trex/commands/_metrics.py
-    - ../src/snake_trex/commands/_params.py
-    - ../src/snake_trex/commands/rl.py
-    - ../src/snake_trex/config.py
-    - ../src/snake_trex/envs/__init__.py
-    - ../src/snake_trex/envs/curriculum.py
-    - ../src/snake_trex/envs/input_groups.py
-    - ../src/snake_trex/envs/model.py
-    - ../src/snake_trex/envs/rewards.py
-    - ../src/snake_trex/envs/snake.py
-    - ../src/snake_trex/envs/task_ids.py
-    - ../src/snake_trex/envs/tasks.py
-    - ../src/snake_trex/io.py
-    - ../src/snake_trex/pipeline/__init__.py
-    - ../src/snake_trex/pipeline/provenance.py
-    - ../src/snake_trex/preference/__init__.py
-    - ../src/snake_trex/preference/reward_inputs.py
-    - ../src/snake_trex/preference/train_config.py
-    - ../src/snake_trex/preference/trajectories.py
-    - ../src/snake_trex/rl/__init__.py
-    - ../src/snake_trex/rl/actor.py
-    - ../src/snake_trex/rl/checkpoints.py
-    - ../src/snake_trex/rl/curves.py
-    - ../src/snake_trex/rl/learned_reward.py
-    - ../src/snake_trex/rl/policy.py
-    - ../src/snake_trex/rl/ppo.py
-    - ../src/snake_trex/rl/ppo_config.py
-    - ../src/snake_trex/rl/ppo_maths.py
-    - ../src/snake_trex/rl/ppo_update.py
-    - ../src/snake_trex/rl/reward_wrapper.py
-    - ../src/snake_trex/rl/rollout.py
-    - ../src/snake_trex/rl/vec_env.py
-    params:
-    - params/halfcheetah_switch_wrapper.yaml:
-      - env
-      - rollout
-      - policy
-    metrics:
-    - results/halfcheetah/metrics/switch_wrapper/${item.approach}_${item.agent}.json:
-        cache: false
-    plots:
-    - results/halfcheetah/curves/switch_wrapper/${item.approach}_${item.agent}.tsv:
+    - results/halfcheetah/curves/trex_timestep_triplet/${item.approach}_${item.agent}.tsv:
         cache: false
         x: timestep
         y: ground_truth_return
@@ -1521,7 +1325,9 @@ stages:
         y: ground_truth_return
   report_halfcheetah:
     cmd: repro calibration-report --results results --task halfcheetah --params params/halfcheetah_thesis.yaml
-      --out-dir results/halfcheetah
+      --setting trex=params/halfcheetah_trex.yaml --setting thesis=params/halfcheetah_thesis.yaml --setting
+      trex_triplet=params/halfcheetah_trex_triplet.yaml --setting trex_timestep_pair=params/halfcheetah_trex_timestep_pair.yaml
+      --setting trex_timestep_triplet=params/halfcheetah_trex_timestep_triplet.yaml --out-dir results/halfcheetah
     deps:
     - results/halfcheetah/metrics
     - results/halfcheetah/curves
@@ -1536,24 +1342,41 @@ stages:
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/intervals.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
     - ../src/snake_trex/report/__init__.py
     - ../src/snake_trex/report/calibration.py
     - ../src/snake_trex/report/calibration_files.py
+    - ../src/snake_trex/report/calibration_question.py
+    - ../src/snake_trex/report/calibration_question_render.py
     - ../src/snake_trex/report/calibration_render.py
     - ../src/snake_trex/report/calibration_summary.py
+    - ../src/snake_trex/report/profile_figure.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/curves.py
     - ../src/snake_trex/rl/ppo_config.py
     params:
-    - params/halfcheetah_thesis.yaml:
-      - data
+    - params/halfcheetah_trex.yaml: null
+    - params/halfcheetah_thesis.yaml: null
+    - params/halfcheetah_trex_triplet.yaml: null
+    - params/halfcheetah_trex_timestep_pair.yaml: null
+    - params/halfcheetah_trex_timestep_triplet.yaml: null
     outs:
     - results/halfcheetah/agents.csv:
         cache: false
     - results/halfcheetah/agents.png:
+        cache: false
+    - results/halfcheetah/profiles.png:
         cache: false
     - results/halfcheetah/section.md:
         cache: false
@@ -1745,7 +1568,7 @@ stages:
     - results/hopper/ranking/trex.json:
         cache: false
   policy_trex_hopper:
-    matrix: &id012
+    matrix: &id007
       approach:
       - trex_pair
       agent:
@@ -1815,7 +1638,7 @@ stages:
     outs:
     - models/hopper/trex/policy/${item.approach}_${item.agent}
   evaluate_trex_hopper:
-    matrix: *id012
+    matrix: *id007
     cmd: repro evaluate-policy --params params/hopper_trex.yaml --policy models/hopper/trex/policy/${item.approach}_${item.agent}
       --out results/hopper/metrics/trex/${item.approach}_${item.agent}.json --curve results/hopper/curves/trex/${item.approach}_${item.agent}.tsv
     deps:
@@ -1872,7 +1695,7 @@ stages:
         y: ground_truth_return
   reward_net_thesis_hopper:
     matrix:
-      approach: &id013
+      approach: &id008
       - pair
       - naive_triplet
       seed:
@@ -1967,8 +1790,8 @@ stages:
     - results/hopper/ranking/thesis.json:
         cache: false
   policy_thesis_hopper:
-    matrix: &id014
-      approach: *id013
+    matrix: &id009
+      approach: *id008
       agent:
       - 0
       - 1
@@ -2034,7 +1857,7 @@ stages:
     outs:
     - models/hopper/thesis/policy/${item.approach}_${item.agent}
   evaluate_thesis_hopper:
-    matrix: *id014
+    matrix: *id009
     cmd: repro evaluate-policy --params params/hopper_thesis.yaml --policy models/hopper/thesis/policy/${item.approach}_${item.agent}
       --out results/hopper/metrics/thesis/${item.approach}_${item.agent}.json --curve results/hopper/curves/thesis/${item.approach}_${item.agent}.tsv
     deps:
@@ -2086,6 +1909,677 @@ stages:
         cache: false
     plots:
     - results/hopper/curves/thesis/${item.approach}_${item.agent}.tsv:
+        cache: false
+        x: timestep
+        y: ground_truth_return
+  reward_net_trex_triplet_hopper:
+    matrix:
+      approach:
+      - trex_triplet
+      seed:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+    cmd: repro train-reward --params params/hopper_trex_triplet.yaml --approach ${item.approach} --seed
+      ${item.seed} --demonstrations data/hopper/demonstrations.npz --out models/hopper/trex_triplet/reward/${item.approach}_${item.seed}.pt
+      --metrics results/hopper/reward/trex_triplet/${item.approach}_${item.seed}.json --no-progress
+    deps:
+    - data/hopper/demonstrations.npz
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/hopper_trex_triplet.yaml:
+      - data
+      - reward_net
+    outs:
+    - models/hopper/trex_triplet/reward/${item.approach}_${item.seed}.pt
+    metrics:
+    - results/hopper/reward/trex_triplet/${item.approach}_${item.seed}.json:
+        cache: false
+  ranking_trex_triplet_hopper:
+    cmd: repro evaluate-ranking --params params/hopper_trex_triplet.yaml --demonstrations data/hopper/demonstrations.npz
+      --reward-dir models/hopper/trex_triplet/reward --out results/hopper/ranking/trex_triplet.json
+    deps:
+    - data/hopper/demonstrations.npz
+    - models/hopper/trex_triplet/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/metrics.py
+    - ../src/snake_trex/evaluation/ranking.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/hopper_trex_triplet.yaml:
+      - data
+      - reward_net
+      - evaluation
+    metrics:
+    - results/hopper/ranking/trex_triplet.json:
+        cache: false
+  policy_trex_triplet_hopper:
+    matrix: &id010
+      approach:
+      - trex_triplet
+      agent:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+    cmd: repro train-policy --params params/hopper_trex_triplet.yaml --approach ${item.approach} --agent
+      ${item.agent} --reward-dir models/hopper/trex_triplet/reward --demonstrations data/hopper/demonstrations.npz
+      --out models/hopper/trex_triplet/policy --no-progress
+    deps:
+    - models/hopper/trex_triplet/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/relabel.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/hopper_trex_triplet.yaml:
+      - env
+      - data
+      - rollout
+      - reward_net
+      - policy
+      - relabel
+    outs:
+    - models/hopper/trex_triplet/policy/${item.approach}_${item.agent}
+  evaluate_trex_triplet_hopper:
+    matrix: *id010
+    cmd: repro evaluate-policy --params params/hopper_trex_triplet.yaml --policy models/hopper/trex_triplet/policy/${item.approach}_${item.agent}
+      --out results/hopper/metrics/trex_triplet/${item.approach}_${item.agent}.json --curve results/hopper/curves/trex_triplet/${item.approach}_${item.agent}.tsv
+    deps:
+    - models/hopper/trex_triplet/policy/${item.approach}_${item.agent}
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/hopper_trex_triplet.yaml:
+      - env
+      - rollout
+      - policy
+    metrics:
+    - results/hopper/metrics/trex_triplet/${item.approach}_${item.agent}.json:
+        cache: false
+    plots:
+    - results/hopper/curves/trex_triplet/${item.approach}_${item.agent}.tsv:
+        cache: false
+        x: timestep
+        y: ground_truth_return
+  reward_net_trex_timestep_pair_hopper:
+    matrix:
+      approach:
+      - pair
+      seed:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+    cmd: repro train-reward --params params/hopper_trex_timestep_pair.yaml --approach ${item.approach}
+      --seed ${item.seed} --demonstrations data/hopper/demonstrations.npz --out models/hopper/trex_timestep_pair/reward/${item.approach}_${item.seed}.pt
+      --metrics results/hopper/reward/trex_timestep_pair/${item.approach}_${item.seed}.json --no-progress
+    deps:
+    - data/hopper/demonstrations.npz
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/hopper_trex_timestep_pair.yaml:
+      - data
+      - reward_net
+    outs:
+    - models/hopper/trex_timestep_pair/reward/${item.approach}_${item.seed}.pt
+    metrics:
+    - results/hopper/reward/trex_timestep_pair/${item.approach}_${item.seed}.json:
+        cache: false
+  ranking_trex_timestep_pair_hopper:
+    cmd: repro evaluate-ranking --params params/hopper_trex_timestep_pair.yaml --demonstrations data/hopper/demonstrations.npz
+      --reward-dir models/hopper/trex_timestep_pair/reward --out results/hopper/ranking/trex_timestep_pair.json
+    deps:
+    - data/hopper/demonstrations.npz
+    - models/hopper/trex_timestep_pair/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/metrics.py
+    - ../src/snake_trex/evaluation/ranking.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/hopper_trex_timestep_pair.yaml:
+      - data
+      - reward_net
+      - evaluation
+    metrics:
+    - results/hopper/ranking/trex_timestep_pair.json:
+        cache: false
+  policy_trex_timestep_pair_hopper:
+    matrix: &id011
+      approach:
+      - pair
+      agent:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+    cmd: repro train-policy --params params/hopper_trex_timestep_pair.yaml --approach ${item.approach}
+      --agent ${item.agent} --reward-dir models/hopper/trex_timestep_pair/reward --demonstrations data/hopper/demonstrations.npz
+      --out models/hopper/trex_timestep_pair/policy --no-progress
+    deps:
+    - models/hopper/trex_timestep_pair/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/relabel.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/hopper_trex_timestep_pair.yaml:
+      - env
+      - data
+      - rollout
+      - reward_net
+      - policy
+      - relabel
+    outs:
+    - models/hopper/trex_timestep_pair/policy/${item.approach}_${item.agent}
+  evaluate_trex_timestep_pair_hopper:
+    matrix: *id011
+    cmd: repro evaluate-policy --params params/hopper_trex_timestep_pair.yaml --policy models/hopper/trex_timestep_pair/policy/${item.approach}_${item.agent}
+      --out results/hopper/metrics/trex_timestep_pair/${item.approach}_${item.agent}.json --curve results/hopper/curves/trex_timestep_pair/${item.approach}_${item.agent}.tsv
+    deps:
+    - models/hopper/trex_timestep_pair/policy/${item.approach}_${item.agent}
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/hopper_trex_timestep_pair.yaml:
+      - env
+      - rollout
+      - policy
+    metrics:
+    - results/hopper/metrics/trex_timestep_pair/${item.approach}_${item.agent}.json:
+        cache: false
+    plots:
+    - results/hopper/curves/trex_timestep_pair/${item.approach}_${item.agent}.tsv:
+        cache: false
+        x: timestep
+        y: ground_truth_return
+  reward_net_trex_timestep_triplet_hopper:
+    matrix:
+      approach:
+      - triplet
+      - naive_triplet
+      seed:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+    cmd: repro train-reward --params params/hopper_trex_timestep_triplet.yaml --approach ${item.approach}
+      --seed ${item.seed} --demonstrations data/hopper/demonstrations.npz --out models/hopper/trex_timestep_triplet/reward/${item.approach}_${item.seed}.pt
+      --metrics results/hopper/reward/trex_timestep_triplet/${item.approach}_${item.seed}.json --no-progress
+    deps:
+    - data/hopper/demonstrations.npz
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/hopper_trex_timestep_triplet.yaml:
+      - data
+      - reward_net
+    outs:
+    - models/hopper/trex_timestep_triplet/reward/${item.approach}_${item.seed}.pt
+    metrics:
+    - results/hopper/reward/trex_timestep_triplet/${item.approach}_${item.seed}.json:
+        cache: false
+  ranking_trex_timestep_triplet_hopper:
+    cmd: repro evaluate-ranking --params params/hopper_trex_timestep_triplet.yaml --demonstrations data/hopper/demonstrations.npz
+      --reward-dir models/hopper/trex_timestep_triplet/reward --out results/hopper/ranking/trex_timestep_triplet.json
+    deps:
+    - data/hopper/demonstrations.npz
+    - models/hopper/trex_timestep_triplet/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/reward.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/metrics.py
+    - ../src/snake_trex/evaluation/ranking.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/ppo_config.py
+    params:
+    - params/hopper_trex_timestep_triplet.yaml:
+      - data
+      - reward_net
+      - evaluation
+    metrics:
+    - results/hopper/ranking/trex_timestep_triplet.json:
+        cache: false
+  policy_trex_timestep_triplet_hopper:
+    matrix: &id012
+      approach:
+      - triplet
+      - naive_triplet
+      agent:
+      - 0
+      - 1
+      - 2
+      - 3
+      - 4
+    cmd: repro train-policy --params params/hopper_trex_timestep_triplet.yaml --approach ${item.approach}
+      --agent ${item.agent} --reward-dir models/hopper/trex_timestep_triplet/reward --demonstrations data/hopper/demonstrations.npz
+      --out models/hopper/trex_timestep_triplet/policy --no-progress
+    deps:
+    - models/hopper/trex_timestep_triplet/reward
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_demonstrations.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/noise_ranking.py
+    - ../src/snake_trex/preference/prefnet.py
+    - ../src/snake_trex/preference/relabel.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/training.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/relabel.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/hopper_trex_timestep_triplet.yaml:
+      - env
+      - data
+      - rollout
+      - reward_net
+      - policy
+      - relabel
+    outs:
+    - models/hopper/trex_timestep_triplet/policy/${item.approach}_${item.agent}
+  evaluate_trex_timestep_triplet_hopper:
+    matrix: *id012
+    cmd: repro evaluate-policy --params params/hopper_trex_timestep_triplet.yaml --policy models/hopper/trex_timestep_triplet/policy/${item.approach}_${item.agent}
+      --out results/hopper/metrics/trex_timestep_triplet/${item.approach}_${item.agent}.json --curve results/hopper/curves/trex_timestep_triplet/${item.approach}_${item.agent}.tsv
+    deps:
+    - models/hopper/trex_timestep_triplet/policy/${item.approach}_${item.agent}
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_envs.py
+    - ../src/snake_trex/commands/_metrics.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/rl.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/curriculum.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/model.py
+    - ../src/snake_trex/envs/rewards.py
+    - ../src/snake_trex/envs/snake.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/envs/tasks.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/pipeline/__init__.py
+    - ../src/snake_trex/pipeline/provenance.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/actor.py
+    - ../src/snake_trex/rl/checkpoints.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/learned_reward.py
+    - ../src/snake_trex/rl/policy.py
+    - ../src/snake_trex/rl/ppo.py
+    - ../src/snake_trex/rl/ppo_config.py
+    - ../src/snake_trex/rl/ppo_maths.py
+    - ../src/snake_trex/rl/ppo_update.py
+    - ../src/snake_trex/rl/reward_wrapper.py
+    - ../src/snake_trex/rl/rollout.py
+    - ../src/snake_trex/rl/vec_env.py
+    params:
+    - params/hopper_trex_timestep_triplet.yaml:
+      - env
+      - rollout
+      - policy
+    metrics:
+    - results/hopper/metrics/trex_timestep_triplet/${item.approach}_${item.agent}.json:
+        cache: false
+    plots:
+    - results/hopper/curves/trex_timestep_triplet/${item.approach}_${item.agent}.tsv:
         cache: false
         x: timestep
         y: ground_truth_return
@@ -2199,8 +2693,10 @@ stages:
         x: timestep
         y: ground_truth_return
   report_hopper:
-    cmd: repro calibration-report --results results --task hopper --params params/hopper_thesis.yaml --out-dir
-      results/hopper
+    cmd: repro calibration-report --results results --task hopper --params params/hopper_thesis.yaml --setting
+      trex=params/hopper_trex.yaml --setting thesis=params/hopper_thesis.yaml --setting trex_triplet=params/hopper_trex_triplet.yaml
+      --setting trex_timestep_pair=params/hopper_trex_timestep_pair.yaml --setting trex_timestep_triplet=params/hopper_trex_timestep_triplet.yaml
+      --out-dir results/hopper
     deps:
     - results/hopper/metrics
     - results/hopper/curves
@@ -2215,24 +2711,41 @@ stages:
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/intervals.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
     - ../src/snake_trex/report/__init__.py
     - ../src/snake_trex/report/calibration.py
     - ../src/snake_trex/report/calibration_files.py
+    - ../src/snake_trex/report/calibration_question.py
+    - ../src/snake_trex/report/calibration_question_render.py
     - ../src/snake_trex/report/calibration_render.py
     - ../src/snake_trex/report/calibration_summary.py
+    - ../src/snake_trex/report/profile_figure.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/curves.py
     - ../src/snake_trex/rl/ppo_config.py
     params:
-    - params/hopper_thesis.yaml:
-      - data
+    - params/hopper_trex.yaml: null
+    - params/hopper_thesis.yaml: null
+    - params/hopper_trex_triplet.yaml: null
+    - params/hopper_trex_timestep_pair.yaml: null
+    - params/hopper_trex_timestep_triplet.yaml: null
     outs:
     - results/hopper/agents.csv:
         cache: false
     - results/hopper/agents.png:
+        cache: false
+    - results/hopper/profiles.png:
         cache: false
     - results/hopper/section.md:
         cache: false
@@ -2424,7 +2937,7 @@ stages:
     - results/swimmer/ranking/trex.json:
         cache: false
   policy_trex_swimmer:
-    matrix: &id015
+    matrix: &id013
       approach:
       - trex_pair
       agent:
@@ -2494,7 +3007,7 @@ stages:
     outs:
     - models/swimmer/trex/policy/${item.approach}_${item.agent}
   evaluate_trex_swimmer:
-    matrix: *id015
+    matrix: *id013
     cmd: repro evaluate-policy --params params/swimmer_trex.yaml --policy models/swimmer/trex/policy/${item.approach}_${item.agent}
       --out results/swimmer/metrics/trex/${item.approach}_${item.agent}.json --curve results/swimmer/curves/trex/${item.approach}_${item.agent}.tsv
     deps:
@@ -2551,7 +3064,7 @@ stages:
         y: ground_truth_return
   reward_net_thesis_swimmer:
     matrix:
-      approach: &id016
+      approach: &id014
       - pair
       - naive_triplet
       seed:
@@ -2646,8 +3159,8 @@ stages:
     - results/swimmer/ranking/thesis.json:
         cache: false
   policy_thesis_swimmer:
-    matrix: &id017
-      approach: *id016
+    matrix: &id015
+      approach: *id014
       agent:
       - 0
       - 1
@@ -2713,7 +3226,7 @@ stages:
     outs:
     - models/swimmer/thesis/policy/${item.approach}_${item.agent}
   evaluate_thesis_swimmer:
-    matrix: *id017
+    matrix: *id015
     cmd: repro evaluate-policy --params params/swimmer_thesis.yaml --policy models/swimmer/thesis/policy/${item.approach}_${item.agent}
       --out results/swimmer/metrics/thesis/${item.approach}_${item.agent}.json --curve results/swimmer/curves/thesis/${item.approach}_${item.agent}.tsv
     deps:
@@ -2879,7 +3392,7 @@ stages:
         y: ground_truth_return
   report_swimmer:
     cmd: repro calibration-report --results results --task swimmer --params params/swimmer_thesis.yaml
-      --out-dir results/swimmer
+      --setting trex=params/swimmer_trex.yaml --setting thesis=params/swimmer_thesis.yaml --out-dir results/swimmer
     deps:
     - results/swimmer/metrics
     - results/swimmer/curves
@@ -2894,24 +3407,38 @@ stages:
     - ../src/snake_trex/envs/__init__.py
     - ../src/snake_trex/envs/input_groups.py
     - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/intervals.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/approaches.py
+    - ../src/snake_trex/preference/labels.py
+    - ../src/snake_trex/preference/losses.py
+    - ../src/snake_trex/preference/reward_inputs.py
+    - ../src/snake_trex/preference/subtrajectories.py
     - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/preference/trajectories.py
+    - ../src/snake_trex/registry.py
     - ../src/snake_trex/report/__init__.py
     - ../src/snake_trex/report/calibration.py
     - ../src/snake_trex/report/calibration_files.py
+    - ../src/snake_trex/report/calibration_question.py
+    - ../src/snake_trex/report/calibration_question_render.py
     - ../src/snake_trex/report/calibration_render.py
     - ../src/snake_trex/report/calibration_summary.py
+    - ../src/snake_trex/report/profile_figure.py
     - ../src/snake_trex/rl/__init__.py
     - ../src/snake_trex/rl/curves.py
     - ../src/snake_trex/rl/ppo_config.py
     params:
-    - params/swimmer_thesis.yaml:
-      - data
+    - params/swimmer_trex.yaml: null
+    - params/swimmer_thesis.yaml: null
     outs:
     - results/swimmer/agents.csv:
         cache: false
     - results/swimmer/agents.png:
+        cache: false
+    - results/swimmer/profiles.png:
         cache: false
     - results/swimmer/section.md:
         cache: false
