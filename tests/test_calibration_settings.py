@@ -75,7 +75,8 @@ def test_the_pipeline_runs_every_setting_and_reports_them_with_both_protocols(ta
 
 def test_every_calibration_params_file_is_valid() -> None:
     files = sorted(p for p in PARAMS.glob("*_*.yaml"))
-    assert len(files) == 2 * (2 + len(RECIPE))
+    # HalfCheetah and Hopper: thesis, trex and issue 27's settings; Swimmer: thesis, trex
+    assert len(files) == 2 * (2 + len(RECIPE)) + 2
     for path in files:
         result = runner.invoke(app, ["params", "--base", str(path)])
         assert result.exit_code == 0, (path, result.output)

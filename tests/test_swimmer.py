@@ -269,7 +269,9 @@ def test_the_calibration_pipeline_runs_swimmer_as_the_other_tasks() -> None:
     stages = yaml.safe_load((ROOT / "calibration" / "dvc.yaml").read_text())["stages"]
     hopper = {name.removesuffix("_hopper") for name in stages if name.endswith("_hopper")}
     swimmer = {name.removesuffix("_swimmer") for name in stages if name.endswith("_swimmer")}
-    assert swimmer == hopper
+    recipe = {n for n in hopper if any(n.endswith(f"_{r}") for r in ("trex_triplet",
+              "trex_timestep_pair", "trex_timestep_triplet"))}  # fmt: skip
+    assert recipe and swimmer == hopper - recipe  # issue 27's settings: HalfCheetah, Hopper
     assert "params/swimmer_thesis.yaml" in stages["demonstrate_swimmer"]["cmd"]
     assert stages["policy_trex_swimmer"]["matrix"]["agent"] == [0, 1, 2, 3, 4]
     assert "params/swimmer_trex.yaml" in stages["policy_trex_swimmer"]["cmd"]
