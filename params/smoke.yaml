@@ -3,7 +3,7 @@
 env:
   episode_length: 100
 demonstrator:
-  total_timesteps: 16384
+  total_timesteps: 9216  # 9 checkpoints: n_train + n_test
   n_steps_total: 1024
   batch_size: 128
   n_epochs: 2
@@ -13,8 +13,8 @@ demonstrator:
 rollout:
   steps: 100
 data:
-  n_train: 10
-  n_test: 5
+  n_train: 6
+  n_test: 3
   n_sub: 10
   sub_len: 20
 reward_net:

@@ -20,7 +20,8 @@ import pytest
 
 from conftest import ROOT, tracked_files
 
-pytestmark = pytest.mark.xdist_group("calibration_dag")  # one worker makes the fixture once
+# with the study's DVC-experiment test, on the worker the snake DAG does not take
+pytestmark = pytest.mark.xdist_group("calibration_and_study")
 
 TARGETS = ("evaluate_trex_hopper@trex_pair-0", "evaluate_thesis_hopper@pair-0")
 

@@ -621,7 +621,7 @@ def test_train_reward_refuses_missing_and_bad_noise_demonstrations(tmp_path: Pat
             noise_params,
             "pair",
             ["--noise-demonstrations", str(demos)],
-            "demos.npz: 15 of 15 trajectories have no noise level",
+            "demos.npz: 9 of 9 trajectories have no noise level",  # the smoke's 6 + 3
         ),
         (
             noise_params,
@@ -743,15 +743,16 @@ def test_drex_end_to_end_noise_rollouts_then_reward_nets(tmp_path: Path) -> None
     )
     demos = _checkpoint_demonstrations(tmp_path / "demos.npz", mixed_params)
     mixed = train(mixed_params, "triplet", "mixed")
-    assert mixed["n_tuples_per_family"] == {"checkpoints": math.ceil(10 * 10 / 3), "noise": 20}
-    assert mixed["n_tuples"] == 34 + 20 and mixed["tuple_size"] == 3
+    # the smoke's 6 training demonstrations x 10 snippets, in triplets
+    assert mixed["n_tuples_per_family"] == {"checkpoints": math.ceil(6 * 10 / 3), "noise": 20}
+    assert mixed["n_tuples"] == 20 + 20 and mixed["tuple_size"] == 3
     # checkpoints: the noise file (a study pipeline passes it to every variant) is not read
     thesis = merge_overrides(settings, {"reward_net": {"demonstrations": "checkpoints"}})
     thesis_params = _params_file(tmp_path, "thesis.yaml", thesis)
     with_file = train(thesis_params, "pair", "with_file")
     out.write_bytes(b"not read")
     train(thesis_params, "pair", "without")
-    assert with_file["n_tuples_per_family"] == {"checkpoints": math.ceil(10 * 10 / 2)}
+    assert with_file["n_tuples_per_family"] == {"checkpoints": math.ceil(6 * 10 / 2)}
     assert (tmp_path / "with_file.pt").read_bytes() == (tmp_path / "without.pt").read_bytes()
 
 
