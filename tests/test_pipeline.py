@@ -228,7 +228,7 @@ def test_stages_spread_over_two_machines(smoke_repo: Path, tmp_path: Path) -> No
         assert merged.returncode == 0, merged.stderr
         machines.append(clone)
     a, b, final = machines
-    shares = {a: ["policy@pair-1", "policy@triplet-1"], b: ["policy@pair-2"]}
+    shares = {a: ["policy@pair-1"], b: ["policy@triplet-2"]}
     for machine, stages in shares.items():
         out = run(machine, "dvc", "repro", "--pull", *stages)
         assert out.returncode == 0, out.stdout[-2000:]
