@@ -37,11 +37,11 @@ smoke: $(STAMP)
 
 ## The calibration pipeline (docs/calibration.md): the chain on HalfCheetah-v5, Hopper-v5 and
 ## Swimmer-v5, T-REX's recipe beside the thesis' set-up, two stages at a time; not part of
-## `make repro`.
+## `make repro`. STAGE='*_swimmer*' runs one task (the stages matching it and their upstream).
 calibrate: $(STAMP)
 	$(BIN)/repro run-pipeline --jobs 2 --root calibration --timing results/timing.json \
-		--logs results/logs
-	cd calibration && $(CURDIR)/$(BIN)/dvc repro
+		--logs results/logs $(if $(STAGE),--stage '$(STAGE)')
+	cd calibration && $(CURDIR)/$(BIN)/dvc repro $(if $(STAGE),--glob '$(STAGE)')
 
 ## The calibration pipeline with tiny budgets (calibration/params/smoke.yaml) in a scratch copy.
 calibrate-smoke: $(STAMP)

@@ -15,7 +15,13 @@ from pathlib import Path
 
 import pytest
 
-from snake_trex.pipeline.parallel import Stop, critical_path_order, schedule, topological_order
+from snake_trex.pipeline.parallel import (
+    Stop,
+    critical_path_order,
+    schedule,
+    select_upstream,
+    topological_order,
+)
 
 GRAPH = {"a": set(), "b": {"a"}, "c": {"a"}, "d": {"b", "c"}}
 
@@ -41,6 +47,23 @@ def test_schedule_respects_dependencies_and_jobs() -> None:
     assert by["c"].start < by["b"].end and by["b"].start < by["c"].end
     with pytest.raises(ValueError, match="jobs"):
         schedule(GRAPH, _sleeper(0, []), jobs=0)
+
+
+def test_selected_stages_bring_everything_upstream_and_nothing_else() -> None:
+    graph = {
+        "demonstrate_swimmer": set(), "rollout_swimmer": {"demonstrate_swimmer"},
+        "policy_swimmer@0": {"rollout_swimmer"}, "policy_swimmer@1": {"rollout_swimmer"},
+        "demonstrate_hopper": set(), "report": {"policy_swimmer@0", "demonstrate_hopper"},
+    }  # fmt: skip
+    swimmer = {"demonstrate_swimmer", "rollout_swimmer", "policy_swimmer@0", "policy_swimmer@1"}
+    assert set(select_upstream(graph, ["*_swimmer*"])) == swimmer
+    assert set(select_upstream(graph, ["policy_swimmer"])) == swimmer  # a matrix's base name
+    assert set(select_upstream(graph, ["policy_swimmer@1"])) == swimmer - {"policy_swimmer@0"}
+    assert select_upstream(graph, ["report"]) == {
+        s: ups for s, ups in graph.items() if s != "policy_swimmer@1"
+    }
+    with pytest.raises(ValueError, match="'nothing_\\*' matches no stage"):
+        select_upstream(graph, ["*_swimmer", "nothing_*"])
 
 
 def test_ready_stages_start_by_the_longest_chain_behind_them() -> None:

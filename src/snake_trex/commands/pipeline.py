@@ -25,6 +25,13 @@ def run_pipeline(
     ),
     timing: Path = typer.Option(Path("repro/timing.json"), help="Per-stage wall times."),
     logs: Path = typer.Option(Path("repro/logs"), help="One log file per stage."),
+    stages: list[str] = typer.Option(
+        [],
+        "--stage",
+        "-s",
+        help="Only this stage and what it depends on (a name, a matrix stage's base name or "
+        "a shell pattern such as '*_swimmer*'); repeatable. Default: every stage.",
+    ),
 ) -> None:
     """Reproduce every DVC stage, up to --jobs at a time.
 
@@ -33,7 +40,8 @@ def run_pipeline(
     progress goes to the terminal, each stage's output to --logs, wall times to --timing.
     A stage already up to date takes a second. On Ctrl-C / SIGTERM / SIGHUP (a closed
     terminal) the signal is passed to the running stages, they are awaited, and a rerun
-    resumes where it stopped.
+    resumes where it stopped. With --stage, only the chosen stages and the stages upstream
+    of them run (one task of the calibration, say).
     Exit codes: 0 done, 2 a stage failed or bad input, 128 + the signal (129 SIGHUP,
     130 SIGINT, 143 SIGTERM) interrupted.
     """
@@ -42,19 +50,26 @@ def run_pipeline(
         Stop,
         dvc_launcher,
         schedule,
+        select_upstream,
         stage_graph,
         write_timing,
     )
 
     if not (root / "dvc.yaml").is_file():
         raise fail(f"--root: {root} holds no dvc.yaml")
+    graph = stage_graph(root)
+    if stages:
+        try:
+            graph = select_upstream(graph, stages)
+        except ValueError as err:
+            raise fail(f"--stage: {err} in {root / 'dvc.yaml'}") from None
     dvc = shutil.which("dvc") or str(Path(sys.executable).with_name("dvc"))
     start = time.time()
     load = os.getloadavg()
     stop = Stop()
     previous = {s: signal.signal(s, lambda n, _f: stop.set(n)) for s in INTERRUPTS}
     try:
-        runs = schedule(stage_graph(root), dvc_launcher(root, (dvc,), root / logs), jobs, stop=stop)
+        runs = schedule(graph, dvc_launcher(root, (dvc,), root / logs), jobs, stop=stop)
     finally:
         for s, handler in previous.items():
             signal.signal(s, handler)

@@ -19,6 +19,7 @@ stays consistent: the next run resumes with the unfinished stages.
 from __future__ import annotations
 
 import contextlib
+import fnmatch
 import json
 import logging
 import os
@@ -59,6 +60,32 @@ def stage_graph(root: Path) -> dict[str, set[str]]:
         return {
             stage.addressing: {up.addressing for up in graph.successors(stage)} for stage in mine
         }
+
+
+def select_upstream(
+    upstream: Mapping[str, set[str]], patterns: Sequence[str]
+) -> dict[str, set[str]]:
+    """The part of the stage graph a run of ``patterns`` needs: every stage whose name
+    matches one of the shell-style patterns (``policy_*_swimmer@*``, or a matrix stage's
+    base name, which stands for each of its items), and every stage upstream of one.
+
+    Raises ``ValueError`` naming a pattern that matches no stage.
+    """
+    chosen: set[str] = set()
+    for pattern in patterns:
+        hits = {
+            s for s in upstream if fnmatch.fnmatchcase(s, pattern) or s.split("@")[0] == pattern
+        }
+        if not hits:
+            raise ValueError(f"{pattern!r} matches no stage")
+        chosen |= hits
+    todo = list(chosen)
+    while todo:
+        for up in upstream[todo.pop()]:
+            if up not in chosen:
+                chosen.add(up)
+                todo.append(up)
+    return {s: set(upstream[s]) for s in upstream if s in chosen}
 
 
 def topological_order(upstream: Mapping[str, set[str]]) -> list[str]:
