@@ -58,9 +58,9 @@ def test_the_swimmer_files_hold_the_zoos_ppo_with_the_time_feature() -> None:
         assert demo == p.policy.model_dump(include=PPO_KEYS - {"total_timesteps"})
         assert (p.policy.gamma, p.policy.n_envs, p.policy.schedule) == (0.9999, 1, "constant")
         assert p.policy.total_timesteps == 1_000_000  # the zoo's n_timesteps 1e6
-        # the demonstrator stops early: its training checkpoints end at 150 k steps
+        # the demonstrator stops early: its training checkpoints end at 75 k steps
         d = p.demonstrator
-        assert p.data.n_train * d.checkpoint_every == 150_000
+        assert p.data.n_train * d.checkpoint_every == 75_000
         assert (p.data.n_train + p.data.n_test) * d.checkpoint_every == d.total_timesteps
     for path in sorted(CALIBRATION.glob("*_*.yaml")):
         if not path.name.startswith("swimmer_"):

@@ -24,7 +24,7 @@ env:
                            # 8 observations, as T-REX's nets did (snake_trex.envs.tasks)
 
 demonstrator:              # the zoo's PPO (as policy below) on the true reward, stopped early
-  total_timesteps: 250000  # 100 checkpoints; the training ones (first 60, <= 150 k steps)
+  total_timesteps: 250000  # 100 checkpoints; the training ones (first 30, <= 75 k steps)
                            # meant to stay well below the 1 M-step ground-truth control (the
                            # zoo's agent: 282); the run must confirm it (docs/calibration.md)
   n_steps_total: 2048      # zoo: n_steps 2048 (SB3's default) x n_envs 1 per update
@@ -61,9 +61,10 @@ noise_rollout:             # D-REX's noise roll-outs (beyond the thesis; no stag
   seed: 0
 
 data:
-  n_train: 60              # checkpoints 2.5 k .. 150 k train, 152.5 k .. 250 k test (extrapolation)
-  n_test: 40
-  n_sub: 334               # 60 x 334 sub-trajectories -> 10,020 pairs, T-REX's |D| = 10,000
+  n_train: 30              # checkpoints 2.5 k .. 75 k train, 77.5 k .. 250 k test (extrapolation);
+  n_test: 70               # 30, not 60: the declared remedy for a demonstrator that learned
+                           # faster than expected (docs/calibration.md, "Swimmer")
+  n_sub: 668               # 30 x 668 sub-trajectories -> 10,020 pairs, T-REX's |D| = 10,000
   sub_len: 50              # λ = 50 (4.1)
 
 reward_net:                # table A.3
