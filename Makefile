@@ -55,8 +55,8 @@ calibrate-smoke: $(STAMP)
 
 ## A study (docs/rl.md "Study 2", "Study 3"): queue every declared variant of
 ## studies/$(STUDY)/study.yaml as a DVC experiment and run them two at a time in the
-## background (`dvc queue status`, `dvc exp show`). STUDY=paper_scale (study 2, default)
-## or remedies (study 3). Commit first: the queue runs the checkout's code, so do not
+## background (`dvc queue status`, `dvc exp show`). STUDY=paper_scale (study 2, default),
+## remedies (study 3) or swimmer (study 4). Commit first: the queue runs the checkout's code, so do not
 ## edit src/ while it runs (or queue from a clone).
 STUDY ?= paper_scale
 study: $(STAMP)

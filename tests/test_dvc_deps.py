@@ -21,6 +21,8 @@ STUDY_STAGES = yaml.safe_load((STUDY / "dvc.yaml").read_text())["stages"]
 REMEDIES = ROOT / "studies" / "remedies"  # study 3 (issue 20)
 REMEDIES_STAGES = yaml.safe_load((REMEDIES / "dvc.yaml").read_text())["stages"]
 SWITCHES = ROOT / "studies" / "calibration_switches"  # the calibration's switch study
+SWIMMER = ROOT / "studies" / "swimmer"  # study 4 (issue 28): T-REX's recipe on Swimmer-v5
+SWIMMER_STAGES = yaml.safe_load((SWIMMER / "dvc.yaml").read_text())["stages"]
 SWITCHES_STAGES = yaml.safe_load((SWITCHES / "dvc.yaml").read_text())["stages"]
 COMMANDS = {c.name: c.callback for c in app.registered_commands}
 ALL_STAGES = (
@@ -29,6 +31,7 @@ ALL_STAGES = (
     + [(STUDY, name, spec) for name, spec in STUDY_STAGES.items()]
     + [(REMEDIES, name, spec) for name, spec in REMEDIES_STAGES.items()]
     + [(SWITCHES, name, spec) for name, spec in SWITCHES_STAGES.items()]
+    + [(SWIMMER, name, spec) for name, spec in SWIMMER_STAGES.items()]
 )
 
 
@@ -132,11 +135,11 @@ def test_every_output_lies_under_the_outputs_provenance_ignores() -> None:
     # an output elsewhere would make every later stage's record "-dirty" in a run.
     from snake_trex.pipeline.provenance import PIPELINE_OUTPUTS
 
-    # Studies 2 and 3 are not in the list: they run as DVC experiments, whose workspace differs from
-    # HEAD by design (a variant's -S params), so their records say "-dirty" and the
+    # Studies 2, 3 and 4 are not in the list: they run as DVC experiments, whose workspace
+    # differs from HEAD by design (a variant's -S params), so their records say "-dirty" and the
     # experiment's params (dvc exp show) say what differs.
     for root, name, stage in ALL_STAGES:
-        if root in (STUDY, REMEDIES):
+        if root in (STUDY, REMEDIES, SWIMMER):
             continue
         spec = stage.get("do", stage)
         for kind in ("outs", "metrics", "plots"):
@@ -149,8 +152,8 @@ def test_every_output_lies_under_the_outputs_provenance_ignores() -> None:
 
 @pytest.mark.parametrize(
     "pipeline",
-    [CALIBRATION, STUDY, REMEDIES, SWITCHES],
-    ids=["calibration", "study", "remedies", "switches"],
+    [CALIBRATION, STUDY, REMEDIES, SWITCHES, SWIMMER],
+    ids=["calibration", "study", "remedies", "switches", "swimmer"],
 )
 def test_generated_pipelines_are_what_their_generator_writes(pipeline, capsys) -> None:  # type: ignore[no-untyped-def]
     import runpy

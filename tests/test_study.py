@@ -216,8 +216,9 @@ def test_study_commands_name_a_bad_input_and_write_nothing(tmp_path: Path) -> No
     out = tmp_path / "out"
     result = runner.invoke(
         app,
-        ["study-summary", "--params", str(STUDY / "params.yaml"), "--metrics",
-         str(tmp_path / "none"), "--curves", str(tmp_path), "--out", str(out / "s.json")],
+        ["study-summary", "--criterion", "walks", "--params", str(STUDY / "params.yaml"),
+         "--metrics", str(tmp_path / "none"), "--curves", str(tmp_path), "--out",
+         str(out / "s.json")],
     )  # fmt: skip
     assert result.exit_code == 2, result.output
     assert "pair_0.json: file is missing" in result.output

@@ -30,6 +30,8 @@
 # Variants that need more than the thesis allows (within_thesis: false) can only become
 # an extension profile of their own, never the default of params.yaml.
 
+criterion: walks            # the criterion above (snake_trex.report.study.CRITERIA)
+
 scale:                      # the study's params.yaml = ../../params.yaml with these keys
   reward_net:
     approaches: [pair]

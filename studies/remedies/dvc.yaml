@@ -534,7 +534,7 @@ stages:
     - probe/attribution.csv:
         cache: false
   summary:
-    cmd: repro study-summary --metrics metrics --curves curves --out metrics/summary.json
+    cmd: repro study-summary --criterion walks --metrics metrics --curves curves --out metrics/summary.json
     deps:
     - metrics/policy
     - metrics/control
@@ -552,10 +552,12 @@ stages:
     - ../../src/snake_trex/envs/task_ids.py
     - ../../src/snake_trex/evaluation/__init__.py
     - ../../src/snake_trex/evaluation/controls.py
+    - ../../src/snake_trex/evaluation/intervals.py
     - ../../src/snake_trex/io.py
     - ../../src/snake_trex/preference/__init__.py
     - ../../src/snake_trex/preference/train_config.py
     - ../../src/snake_trex/report/__init__.py
+    - ../../src/snake_trex/report/calibration_summary.py
     - ../../src/snake_trex/report/study.py
     - ../../src/snake_trex/rl/__init__.py
     - ../../src/snake_trex/rl/curves.py

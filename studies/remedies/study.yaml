@@ -40,6 +40,8 @@
 # Every variant here needs more than the thesis allows (within_thesis: false): a winner
 # can only become an extension profile of its own, never the default of params.yaml.
 
+criterion: walks            # the criterion above (snake_trex.report.study.CRITERIA)
+
 scale:                      # the study's params.yaml = ../../params.yaml with these keys
   reward_net:
     approaches: [pair]

@@ -156,6 +156,12 @@ def rollout_noise(
         None, help="Write the checkpoint and per-trajectory noise and totals as JSON."
     ),
     progress: bool = typer.Option(True, help="Show a progress bar."),
+    last_training: bool = typer.Option(
+        False,
+        "--last-training",
+        help="Act with the last training checkpoint (the data.n_train-th by timestep), "
+        "not the last one.",
+    ),
 ) -> None:
     """D-REX's noise roll-outs (beyond the thesis): the last checkpoint, ε-greedy.
 
@@ -172,9 +178,22 @@ def rollout_noise(
     p = load_params_or_exit(params)
     from snake_trex.preference.trajectories import save_trajectories
     from snake_trex.rl.checkpoints import CheckpointFileError
-    from snake_trex.rl.noise_rollout import NoiseSchedule, last_checkpoint, rollout_noise
+    from snake_trex.rl.noise_rollout import (
+        NoiseSchedule,
+        last_checkpoint,
+        last_training_checkpoint,
+        rollout_noise,
+    )
 
-    ckpt = last_checkpoint(_checkpoints(checkpoints))
+    found = _checkpoints(checkpoints)
+    try:
+        ckpt = (
+            last_training_checkpoint(found, p.data.n_train)
+            if last_training
+            else last_checkpoint(found)
+        )
+    except ValueError as err:
+        raise fail(f"{checkpoints}: {err}") from None
     n = p.noise_rollout
     schedule = NoiseSchedule(n.levels, n.episodes_per_level)
     start = time.perf_counter()

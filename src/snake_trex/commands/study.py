@@ -41,16 +41,31 @@ def study_summary(
     metrics: Path = typer.Option(..., help="Directory holding policy/ and control/ results."),
     curves: Path = typer.Option(..., help="Directory holding policy/ and control/ curves."),
     out: Path = typer.Option(..., help="The experiment's summary JSON (a DVC metric)."),
+    criterion: str = typer.Option(
+        ..., help="The study's declared criterion (its study.yaml): walks or swims."
+    ),
+    demonstrations: Path | None = typer.Option(
+        None, help="The roll-out's summary (its true returns by checkpoint); swims needs it."
+    ),
 ) -> None:
     """The declared criterion over one experiment's agents, with its controls beside them.
 
     Agents: every approach of ``reward_net.approaches`` and agent of ``policy.agents``;
-    controls: ``ground_truth_<a>`` and ``untrained_<a>`` for the same PPO seeds.
+    controls: ``ground_truth_<a>`` and ``untrained_<a>`` for the same PPO seeds. Under
+    ``swims`` the threshold is the best true return of the first ``data.n_train``
+    demonstrations by checkpoint (``--demonstrations``).
     """
     from snake_trex.commands._params import load_params_or_exit
+    from snake_trex.report.study import criterion as named_criterion
 
+    try:
+        chosen = named_criterion(criterion)
+    except ValueError as err:
+        raise fail(f"--criterion: {err}") from None
+    if chosen.name == "swims" and demonstrations is None:
+        raise fail("--demonstrations: the swims criterion needs the roll-out's summary")
     p = load_params_or_exit(params)
-    from snake_trex.report.study import agent_row, experiment_summary, pooled_stat
+    from snake_trex.report.study import agent_row, experiment_summary, pooled_stat, swim_summary
 
     seeds = list(p.policy.agents)
     agents = {}
@@ -67,12 +82,29 @@ def study_summary(
             _evaluation(metrics / "control", name), _curve(curves / "control", name)
         )
     untrained = pooled_stat(_evaluation(metrics / "control", f"untrained_{a}") for a in seeds)
-    summary = experiment_summary(agents, truth, untrained, p.policy.min_distance)
+    if chosen.name == "swims":
+        summary = swim_summary(agents, truth, untrained, _best_training_return(demonstrations, p))
+    else:
+        summary = experiment_summary(agents, truth, untrained, p.policy.min_distance)
     write_json(out, summary)
     typer.echo(
-        f"{summary['walking']} of {summary['n_agents']} agents walk; ground truth "
-        f"{summary['gt_walking']} of {summary['gt_n_agents']} -> {out}"
+        f"{summary[chosen.count]} of {summary['n_agents']} agents {chosen.verb}; ground truth "
+        f"{summary['gt_' + chosen.count]} of {summary['gt_n_agents']} -> {out}"
     )
+
+
+def _best_training_return(path: Path, p) -> float:  # type: ignore[no-untyped-def]
+    """The best true return of the training demonstrations (the first ``data.n_train``
+    by checkpoint) in the roll-out's summary ``path``; exit 2 naming a bad file."""
+    from snake_trex.report.calibration_summary import demonstration_summary
+
+    payload = read_json(path)
+    try:
+        return demonstration_summary(
+            payload["return"], p.data.n_train, payload["timestep"]
+        ).train_best
+    except (KeyError, TypeError, ValueError) as err:
+        raise fail(f"{path}: not a roll-out's summary with returns and timesteps ({err})") from None
 
 
 def study_table(
@@ -97,19 +129,23 @@ def study_table(
     """
     from snake_trex.io import YamlError, atomic_write_text, read_yaml
     from snake_trex.report.study import (
-        MARKDOWN_COLUMNS,
         PROTOCOL_COLUMNS,
         RELABEL_COLUMNS,
         STUDY_COLUMNS,
+        SWIM_COLUMNS,
         agent_rows,
         carry_records,
+        criterion,
         experiment_records,
         markdown_table,
         noise_demonstration_summary,
+        noise_return_summary,
+        normalised_iqm,
         protocol_rows,
         record_demonstrations,
         relabel_rows,
         study_rows,
+        swim_note,
     )
 
     try:
@@ -119,6 +155,11 @@ def study_table(
     variants = declaration.get("variants")
     if not isinstance(variants, dict) or not variants:
         raise fail(f"{study}: 'variants' must be a non-empty mapping")
+    try:
+        chosen = criterion(declaration.get("criterion"))
+        stats = _statistics(declaration) if chosen.normalised_iqm else None
+    except ValueError as err:
+        raise fail(f"{study}: {err}") from None
     shown = read_json(exp_json)
     if not isinstance(shown, list):
         raise fail(f"{exp_json}: not the output of `dvc exp show --json` (a list)")
@@ -129,7 +170,7 @@ def study_table(
         if record.get("summary") is not None:  # finished here or pulled: its files must be there
             _check_experiment_files(study.parent, name, record)
         demos = _at_rev(study.parent, record.get("rev"), "metrics/demonstrations.json")
-        if demos is not None and record["params"]:
+        if demos is not None and record["params"] and chosen.snake_demonstrations:
             try:
                 record["demonstrations"] = record_demonstrations(record, demos)
             except (KeyError, TypeError, ValueError) as err:
@@ -140,21 +181,33 @@ def study_table(
             try:  # what R̂ was trained on beside (mixed) or instead of (noise) the checkpoints
                 record["demonstrations"] = {
                     **(record.get("demonstrations") or {}),
-                    **noise_demonstration_summary(
-                        rollouts["noise"], rollouts["distance"], rollouts["power_reward"]
+                    **(
+                        noise_demonstration_summary(
+                            rollouts["noise"], rollouts["distance"], rollouts["power_reward"]
+                        )
+                        if chosen.snake_demonstrations
+                        else noise_return_summary(rollouts["noise"], rollouts["return"])
                     ),
                 }
             except (KeyError, TypeError, ValueError) as err:
                 raise fail(f"{record['rev']}: {noise}: {err}") from None
     records = carry_records(records, earlier[0], variants)
-    rows = study_rows(variants, records)
+    rows = study_rows(variants, records, chosen.count)
+    if stats is not None:  # the IQM of the normalised score beside the count (swims)
+        for row in rows:
+            if row["status"] == "done":
+                row.update(normalised_iqm(records[row["variant"]]["summary"], *stats))
     agents = agent_rows(records, variants)
-    columns = ["rank", *STUDY_COLUMNS]
+    columns = ["rank", *(STUDY_COLUMNS if chosen.snake_demonstrations else SWIM_COLUMNS)]
+    table = markdown_table(rows, chosen.markdown_columns)
+    if chosen.name == "swims":
+        n = max((int(r.get("n_agents") or 0) for r in rows), default=0)
+        table += "\n" + swim_note(n) + "\n"
     texts = {
         "study.csv": _csv(rows, columns),
         "agents.csv": _csv(agents, _columns(agents)),
         "protocols.csv": _csv(protocol_rows(records, variants), list(PROTOCOL_COLUMNS)),
-        "study.md": markdown_table(rows, MARKDOWN_COLUMNS),
+        "study.md": table,
         "experiments.json": json.dumps(records, indent=2, sort_keys=True) + "\n",
     }
     done = [r["variant"] for r in rows if r["status"] == "done"]
@@ -199,6 +252,20 @@ def study_table(
     carried = [v for v in done if records[v].get("carried")]
     note = f" ({len(carried)} carried from {previous}: {', '.join(carried)})" if carried else ""
     typer.echo(f"{len(done)} of {len(rows)} variants have results{note} -> {out_dir}")
+
+
+def _statistics(declaration: dict) -> tuple[int, float, int]:
+    """The bootstrap's ``statistics`` of a study.yaml (bootstrap_reps, confidence, seed);
+    ValueError naming a missing or bad key."""
+    from snake_trex.evaluation.intervals import check_settings
+
+    stats = declaration.get("statistics")
+    keys = ("bootstrap_reps", "confidence", "seed")
+    if not isinstance(stats, dict) or set(stats) != set(keys):
+        raise ValueError(f"'statistics' must be a mapping of exactly {', '.join(keys)}")
+    reps, confidence, seed = (stats[k] for k in keys)
+    check_settings(reps, confidence, seed)
+    return reps, confidence, seed
 
 
 def _check_experiment_files(study_dir: Path, name: str, record: dict) -> None:

@@ -1,9 +1,11 @@
-"""A study's DVC pipeline and params file (issue 20: studies/paper_scale/, studies/remedies/).
+"""A study's DVC pipeline and params file (issue 20: studies/paper_scale/, studies/remedies/;
+issue 28: studies/swimmer/, on a calibration task's params).
 
-Both studies run the snake pipeline's chain (demonstrator, roll-outs, reward nets, agents,
-the untrained and ground-truth controls on the agents' seeds, the probe and the declared
-criterion's summary) in a directory of their own. A study's ``params.yaml`` is the
-repository's params.yaml with its declaration's ``scale`` keys; a variant is a DVC
+Every study runs the pipeline's chain (demonstrator, roll-outs, reward nets, agents,
+the untrained and ground-truth controls on the agents' seeds, the snake's probe and the
+declared criterion's summary) in a directory of its own. A study's ``params.yaml`` is the
+repository's params.yaml (or the file its declaration names as ``base``) with the
+declaration's ``scale`` keys; a variant is a DVC
 experiment setting keys of it (:mod:`snake_trex.pipeline.study_queue`). With
 ``noise_demonstrations`` the pipeline also rolls out D-REX's noise demonstrations
 (``repro rollout-noise``) and hands them to every reward net (read only where
@@ -50,8 +52,27 @@ def _evaluate(deps, policy: str, name: str) -> dict:  # type: ignore[no-untyped-
     }
 
 
-def study_stages(study_dir: Path, noise_demonstrations: bool = False) -> dict:
-    """The stages of a study's dvc.yaml in ``study_dir`` (paths relative to it)."""
+def study_stages(
+    study_dir: Path,
+    noise_demonstrations: bool = False,
+    *,
+    probe: bool = True,
+    noise_from_training: bool = False,
+    params: dict | None = None,
+) -> dict:
+    """The stages of a study's dvc.yaml in ``study_dir`` (paths relative to it).
+
+    The summary stage applies the criterion ``study.yaml`` names (``criterion``,
+    :data:`snake_trex.report.study.CRITERIA`); ``swims`` reads the roll-out's summary
+    (the best training demonstration). ``probe``: the snake's probe stage (its fixed behaviours are the
+    snake's). ``noise_from_training``: D-REX's roll-outs act with the last training
+    checkpoint (``--last-training``). ``params``: the study's params data; a tracked key
+    it lacks (``rollout.target_velocity`` on a Gymnasium task) is left out of the
+    stages' params, which DVC would refuse.
+    """
+    from snake_trex.report.study import criterion as named_criterion
+
+    chosen = named_criterion(read_yaml(study_dir / "study.yaml", mapping=True).get("criterion"))
 
     def deps(cmd: str) -> list[str]:
         return command_deps(cmd, study_dir)
@@ -161,13 +182,39 @@ def study_stages(study_dir: Path, noise_demonstrations: bool = False) -> dict:
             "metrics": [{f"metrics/{SUMMARY}": {"cache": False}}],
         },
     }
+    summary = out["summary"]
+    summary["cmd"] = summary["cmd"].replace(
+        "study-summary ", f"study-summary --criterion {chosen.name} "
+    )
+    if chosen.name == "swims":  # the threshold: the best training demonstration's return
+        summary["cmd"] = summary["cmd"].replace(
+            " --out ", " --demonstrations metrics/demonstrations.json --out "
+        )
+        summary["deps"] = ["metrics/demonstrations.json", *summary["deps"]]
+        summary["params"] = ["reward_net.approaches", "policy.agents", "data.n_train"]
+    if not probe:
+        del out["probe"]
     if noise_demonstrations:
-        out = _with_noise_demonstrations(out, deps)
+        out = _with_noise_demonstrations(out, deps, noise_from_training)
+    if params is not None:
+        for stage in out.values():
+            stage["params"] = [k for k in stage["params"] if _has_key(params, k)]
     return out
 
 
-def _with_noise_demonstrations(stages: dict, deps) -> dict:  # type: ignore[no-untyped-def]
-    """``stages`` with D-REX's noise roll-outs after the roll-out stage, passed to the nets."""
+def _has_key(data: dict, dotted: str) -> bool:
+    """Whether ``data`` holds the (dotted) key ``dotted``."""
+    node: object = data
+    for part in dotted.split("."):
+        if not isinstance(node, dict) or part not in node:
+            return False
+        node = node[part]
+    return True
+
+
+def _with_noise_demonstrations(stages: dict, deps, from_training: bool = False) -> dict:  # type: ignore[no-untyped-def]
+    """``stages`` with D-REX's noise roll-outs after the roll-out stage, passed to the nets
+    (of the last training checkpoint with ``from_training``)."""
     out: dict = {}
     for name, stage in stages.items():
         if name == "reward_net":
@@ -183,22 +230,35 @@ def _with_noise_demonstrations(stages: dict, deps) -> dict:  # type: ignore[no-u
         if name == "rollout":
             out["noise_rollout"] = {
                 "cmd": f"repro rollout-noise --checkpoints data/checkpoints --out {NOISE_DEMOS} "
-                "--summary metrics/noise_demonstrations.json --no-progress",
+                "--summary metrics/noise_demonstrations.json --no-progress"
+                + (" --last-training" if from_training else ""),
                 "deps": ["data/checkpoints", *deps("rollout-noise")],
-                "params": ["env", "rollout", "noise_rollout"],
+                "params": ["env", "rollout", "noise_rollout"]
+                + (["data.n_train"] if from_training else []),
                 "outs": [NOISE_DEMOS],
                 "metrics": [{"metrics/noise_demonstrations.json": {"cache": False}}],
             }
     return out
 
 
-def study_params(study_dir: Path, root: Path) -> str:
-    """The study's params.yaml text: ``root``'s params.yaml with the declaration's ``scale``."""
+def study_data(study_dir: Path, root: Path) -> dict:
+    """The study's params: ``root``'s params file the declaration names (``base``; the
+    repository's params.yaml where it names none) with its ``scale`` keys, validated
+    (:func:`snake_trex.config.parse_params`)."""
     declaration = read_yaml(study_dir / "study.yaml", mapping=True)
-    data = merge_overrides(read_yaml(root / "params.yaml", mapping=True), declaration["scale"])
-    parse_params(data, "params.yaml + study.yaml scale")
+    base = declaration.get("base", "params.yaml")
+    data = merge_overrides(read_yaml(root / base, mapping=True), declaration["scale"])
+    parse_params(data, f"{base} + study.yaml scale")
+    return data
+
+
+def study_params(study_dir: Path, root: Path) -> str:
+    """The study's params.yaml text (:func:`study_data`): ``root``'s params.yaml, or the
+    calibration task's params file the declaration names, with its ``scale``."""
+    data = study_data(study_dir, root)
+    base = read_yaml(study_dir / "study.yaml", mapping=True).get("base", "params.yaml")
     rel = study_dir.relative_to(root)
-    header = f"""# The study's baseline: ../../params.yaml with study.yaml's `scale` keys.
+    header = f"""# The study's baseline: ../../{base} with study.yaml's `scale` keys.
 # Written by {rel}/generate.py; do not edit. Variants set keys of it with
 # `dvc exp run -S` (queue_variants.py), never by editing this file.
 """

@@ -5,16 +5,26 @@ the criterion declared in ``studies/paper_scale/study.yaml`` before any run
 (:func:`experiment_summary`); the study table gathers every experiment's summary from
 ``dvc exp show --json`` (:func:`experiment_records`, :func:`study_rows`).
 
-An agent *walks* when, with its mean action (mean over ``policy.evaluation_seeds``), it
-moves at least ``policy.min_distance`` and its ground-truth return exceeds the untrained
-control's mean by more than ``K_STD`` of that control's std (its evaluation episodes
-over the same PPO seeds, pooled).
+The criterion is a named choice of the study (``criterion`` in its ``study.yaml``,
+:data:`CRITERIA`):
+
+* ``walks`` (the snake, studies 2 and 3): an agent *walks* when, with its mean action
+  (mean over ``policy.evaluation_seeds``), it moves at least ``policy.min_distance`` and
+  its ground-truth return exceeds the untrained control's mean by more than ``K_STD`` of
+  that control's std (its evaluation episodes over the same PPO seeds, pooled);
+* ``swims`` (study 4 on Swimmer-v5, docs/calibration.md): an agent *swims* when its
+  ground-truth return with the mean action is above the best training demonstration's
+  true return (:func:`swim_summary`); the table gives the IQM of the normalised score
+  beside the count (:func:`normalised_iqm`).
+
+Either way the yardstick passes when a majority of the ground-truth agents meet it.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -42,7 +52,7 @@ def agent_row(metrics: Mapping[str, Any], curve: Mapping[str, np.ndarray] | None
     return {
         "distance_mean_action": mean["distance_mean"],
         "true_return_mean_action": mean["ground_truth_return_mean"],
-        "power_reward_mean_action": mean["power_reward_mean"],
+        "power_reward_mean_action": mean.get("power_reward_mean", math.nan),  # the snake's
         "distance_sampled": sampled["distance_mean"],
         "true_return_sampled": sampled["ground_truth_return_mean"],
         "learned_return_end": tail_mean(learned),
@@ -110,6 +120,130 @@ def experiment_summary(
         "agents": {name: dict(row) for name, row in agents.items()},
         "ground_truth": {name: dict(row) for name, row in ground_truth.items()},
     }
+
+
+def swims(row: Mapping[str, float], best_demo: float) -> bool:
+    """Study 4's per-agent criterion: mean-action true return above ``best_demo``."""
+    return bool(row["true_return_mean_action"] > best_demo)
+
+
+def swim_summary(
+    agents: Mapping[str, Mapping[str, float]],
+    ground_truth: Mapping[str, Mapping[str, float]],
+    untrained: Stat,
+    best_demo: float,
+) -> dict:
+    """Study 4's criterion over one experiment's agents (``swims``; docs/calibration.md,
+    "Study 4 on Swimmer"), with the ground-truth yardstick and both controls beside them.
+
+    ``agents`` / ``ground_truth``: :func:`agent_row` by name; ``best_demo`` is the best
+    training demonstration's true return; the yardstick passes when a majority of the
+    ground-truth agents swim.
+    """
+    if not agents or not ground_truth:
+        raise ValueError("an experiment needs agents and ground-truth controls")
+    if not math.isfinite(best_demo):
+        raise ValueError(f"best training demonstration's return must be finite, got {best_demo}")
+    learned = list(agents.values())
+    truth = list(ground_truth.values())
+    gt_swimming = sum(swims(r, best_demo) for r in truth)
+    return {
+        "criterion": "swims",
+        "swimming": sum(swims(r, best_demo) for r in learned),
+        "n_agents": len(learned),
+        "mean_true_return": _mean(learned, "true_return_mean_action"),
+        "mean_distance": _mean(learned, "distance_mean_action"),
+        "mean_true_return_sampled": _mean(learned, "true_return_sampled"),
+        "mean_distance_sampled": _mean(learned, "distance_sampled"),
+        "mean_learned_return_end": _mean(learned, "learned_return_end"),
+        "gt_swimming": gt_swimming,
+        "gt_n_agents": len(truth),
+        "gt_mean_true_return": _mean(truth, "true_return_mean_action"),
+        "gt_mean_distance": _mean(truth, "distance_mean_action"),
+        "yardstick_passes": 2 * gt_swimming > len(truth),
+        "untrained_true_return_mean": untrained.mean,
+        "untrained_true_return_std": untrained.std,
+        "best_demo_true_return": best_demo,
+        "true_return_threshold": best_demo,
+        "agents": {name: dict(row) for name, row in agents.items()},
+        "ground_truth": {name: dict(row) for name, row in ground_truth.items()},
+    }
+
+
+def normalised_iqm(summary: Mapping[str, Any], reps: int, confidence: float, seed: int) -> dict:
+    """The IQM of one experiment's normalised scores (R - untrained) / (ground truth -
+    untrained), mean action, with its stratified-bootstrap interval
+    (:mod:`snake_trex.evaluation.intervals`); R is each agent's mean-action true return,
+    untrained the untrained control's pooled mean, ground truth the ground-truth agents'
+    mean. Empty (no IQM) where the ground-truth control does not beat the untrained one."""
+    from snake_trex.evaluation.intervals import iqm_intervals, normalised_scores
+
+    returns = [row["true_return_mean_action"] for row in (summary.get("agents") or {}).values()]
+    untrained = float(summary["untrained_true_return_mean"])
+    truth = float(summary["gt_mean_true_return"])
+    if not returns or not truth > untrained:
+        return {}
+    scores = normalised_scores(returns, untrained, truth)
+    (interval,) = iqm_intervals({"agents": scores}, reps, confidence, seed).values()
+    return {"iqm": interval.point, "iqm_low": interval.low, "iqm_high": interval.high}
+
+
+def noise_return_summary(noise: Sequence[float], returns: Sequence[float]) -> dict[str, float]:
+    """D-REX's noise roll-outs on a Gymnasium task: their mean and best true return and
+    Spearman's rank correlation of the ranking (less noise ranked higher) with it."""
+    from scipy.stats import spearmanr
+
+    rank = -np.asarray(noise, float)
+    r = np.asarray(returns, float)
+    if rank.size < 2 or r.shape != rank.shape:
+        raise ValueError("need at least two noise roll-outs, each with its return")
+    return {
+        "noise_demo_mean_return": float(r.mean()),
+        "noise_demo_best_return": float(r.max()),
+        "spearman_noise_return": float(spearmanr(rank, r).statistic),
+    }
+
+
+@dataclass(frozen=True)
+class Criterion:
+    """A study's declared criterion (``criterion`` in its study.yaml): the summary key of
+    its count (and ``gt_`` + it, the yardstick's), the columns of study.md, and whether
+    the table reads the snake's demonstration measures or the IQM of normalised scores."""
+
+    name: str
+    verb: str
+    count: str
+    markdown_columns: tuple[str, ...]
+    snake_demonstrations: bool
+    normalised_iqm: bool
+
+
+SWIM_MARKDOWN_COLUMNS = (
+    "rank", "variant", "status", "swimming", "n_agents", "mean_true_return", "mean_distance",
+    "mean_true_return_sampled", "mean_distance_sampled", "iqm", "iqm_low", "iqm_high",
+    "best_demo_true_return", "untrained_true_return_mean", "noise_demo_mean_return",
+    "spearman_noise_return", "gt_swimming", "gt_mean_true_return", "gt_mean_distance",
+    "yardstick_passes", "carried_from",
+)  # fmt: skip
+
+
+def criterion(name: object) -> Criterion:
+    """The criterion of :data:`CRITERIA` named ``name``; ValueError naming the choices."""
+    if not isinstance(name, str) or name not in CRITERIA:
+        raise ValueError(f"criterion: expected one of {', '.join(CRITERIA)}, got {name!r}")
+    return CRITERIA[name]
+
+
+def swim_note(n_agents: int) -> str:
+    """The sentence under study 4's table (docs/calibration.md, its yardstick)."""
+    return (
+        f"An agent swims when its mean-action true return is above the best training "
+        f"demonstration's (best_demo_true_return). {n_agents} agents per variant are too "
+        "few to order variants whose counts differ by one; iqm is the interquartile mean "
+        "of (R - untrained) / (ground truth - untrained) with its 95 % stratified-bootstrap "
+        "interval [iqm_low, iqm_high]. The study decides only where the yardstick passes "
+        "(a majority of the ground-truth agents swim)."
+    )
 
 
 def _data(entry: Mapping[str, Any]) -> Mapping[str, Any]:
@@ -283,7 +417,7 @@ def protocol_rows(records: Mapping[str, Mapping[str, Any]], variants: Iterable[s
                 if not summaries:
                     continue
                 d = [s["distance_mean"] for s in summaries]
-                pr = [s["power_reward_mean"] for s in summaries]
+                pr = [s.get("power_reward_mean", math.nan) for s in summaries]
                 rows.append({
                     "variant": variant, "initial_std": initial_std, "kind": kind,
                     "protocol": protocol, "n": len(summaries),
@@ -334,16 +468,33 @@ MARKDOWN_COLUMNS = (
 )  # fmt: skip
 """The study table's columns in study.md (study.csv has every column)."""
 
+SWIM_COLUMNS = (
+    "variant", "status", "swimming", "n_agents", "mean_true_return", "mean_distance",
+    "mean_true_return_sampled", "mean_distance_sampled", "mean_learned_return_end", "iqm",
+    "iqm_low", "iqm_high", "best_demo_true_return", "untrained_true_return_mean",
+    "untrained_true_return_std", "noise_demo_mean_return", "noise_demo_best_return",
+    "spearman_noise_return", "gt_swimming", "gt_n_agents", "gt_mean_true_return",
+    "gt_mean_distance", "yardstick_passes", "carried_from",
+)  # fmt: skip
+"""study.csv's columns under the ``swims`` criterion."""
+
+CRITERIA = {
+    "walks": Criterion("walks", "walk", "walking", MARKDOWN_COLUMNS, True, False),
+    "swims": Criterion("swims", "swim", "swimming", SWIM_MARKDOWN_COLUMNS, False, True),
+}
+"""The named criteria a study's study.yaml can declare (module docstring)."""
+
 
 def study_rows(
     variants: Mapping[str, Mapping[str, Any]],
     records: Mapping[str, Mapping[str, Any]],
+    count: str = "walking",
 ) -> list[dict]:
     """One row per declared variant, in the declared order, run or not.
 
-    Ranked by the criterion where the yardstick passes: walking agents, then mean true
-    return (mean action); a variant without a summary gets its status (``not run`` when
-    DVC has no experiment).
+    Ranked by the criterion where the yardstick passes: the agents that meet it (summary
+    key ``count``: walking, swimming), then mean true return (mean action); a variant
+    without a summary gets its status (``not run`` when DVC has no experiment).
     """
     rows = []
     for name, spec in variants.items():
@@ -357,14 +508,14 @@ def study_rows(
             row["status"] = (rec["status"] or "no result") if rec else "not run"
         else:
             row["status"] = "done"
-            row.update({c: summary.get(c) for c in STUDY_COLUMNS if c in summary})
+            row.update({c: summary.get(c) for c in (*STUDY_COLUMNS, *SWIM_COLUMNS) if c in summary})
             row.update(rec.get("demonstrations") or {})
             if rec.get("carried"):  # from an earlier session's table: its experiment's commit
                 row["carried_from"] = (rec.get("rev") or "")[:7]
         rows.append(row)
     # a result counts only where its yardstick passes (study.yaml): the others get no rank
     done = [r for r in rows if r["status"] == "done" and r.get("yardstick_passes")]
-    done.sort(key=lambda r: (-r["walking"], -r["mean_true_return"]))
+    done.sort(key=lambda r: (-r[count], -r["mean_true_return"]))
     for rank, r in enumerate(done, 1):
         r["rank"] = rank
     return rows

@@ -14,7 +14,9 @@ Its MuJoCo experiments rolled out 5 episodes at each of 20 levels ε = 0, 0.05, 
 The good policy is the demonstrator's *last* checkpoint: the thesis ranks later
 checkpoints as better (section 4.1), so the last is the best by its own assumption
 (never one chosen by its ground-truth return, which would leak the true reward into
-the labels). D-REX's own policy was behavioural cloning of the demonstrations.
+the labels). D-REX's own policy was behavioural cloning of the demonstrations. With
+``--last-training`` (study 4) it is the last *training* checkpoint instead
+(:func:`last_training_checkpoint`), so that no extrapolation checkpoint acts.
 
 A noise roll-out is a :func:`snake_trex.rl.rollout.rollout` of Λ steps at the target
 velocity of ``rollout``, with the policy's mean action or a Gaussian sample for the
@@ -158,10 +160,20 @@ def last_checkpoint(checkpoints: Sequence[Checkpoint]) -> Checkpoint:
     return max(checkpoints, key=lambda c: c.timestep)
 
 
+def last_training_checkpoint(checkpoints: Sequence[Checkpoint], n_train: int) -> Checkpoint:
+    """The last of the first ``n_train`` checkpoints by timestep: the latest policy whose
+    roll-out is a training demonstration (``data.n_train``), so that D-REX's roll-outs
+    never start from an extrapolation (test) checkpoint (study 4, docs/calibration.md)."""
+    if n_train < 1 or n_train > len(checkpoints):
+        raise ValueError(f"data.n_train = {n_train}, but there are {len(checkpoints)} checkpoints")
+    return sorted(checkpoints, key=lambda c: c.timestep)[n_train - 1]
+
+
 __all__ = [
     "EpsilonGreedyActor",
     "NoiseSchedule",
     "last_checkpoint",
+    "last_training_checkpoint",
     "noise_rollout",
     "rollout_noise",
 ]
