@@ -58,9 +58,9 @@ noise_rollout:
   episodes_per_level: 5
   seed: 0
 data:
-  n_train: 60
-  n_test: 40
-  n_sub: 334
+  n_train: 30
+  n_test: 70
+  n_sub: 668
   sub_len: 40
 reward_net:
   approaches:
