@@ -1,10 +1,12 @@
 """Write calibration/dvc.yaml and the params files of T-REX's recipe with other labels and
 tuples (docs/calibration.md).
 
-The stages' source deps come from snake_trex.pipeline.deps (every file a stage's command
-can reach), so a new module never goes missing from them. ``--check`` writes nothing and
-exits 1 if a committed file differs from what this script would write
-(tests/test_dvc_deps.py runs it).
+A setting's stages (reward nets, ranking, agents, evaluation) and a task's report stage
+are snake_trex.pipeline.calibration_stages', shared with the switch study
+(studies/calibration_switches/generate.py). The stages' source deps come from
+snake_trex.pipeline.deps (every file a stage's command can reach), so a new module never
+goes missing from them. ``--check`` writes nothing and exits 1 if a committed file
+differs from what this script would write (tests/test_dvc_deps.py runs it).
 
     python calibration/generate.py [--check]
 """
@@ -19,6 +21,7 @@ from pathlib import Path
 import yaml
 
 from snake_trex.config import merge_overrides, parse_params, read_yaml
+from snake_trex.pipeline.calibration_stages import report_stage, setting_stages
 from snake_trex.pipeline.deps import command_deps
 from snake_trex.pipeline.generated import stages_yaml, write_or_check
 
@@ -104,76 +107,17 @@ def stages() -> dict:
                 )
             )
         for setting, pfile, matrix in settings:
-            out[f"reward_net_{setting}_{t}"] = {
-                "matrix": matrix,
-                "cmd": f"repro train-reward --params {pfile} --approach ${{item.approach}} --seed ${{item.seed}} "
-                f"--demonstrations data/{t}/demonstrations.npz "
-                f"--out models/{t}/{setting}/reward/${{item.approach}}_${{item.seed}}.pt "
-                f"--metrics results/{t}/reward/{setting}/${{item.approach}}_${{item.seed}}.json --no-progress",
-                "deps": [f"data/{t}/demonstrations.npz", *deps("train-reward")],
-                "params": [{pfile: ["data", "reward_net"]}],
-                "outs": [f"models/{t}/{setting}/reward/${{item.approach}}_${{item.seed}}.pt"],
-                "metrics": [
-                    {
-                        f"results/{t}/reward/{setting}/${{item.approach}}_${{item.seed}}.json": {
-                            "cache": False
-                        }
-                    }
-                ],
-            }
-            out[f"ranking_{setting}_{t}"] = {
-                "cmd": f"repro evaluate-ranking --params {pfile} --demonstrations data/{t}/demonstrations.npz "
-                f"--reward-dir models/{t}/{setting}/reward --out results/{t}/ranking/{setting}.json",
-                "deps": [
-                    f"data/{t}/demonstrations.npz",
-                    f"models/{t}/{setting}/reward",
-                    *deps("evaluate-ranking"),
-                ],
-                "params": [{pfile: ["data", "reward_net", "evaluation"]}],
-                "metrics": [{f"results/{t}/ranking/{setting}.json": {"cache": False}}],
-            }
-            if setting in ENSEMBLES:
+            ensemble = setting in ENSEMBLES
+            # which lists the matrices share decides dvc.yaml's YAML aliases (&id)
+            if ensemble:
                 pm = {"approach": list(matrix["approach"]), "agent": [0, 1, 2, 3, 4]}
-                net_dep = f"models/{t}/{setting}/reward"  # every agent trains on the ensemble
             else:
                 pm = {"approach": matrix["approach"], "agent": [0, 1, 2]}
-                net_dep = f"models/{t}/{setting}/reward/${{item.approach}}_${{item.agent}}.pt"  # agent a: net a
-            out[f"policy_{setting}_{t}"] = {
-                "matrix": pm,
-                "cmd": f"repro train-policy --params {pfile} --approach ${{item.approach}} --agent ${{item.agent}} "
-                f"--reward-dir models/{t}/{setting}/reward --demonstrations data/{t}/demonstrations.npz "
-                f"--out models/{t}/{setting}/policy --no-progress",
-                "deps": [net_dep, *deps("train-policy")],
-                "params": [{pfile: ["env", "data", "rollout", "reward_net", "policy", "relabel"]}],
-                "outs": [f"models/{t}/{setting}/policy/${{item.approach}}_${{item.agent}}"],
-            }
-            out[f"evaluate_{setting}_{t}"] = {
-                "matrix": pm,
-                "cmd": f"repro evaluate-policy --params {pfile} --policy models/{t}/{setting}/policy/${{item.approach}}_${{item.agent}} "
-                f"--out results/{t}/metrics/{setting}/${{item.approach}}_${{item.agent}}.json "
-                f"--curve results/{t}/curves/{setting}/${{item.approach}}_${{item.agent}}.tsv",
-                "deps": [
-                    f"models/{t}/{setting}/policy/${{item.approach}}_${{item.agent}}",
-                    *deps("evaluate-policy"),
-                ],
-                "params": [{pfile: ["env", "rollout", "policy"]}],
-                "metrics": [
-                    {
-                        f"results/{t}/metrics/{setting}/${{item.approach}}_${{item.agent}}.json": {
-                            "cache": False
-                        }
-                    }
-                ],
-                "plots": [
-                    {
-                        f"results/{t}/curves/{setting}/${{item.approach}}_${{item.agent}}.tsv": {
-                            "cache": False,
-                            "x": "timestep",
-                            "y": "ground_truth_return",
-                        }
-                    }
-                ],
-            }
+            out.update(
+                setting_stages(
+                    HERE, t, setting, pfile, f"data/{t}/demonstrations.npz", matrix, pm, ensemble
+                )
+            )
         out[f"control_{t}"] = {
             "matrix": {"kind": ["untrained", "ground_truth"]},
             "cmd": f"repro train-control --params {th} --kind ${{item.kind}} --out models/{t}/control --no-progress",
@@ -198,26 +142,10 @@ def stages() -> dict:
                 }
             ],
         }
-        declared = " ".join(f"--setting {setting}={pfile}" for setting, pfile, _ in settings)
-        out[f"report_{t}"] = {
-            "cmd": f"repro calibration-report --results results --task {t} --params {th} {declared} --out-dir results/{t}",
-            "deps": [
-                f"results/{t}/metrics",
-                f"results/{t}/curves",
-                f"results/{t}/ranking",
-                *deps("calibration-report"),
-            ],
-            # every value of a setting's file: its recipe is its params up to the approaches
-            # and the loss (snake_trex.report.calibration_question)
-            "params": [{pfile: None} for _, pfile, _ in settings],
-            "outs": [
-                {f"results/{t}/agents.csv": {"cache": False}},
-                {f"results/{t}/agents.png": {"cache": False}},
-                {f"results/{t}/profiles.png": {"cache": False}},
-                {f"results/{t}/section.md": {"cache": False}},
-            ],
-            "metrics": [{f"results/{t}/summary.json": {"cache": False}}],
-        }
+        # every value of a setting's file: its recipe is its params up to the approaches
+        # and the loss (snake_trex.report.calibration_question)
+        params = [{pfile: None} for _, pfile, _ in settings]
+        out[f"report_{t}"] = report_stage(HERE, t, th, [(s, p) for s, p, _ in settings], params)
 
     out["results"] = {
         "cmd": "repro calibration-page "

@@ -2,9 +2,10 @@
 
 The switch settings of issue 19 as they ran in calibration/dvc.yaml at 4113f5a (the same
 stages, commands and params), on the calibration's demonstrations and controls, which
-they read from ../../calibration/. The stages' source deps come from
-snake_trex.pipeline.deps. ``--check`` writes nothing and exits 1 if a committed file
-differs from what this script would write (tests/test_dvc_deps.py runs it).
+they read from ../../calibration/: the stages are snake_trex.pipeline.calibration_stages',
+as calibration/generate.py's. The stages' source deps come from snake_trex.pipeline.deps.
+``--check`` writes nothing and exits 1 if a committed file differs from what this script
+would write (tests/test_dvc_deps.py runs it).
 
     python studies/calibration_switches/generate.py [--check]
 """
@@ -19,17 +20,13 @@ from pathlib import Path
 import yaml
 
 from snake_trex.config import merge_overrides, parse_params, read_yaml
-from snake_trex.pipeline.deps import command_deps
+from snake_trex.pipeline.calibration_stages import report_stage, setting_stages
 from snake_trex.pipeline.generated import stages_yaml, write_or_check
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 CALIBRATION = "../../calibration"
 """The calibration pipeline's directory, relative to this one."""
-
-
-def deps(cmd: str) -> list[str]:
-    return command_deps(cmd, HERE)
 
 
 def switch_data(task: str, switch: str) -> dict:
@@ -67,96 +64,26 @@ def stages(task: str, switches: list[str]) -> dict:
         approaches = list(data["reward_net"]["approaches"])
         seeds, agents = list(data["reward_net"]["seeds"]), list(data["policy"]["agents"])
         settings.append((setting, pfile))
-        out[f"reward_net_{setting}_{t}"] = {
-            "matrix": {"approach": approaches, "seed": seeds},
-            "cmd": f"repro train-reward --params {pfile} --approach ${{item.approach}} --seed ${{item.seed}} "
-            f"--demonstrations {demos} "
-            f"--out models/{t}/{setting}/reward/${{item.approach}}_${{item.seed}}.pt "
-            f"--metrics results/{t}/reward/{setting}/${{item.approach}}_${{item.seed}}.json --no-progress",
-            "deps": [demos, *deps("train-reward")],
-            "params": [{pfile: ["data", "reward_net"]}],
-            "outs": [f"models/{t}/{setting}/reward/${{item.approach}}_${{item.seed}}.pt"],
-            "metrics": [
-                {
-                    f"results/{t}/reward/{setting}/${{item.approach}}_${{item.seed}}.json": {
-                        "cache": False
-                    }
-                }
-            ],
-        }
-        out[f"ranking_{setting}_{t}"] = {
-            "cmd": f"repro evaluate-ranking --params {pfile} --demonstrations {demos} "
-            f"--reward-dir models/{t}/{setting}/reward --out results/{t}/ranking/{setting}.json",
-            "deps": [demos, f"models/{t}/{setting}/reward", *deps("evaluate-ranking")],
-            "params": [{pfile: ["data", "reward_net", "evaluation"]}],
-            "metrics": [{f"results/{t}/ranking/{setting}.json": {"cache": False}}],
-        }
         pm = {"approach": approaches, "agent": agents}
-        if data["policy"]["reward_ensemble"] == "single":  # agent a: net a
-            net_dep = f"models/{t}/{setting}/reward/${{item.approach}}_${{item.agent}}.pt"
-        else:  # the mean of the approach's nets
-            net_dep = f"models/{t}/{setting}/reward"
-        out[f"policy_{setting}_{t}"] = {
-            "matrix": pm,
-            "cmd": f"repro train-policy --params {pfile} --approach ${{item.approach}} --agent ${{item.agent}} "
-            f"--reward-dir models/{t}/{setting}/reward --demonstrations {demos} "
-            f"--out models/{t}/{setting}/policy --no-progress",
-            "deps": [net_dep, *deps("train-policy")],
-            "params": [{pfile: ["env", "data", "rollout", "reward_net", "policy", "relabel"]}],
-            "outs": [f"models/{t}/{setting}/policy/${{item.approach}}_${{item.agent}}"],
-        }
-        out[f"evaluate_{setting}_{t}"] = {
-            "matrix": pm,
-            "cmd": f"repro evaluate-policy --params {pfile} --policy models/{t}/{setting}/policy/${{item.approach}}_${{item.agent}} "
-            f"--out results/{t}/metrics/{setting}/${{item.approach}}_${{item.agent}}.json "
-            f"--curve results/{t}/curves/{setting}/${{item.approach}}_${{item.agent}}.tsv",
-            "deps": [
-                f"models/{t}/{setting}/policy/${{item.approach}}_${{item.agent}}",
-                *deps("evaluate-policy"),
-            ],
-            "params": [{pfile: ["env", "rollout", "policy"]}],
-            "metrics": [
-                {
-                    f"results/{t}/metrics/{setting}/${{item.approach}}_${{item.agent}}.json": {
-                        "cache": False
-                    }
-                }
-            ],
-            "plots": [
-                {
-                    f"results/{t}/curves/{setting}/${{item.approach}}_${{item.agent}}.tsv": {
-                        "cache": False,
-                        "x": "timestep",
-                        "y": "ground_truth_return",
-                    }
-                }
-            ],
-        }
-    declared = " ".join(f"--setting {s}={p}" for s, p in settings)
-    out[f"report_{t}"] = {
-        "cmd": f"repro calibration-report --results results --task {t} --params {base} {declared} "
-        f"--references {references} --out-dir results/{t}",
-        "deps": [
-            f"results/{t}/metrics",
-            f"results/{t}/curves",
-            f"results/{t}/ranking",
-            f"{references}/metrics/demonstrations.json",
-            f"{references}/metrics/control",
-            *deps("calibration-report"),
-        ],
-        # the report's own keys of the base, every value of a switch's file (its recipe)
-        "params": [
-            {base: ["data", "statistics", "policy.table_protocol"]},
-            *({p: None} for _, p in settings),
-        ],
-        "outs": [
-            {f"results/{t}/agents.csv": {"cache": False}},
-            {f"results/{t}/agents.png": {"cache": False}},
-            {f"results/{t}/profiles.png": {"cache": False}},
-            {f"results/{t}/section.md": {"cache": False}},
-        ],
-        "metrics": [{f"results/{t}/summary.json": {"cache": False}}],
-    }
+        ensemble = data["policy"]["reward_ensemble"] != "single"  # else agent a: net a
+        out.update(
+            setting_stages(
+                HERE,
+                t,
+                setting,
+                pfile,
+                demos,
+                {"approach": approaches, "seed": seeds},
+                pm,
+                ensemble,
+            )
+        )
+    # the report's own keys of the base, every value of a switch's file (its recipe)
+    params = [
+        {base: ["data", "statistics", "policy.table_protocol"]},
+        *({p: None} for _, p in settings),
+    ]
+    out[f"report_{t}"] = report_stage(HERE, t, base, settings, params, references)
     return out
 
 
