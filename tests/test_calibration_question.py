@@ -221,6 +221,58 @@ def test_the_rendered_answer_says_where_the_agents_are_too_few() -> None:
     assert '"not_run": [3, 4]' in summary
 
 
+def _tables(text: str) -> list[list[str]]:
+    """The Markdown tables of ``text`` (its paragraphs that start with ``|``), as lines."""
+    return [block.split("\n") for block in text.split("\n\n") if block.startswith("|")]
+
+
+def test_the_answer_s_tables_are_written_byte_for_byte() -> None:
+    # one recipe, one label rule: a pair arm, a triplet arm and an incomplete naive one;
+    # without a ground-truth control no cell holds a bootstrap's number
+    names = ("trex_timestep_pair", "trex_timestep_triplet")
+    a = answer(
+        arms([p for p in PLANS if p.name in names], [r for r in ROWS if r.setting in names]),
+        {"untrained": CONTROLS["untrained"]},
+        BEST_DEMO,
+        [RankingRow("trex_timestep_pair", "pair", 5, 0.9, 0.5, 0.2, 0.95, 0.8, 0.85, 0.4)],
+        BOOT,
+        "mean_action",
+    )
+    none = "n/a | no normalisation: the ground_truth control is not run |"
+    assert _tables("\n".join(render_question(TASK, a))) == [
+        [
+            "| recipe | setting | approach | labels | loss | agents | above best (mean action) "
+            "| above best (sampled) | IQM mean action [95 % CI] | IQM sampled [95 % CI] "
+            "| NDCG train | NDCG test | Spearman train | Spearman test | Kendall train "
+            "| Kendall test |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+            "| trex | trex_timestep_pair | pair | the thesis' (timestep) | bradley_terry | 5 "
+            "| 3 of 5 | 1 of 5 | no scale | no scale | 0.95 | 0.80 | 0.90 | 0.50 | 0.85 | 0.40 |",
+            "| trex | trex_timestep_triplet | triplet | the thesis' (timestep) | plackett_luce "
+            "| 5 | 2 of 5 | 1 of 5 | no scale | no scale | n/a | n/a | n/a | n/a | n/a | n/a |",
+            "| trex | trex_timestep_triplet | naive_triplet | the thesis' (timestep) "
+            "| plackett_luce | 3 of 5 run | 1 of 3 | 1 of 3 | no scale | no scale | n/a | n/a "
+            "| n/a | n/a | n/a | n/a |",
+        ],
+        [
+            "| recipe | labels | X | Y | P(X > Y) [95 % CI] | reading |",
+            "|---|---|---|---|---|---|",
+            "| trex | the thesis' (timestep) | trex_timestep_triplet/triplet "
+            f"| trex_timestep_pair/pair | {none}",
+            "| trex | the thesis' (timestep) | trex_timestep_triplet/naive_triplet "
+            f"| trex_timestep_pair/pair | {none}",
+        ],
+        [
+            "| recipe | X | Y | P(X > Y) [95 % CI] | reading |",
+            "|---|---|---|---|---|",
+            f"| trex | trex_timestep_pair/pair | trex_timestep_triplet/triplet | {none}",
+            f"| trex | trex_timestep_pair/pair | trex_timestep_triplet/naive_triplet | {none}",
+            "| trex | trex_timestep_triplet/triplet | trex_timestep_triplet/naive_triplet "
+            f"| {none}",
+        ],
+    ]
+
+
 # --------------------------------------------------------------------- the command
 
 

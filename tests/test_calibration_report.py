@@ -15,9 +15,10 @@ from snake_trex.cli import app
 from snake_trex.commands.calibration import OUTPUTS
 from snake_trex.config import merge_overrides, read_yaml
 from snake_trex.report.calibration_files import load_task
-from snake_trex.report.calibration_render import CSV_COLUMNS
+from snake_trex.report.calibration_render import CSV_COLUMNS, render_ranking
 from snake_trex.report.calibration_summary import (
     AgentRow,
+    RankingRow,
     demonstration_summary,
     goal_verdict,
     learned_return_end,
@@ -384,6 +385,35 @@ def test_the_report_renders_the_ranking_files(tmp_path: Path, params: Path) -> N
     result = _run(results, params, tmp_path / "out2")
     assert result.exit_code == 2 and "trex.json" in result.output
     assert not (tmp_path / "out2").exists()
+
+
+def test_the_section_s_tables_are_written_byte_for_byte(tmp_path: Path, params: Path) -> None:
+    out = tmp_path / "out"
+    assert _run(make_results(tmp_path), params, out).exit_code == 0
+    blocks = (out / "section.md").read_text().split("\n\n")
+    tables = [block.split("\n") for block in blocks if block.startswith("|")]
+    assert tables[0] == [  # the agents' (the question's: test_calibration_question.py)
+        "| setting | approach | agent | true return (mean action) | true return (sampled) "
+        "| x distance (mean action) | x distance (sampled) | learned return (end) |",
+        "|---|---|---|---|---|---|---|---|",
+        "| trex | pair | 0 | 50.00 | 49.00 | 5.00 | 4.90 | 6.50 |",
+        "| trex | pair | 1 | 45.00 | 44.00 | 4.50 | 4.40 | 106.50 |",
+        "| trex | pair | 2 | 41.00 | 40.00 | 4.10 | 4.00 | 206.50 |",
+        "| trex | pair | 3 | 10.00 | 9.00 | 1.00 | 0.90 | 306.50 |",
+        "| trex | pair | 4 | 0.00 | -1.00 | 0.00 | -0.10 | 406.50 |",
+        "| thesis | pair | 0 | 1.00 | 0.00 | 0.10 | 0.00 | 6.50 |",
+        "| thesis | pair | 1 | 2.00 | 1.00 | 0.20 | 0.10 | 106.50 |",
+    ]
+    rows = [
+        RankingRow("trex", "pair", 2, 1.0, math.nan, 0.25),
+        RankingRow("x", "y", 1, -1.0, 1.0, 0.0),
+    ]
+    assert render_ranking(rows)[-4:] == [  # a NaN mean is an empty cell
+        "| setting | approach | nets | Spearman train | Spearman test | test above best train |",
+        "|---|---|---|---|---|---|",
+        "| trex | pair | 2 | 1.00 |  | 0.25 |",
+        "| x | y | 1 | -1.00 | 1.00 | 0.00 |",
+    ]
 
 
 def test_the_page_holds_every_section_and_bad_sections_exit_2(tmp_path: Path) -> None:

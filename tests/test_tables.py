@@ -25,6 +25,7 @@ from snake_trex.report.tables import (
     decimals_of,
     parse_cell,
     read_table_csv,
+    table_to_markdown,
     write_table,
 )
 
@@ -125,6 +126,24 @@ def test_write_then_read_roundtrip_full_precision(tmp_path: Path) -> None:
     write_table(table.with_cell("Mean", "Pairnet", 0.5), csv_path, md_path)
     assert read_table_csv(csv_path).get("Mean", "Pairnet") == 0.5
     assert sorted(p.name for p in csv_path.parent.iterdir()) == ["table_5_5.csv", "table_5_5.md"]
+
+
+def test_markdown_is_written_byte_for_byte() -> None:
+    table = Table(
+        "table_5_5",
+        list(TABLE_SPECS["table_5_5"].columns),
+        [("Mean", [200.0, 1 / 3, math.pi / 4, None]), ("Span", [200.0, 0.1, 0.2, 0.3])],
+    )
+    assert table_to_markdown(table, {"git_commit": "abc"}) == (
+        "# table_5_5: Pearson scores, predictions vs ground truth\n"
+        "\n"
+        "Provenance: git_commit=abc\n"
+        "\n"
+        "| Row | Number of trajectories | Pairnet | Tripletnet | NaiveTripletnet |\n"
+        "|---|---|---|---|---|\n"
+        "| Mean | 200 | 0.3333 | 0.7854 | - |\n"
+        "| Span | 200 | 0.1000 | 0.2000 | 0.3000 |\n"
+    )
 
 
 def test_write_is_atomic_on_failure(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:

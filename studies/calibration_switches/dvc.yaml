@@ -920,6 +920,7 @@ stages:
     - ../../src/snake_trex/report/calibration_question_render.py
     - ../../src/snake_trex/report/calibration_render.py
     - ../../src/snake_trex/report/calibration_summary.py
+    - ../../src/snake_trex/report/markdown.py
     - ../../src/snake_trex/report/profile_figure.py
     - ../../src/snake_trex/rl/__init__.py
     - ../../src/snake_trex/rl/curves.py

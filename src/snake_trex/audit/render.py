@@ -7,6 +7,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from snake_trex.audit.results import AuditResult, ComparisonReport
+from snake_trex.report.markdown import markdown_table
 
 # =========================================================================== rendering
 
@@ -20,9 +21,7 @@ def _md_escape(text: str) -> str:
 
 
 def _md_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> list[str]:
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(_md_escape(c) for c in r) + " |" for r in rows]
-    return lines
+    return markdown_table(header, ([_md_escape(c) for c in r] for r in rows))
 
 
 def provenance_lines(report: ComparisonReport) -> list[str]:

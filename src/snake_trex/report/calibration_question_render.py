@@ -9,6 +9,7 @@ import math
 
 from snake_trex.evaluation.intervals import Interval
 from snake_trex.report.calibration_question import PROTOCOLS, Answer, Arm, Comparison, trimmed
+from snake_trex.report.markdown import markdown_table
 
 LABEL_RULES = {
     "timestep": "the thesis' (timestep)",
@@ -157,7 +158,7 @@ def render_question(task: str, answer: Answer) -> list[str]:
         "Kendall train",
         "Kendall test",
     )
-    lines += ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    table = []
     for arm in answer.arms:
         n_run = len(arm.declared) - len(arm.missing)
         above = [
@@ -191,7 +192,8 @@ def render_question(task: str, answer: Answer) -> list[str]:
             *(_iqm_cell(answer, arm, p) for p in PROTOCOLS),
             *metrics,
         ]
-        lines.append("| " + " | ".join(cells) + " |")
+        table.append(cells)
+    lines += markdown_table(header, table)
     lines += [
         "",
         f"Probability of improvement P(X > Y): the probability that an agent of arm X has "
@@ -204,24 +206,29 @@ def render_question(task: str, answer: Answer) -> list[str]:
         "",
     ]
     if answer.headline:
-        lines += [
-            f"| recipe | labels | X | Y | P(X > Y) [{level} CI] | reading |",
-            "|---|---|---|---|---|---|",
-        ]
-        for c in answer.headline:
-            labels = LABEL_RULES.get(str(c.labels), str(c.labels))
-            lines.append(f"| {c.recipe} | {labels} | {c.x} | {c.y} | {_poi(c)} | {_reading(c)} |")
+        lines += markdown_table(
+            ("recipe", "labels", "X", "Y", f"P(X > Y) [{level} CI]", "reading"),
+            (
+                [
+                    c.recipe,
+                    LABEL_RULES.get(str(c.labels), str(c.labels)),
+                    c.x,
+                    c.y,
+                    _poi(c),
+                    _reading(c),
+                ]
+                for c in answer.headline
+            ),
+        )
         lines += ["", _tally(answer.headline, "comparisons of Triplet over Pair", level)]
     else:
         lines.append("No recipe has a triplet and a pair arm under one label rule.")
     lines += ["", "Every two arms of a recipe:", ""]
     if answer.pairwise:
-        lines += [
-            f"| recipe | X | Y | P(X > Y) [{level} CI] | reading |",
-            "|---|---|---|---|---|",
-        ]
-        for c in answer.pairwise:
-            lines.append(f"| {c.recipe} | {c.x} | {c.y} | {_poi(c)} | {_reading(c)} |")
+        lines += markdown_table(
+            ("recipe", "X", "Y", f"P(X > Y) [{level} CI]", "reading"),
+            ([c.recipe, c.x, c.y, _poi(c), _reading(c)] for c in answer.pairwise),
+        )
         lines += ["", _tally(answer.pairwise, "comparisons between two arms", level)]
     else:
         lines.append("No recipe has two arms.")

@@ -18,6 +18,7 @@ from snake_trex.report.calibration_summary import (
     RankingRow,
     setting_key,
 )
+from snake_trex.report.markdown import markdown_table
 
 CSV_COLUMNS = (
     "task",
@@ -108,9 +109,8 @@ def render_section(
         "x distance (sampled)",
         "learned return (end)",
     )
-    lines += ["", "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    for r in rows:
-        cells = [
+    cells = [
+        [
             r.setting,
             r.approach,
             str(r.agent),
@@ -125,8 +125,9 @@ def render_section(
                 )
             ),
         ]
-        lines.append("| " + " | ".join(cells) + " |")
-    lines.append("")
+        for r in rows
+    ]
+    lines += ["", *markdown_table(header, cells), ""]
     lines += [f"- {verdict_sentence(verdicts[s])}" for s in sorted(verdicts, key=setting_key)]
     return "\n".join(lines) + "\n"
 
@@ -141,15 +142,25 @@ def render_ranking(rows: Sequence[RankingRow]) -> list[str]:
         "and on the extrapolation demonstrations, and the fraction of extrapolation "
         "demonstrations that ĝ scores above the best training one.",
         "",
-        "| setting | approach | nets | Spearman train | Spearman test | test above best train |",
-        "|---|---|---|---|---|---|",
     ]
-    for r in rows:
-        lines.append(
-            f"| {r.setting} | {r.approach} | {r.n_nets} | {_fmt(r.spearman_train)} | "
-            f"{_fmt(r.spearman_test)} | {_fmt(r.test_above_train)} |"
-        )
-    return lines
+    header = (
+        "setting",
+        "approach",
+        "nets",
+        "Spearman train",
+        "Spearman test",
+        "test above best train",
+    )
+    cells = [
+        [
+            r.setting,
+            r.approach,
+            str(r.n_nets),
+            *(_fmt(v) for v in (r.spearman_train, r.spearman_test, r.test_above_train)),
+        ]
+        for r in rows
+    ]
+    return lines + markdown_table(header, cells)
 
 
 def render_figure(

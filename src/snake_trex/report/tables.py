@@ -31,6 +31,7 @@ from pathlib import Path
 from typing import Any
 
 from snake_trex.io import FileProblem, atomic_write_text
+from snake_trex.report.markdown import markdown_table
 
 Cell = float | None
 
@@ -308,14 +309,15 @@ def table_to_markdown(table: Table, provenance: Mapping[str, Any] | None = None)
     lines = [f"# {table.name}" + (f": {spec.caption}" if spec else ""), ""]
     if provenance:
         lines += ["Provenance: " + ", ".join(f"{k}={v}" for k, v in provenance.items()), ""]
-    lines.append("| " + " | ".join([table.label_header, *table.columns]) + " |")
-    lines.append("|" + "---|" * (len(table.columns) + 1))
-    for label, cells in table.rows:
-        dec = [spec.decimals.get(c) if spec else None for c in table.columns]
-        text = [
-            format_cell(v, d) if v is not None else "-" for v, d in zip(cells, dec, strict=True)
+    dec = [spec.decimals.get(c) if spec else None for c in table.columns]
+    rows = (
+        [
+            label,
+            *(format_cell(v, d) if v is not None else "-" for v, d in zip(cells, dec, strict=True)),
         ]
-        lines.append("| " + " | ".join([label, *text]) + " |")
+        for label, cells in table.rows
+    )
+    lines += markdown_table([table.label_header, *table.columns], rows)
     return "\n".join(lines) + "\n"
 
 
