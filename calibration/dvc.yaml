@@ -3463,3 +3463,44 @@ stages:
     outs:
     - results/results.md:
         cache: false
+  ranking_vs_rl:
+    cmd: repro ranking-vs-rl --task halfcheetah=results/halfcheetah --task hopper=results/hopper --task
+      swimmer=results/swimmer --out results/ranking_vs_rl.md --figure results/ranking_vs_rl.png
+    deps:
+    - results/halfcheetah/summary.json
+    - results/halfcheetah/ranking
+    - results/hopper/summary.json
+    - results/hopper/ranking
+    - results/swimmer/summary.json
+    - results/swimmer/ranking
+    - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/cli.py
+    - ../src/snake_trex/commands/__init__.py
+    - ../src/snake_trex/commands/_common.py
+    - ../src/snake_trex/commands/_params.py
+    - ../src/snake_trex/commands/crosstask.py
+    - ../src/snake_trex/config.py
+    - ../src/snake_trex/envs/__init__.py
+    - ../src/snake_trex/envs/input_groups.py
+    - ../src/snake_trex/envs/task_ids.py
+    - ../src/snake_trex/evaluation/__init__.py
+    - ../src/snake_trex/evaluation/controls.py
+    - ../src/snake_trex/evaluation/metrics.py
+    - ../src/snake_trex/io.py
+    - ../src/snake_trex/preference/__init__.py
+    - ../src/snake_trex/preference/train_config.py
+    - ../src/snake_trex/report/__init__.py
+    - ../src/snake_trex/report/calibration_files.py
+    - ../src/snake_trex/report/calibration_summary.py
+    - ../src/snake_trex/report/ranking_vs_rl.py
+    - ../src/snake_trex/report/ranking_vs_rl_files.py
+    - ../src/snake_trex/report/ranking_vs_rl_render.py
+    - ../src/snake_trex/report/study.py
+    - ../src/snake_trex/rl/__init__.py
+    - ../src/snake_trex/rl/curves.py
+    - ../src/snake_trex/rl/ppo_config.py
+    outs:
+    - results/ranking_vs_rl.md:
+        cache: false
+    - results/ranking_vs_rl.png:
+        cache: false

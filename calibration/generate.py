@@ -226,6 +226,22 @@ def stages() -> dict:
         "deps": [*(f"results/{t}/section.md" for t in TASKS), *deps("calibration-page")],
         "outs": [{"results/results.md": {"cache": False}}],
     }
+    # issue 28, item 5: each arm's ranking quality against its agents' success. Reads each
+    # task's summary.json (its arms) and every file of its ranking/ (each read or refused);
+    # not the snake, whose files are outs of the snake pipeline (docs/calibration.md)
+    out["ranking_vs_rl"] = {
+        "cmd": "repro ranking-vs-rl "
+        + " ".join(f"--task {t}=results/{t}" for t in TASKS)
+        + " --out results/ranking_vs_rl.md --figure results/ranking_vs_rl.png",
+        "deps": [
+            *(f for t in TASKS for f in (f"results/{t}/summary.json", f"results/{t}/ranking")),
+            *deps("ranking-vs-rl"),
+        ],
+        "outs": [
+            {"results/ranking_vs_rl.md": {"cache": False}},
+            {"results/ranking_vs_rl.png": {"cache": False}},
+        ],
+    }
     return out
 
 
