@@ -13,6 +13,10 @@ on Gymnasium tasks where T-REX is known to beat its demonstrations, T-REX's reci
 stage `results` from each task's `section.md`; every number comes from the pipeline's
 files under `calibration/results/`. True returns and x distances are means over the
 evaluation seeds; the goal is stated for the mean action.
+
+Across the tasks, [Does ranking quality predict RL success?](ranking_vs_rl.md) sets each
+arm's ranking of the extrapolation demonstrations beside the fraction of its agents above
+the best training demonstration (stage `ranking_vs_rl`, figure `ranking_vs_rl.png`).
 """
 
 
