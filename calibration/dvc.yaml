@@ -3488,6 +3488,7 @@ stages:
     - ../src/snake_trex/envs/task_ids.py
     - ../src/snake_trex/evaluation/__init__.py
     - ../src/snake_trex/evaluation/controls.py
+    - ../src/snake_trex/evaluation/intervals.py
     - ../src/snake_trex/evaluation/metrics.py
     - ../src/snake_trex/io.py
     - ../src/snake_trex/preference/__init__.py
