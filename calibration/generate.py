@@ -21,14 +21,13 @@ from pathlib import Path
 import yaml
 
 from snake_trex.config import merge_overrides, parse_params, read_yaml
-from snake_trex.pipeline.calibration_stages import report_stage, setting_stages
+from snake_trex.pipeline.calibration_stages import TASKS, report_stage, setting_stages
 from snake_trex.pipeline.deps import command_deps
 from snake_trex.pipeline.generated import stages_yaml, write_or_check
 
 ROOT = Path(__file__).resolve().parents[1]
 HERE = ROOT / "calibration"
 
-TASKS = ("halfcheetah", "hopper", "swimmer")  # swimmer: issue 28, the snake-like task
 TREX_RECIPE = ("trex_triplet", "trex_timestep_pair", "trex_timestep_triplet")
 """T-REX's recipe with other labels and tuples (issue 27): its params file is the task's
 trex params with params/trex_recipe/<setting>.yaml (docs/calibration.md). The switch
@@ -154,22 +153,9 @@ def stages() -> dict:
         "deps": [*(f"results/{t}/section.md" for t in TASKS), *deps("calibration-page")],
         "outs": [{"results/results.md": {"cache": False}}],
     }
-    # issue 28, item 5: each arm's ranking quality against its agents' success. Reads each
-    # task's summary.json (its arms) and every file of its ranking/ (each read or refused);
-    # not the snake, whose files are outs of the snake pipeline (docs/calibration.md)
-    out["ranking_vs_rl"] = {
-        "cmd": "repro ranking-vs-rl "
-        + " ".join(f"--task {t}=results/{t}" for t in TASKS)
-        + " --out results/ranking_vs_rl.md --figure results/ranking_vs_rl.png",
-        "deps": [
-            *(f for t in TASKS for f in (f"results/{t}/summary.json", f"results/{t}/ranking")),
-            *deps("ranking-vs-rl"),
-        ],
-        "outs": [
-            {"results/ranking_vs_rl.md": {"cache": False}},
-            {"results/ranking_vs_rl.png": {"cache": False}},
-        ],
-    }
+    # issue 28, item 5 (each arm's ranking quality against its agents' success, the snake
+    # included) is a pipeline of its own, cross_task/, so that no stage here reads the
+    # snake pipeline's outputs (docs/calibration.md)
     return out
 
 

@@ -24,6 +24,8 @@ SWITCHES = ROOT / "studies" / "calibration_switches"  # the calibration's switch
 SWIMMER = ROOT / "studies" / "swimmer"  # study 4 (issue 28): T-REX's recipe on Swimmer-v5
 SWIMMER_STAGES = yaml.safe_load((SWIMMER / "dvc.yaml").read_text())["stages"]
 SWITCHES_STAGES = yaml.safe_load((SWITCHES / "dvc.yaml").read_text())["stages"]
+CROSS_TASK = ROOT / "cross_task"  # issue 28, item 5: reads the calibration's and the snake's
+CROSS_TASK_STAGES = yaml.safe_load((CROSS_TASK / "dvc.yaml").read_text())["stages"]
 COMMANDS = {c.name: c.callback for c in app.registered_commands}
 ALL_STAGES = (
     [(ROOT, name, spec) for name, spec in STAGES.items()]
@@ -32,6 +34,7 @@ ALL_STAGES = (
     + [(REMEDIES, name, spec) for name, spec in REMEDIES_STAGES.items()]
     + [(SWITCHES, name, spec) for name, spec in SWITCHES_STAGES.items()]
     + [(SWIMMER, name, spec) for name, spec in SWIMMER_STAGES.items()]
+    + [(CROSS_TASK, name, spec) for name, spec in CROSS_TASK_STAGES.items()]
 )
 
 
@@ -53,6 +56,14 @@ def test_an_incomplete_calibration_stage_is_caught() -> None:
     deps = [d for d in spec["deps"] if d != "../src/snake_trex/rl/learned_reward.py"]
     missing = uncovered(required_files(COMMANDS["train-policy"]), deps, CALIBRATION)
     assert missing == ["../src/snake_trex/rl/learned_reward.py"]
+
+
+def test_an_incomplete_cross_task_stage_is_caught() -> None:
+    spec = CROSS_TASK_STAGES["ranking_vs_rl"]
+    dep = "../src/snake_trex/report/ranking_vs_rl_files.py"
+    deps = [d for d in spec["deps"] if d != dep]
+    assert len(deps) == len(spec["deps"]) - 1
+    assert uncovered(required_files(COMMANDS["ranking-vs-rl"]), deps, CROSS_TASK) == [dep]
 
 
 def _without(stage: str, dep: str) -> list[str]:
@@ -152,8 +163,8 @@ def test_every_output_lies_under_the_outputs_provenance_ignores() -> None:
 
 @pytest.mark.parametrize(
     "pipeline",
-    [CALIBRATION, STUDY, REMEDIES, SWITCHES, SWIMMER],
-    ids=["calibration", "study", "remedies", "switches", "swimmer"],
+    [CALIBRATION, STUDY, REMEDIES, SWITCHES, SWIMMER, CROSS_TASK],
+    ids=["calibration", "study", "remedies", "switches", "swimmer", "cross_task"],
 )
 def test_generated_pipelines_are_what_their_generator_writes(pipeline, capsys) -> None:  # type: ignore[no-untyped-def]
     import runpy

@@ -32,11 +32,12 @@ def smoke_repo(tmp_path_factory: pytest.TempPathFactory) -> Path:
         if (
             name == "dvc.lock"
             or study_pipeline
-            or name.startswith(("repro/", "data/", "models/", "calibration/"))
+            or name.startswith(("repro/", "data/", "models/", "calibration/", "cross_task/"))
         ):
             continue  # the paper-scale run's lock and results: the smoke run makes its own;
             # the calibration pipeline and the studies have their own smoke tests
             # (test_calibration_pipeline.py, test_study.py), and `dvc status` would list them
+            # (the cross-task stage, too: it reads the calibration's results)
         target = repo / name
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(ROOT / name, target)

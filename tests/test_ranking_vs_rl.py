@@ -284,54 +284,53 @@ def test_a_bad_task_exits_2_naming_the_file_and_writes_nothing(tmp_path: Path, c
     assert "Traceback" not in result.output
 
 
-def test_the_stage_fails_on_a_task_not_run_naming_its_file(monkeypatch, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
-    # the stage's own command, in a copy of calibration/ whose Swimmer has not run
-    stage = yaml.safe_load((ROOT / "calibration" / "dvc.yaml").read_text())["stages"][
-        "ranking_vs_rl"
-    ]
-    words = shlex.split(stage["cmd"])
-    tasks = [w.split("=")[0] for w in words if "=results/" in w]
-    assert tasks == ["halfcheetah", "hopper", "swimmer"]
-    for task in tasks:  # every file the command reads is a dep
-        assert {f"results/{task}/summary.json", f"results/{task}/ranking"} <= set(stage["deps"])
-    monkeypatch.chdir(tmp_path)
-    for task in ("halfcheetah", "hopper"):
-        make_task(Path("results"), task)
-    result = runner.invoke(app, words[1:])
-    _assert_one_line_error(
-        result,
-        "results/swimmer/summary.json",
-        Path("results/ranking_vs_rl.md"),
-        Path("results/ranking_vs_rl.png"),
-    )
-    assert result.output.strip() == "error: results/swimmer/summary.json: file is missing"
-
-
 # ---- the snake: the main pipeline's files, study 2's walking criterion -----------------
 
 
-def make_snake(root: Path) -> tuple[Path, Path, Path]:
-    """Params (pair, agents 0-2), a ranking file and metrics: agent 0 walks, agent 1
-    moves too little, agent 2 moves but its true return is within 3 std of untrained."""
-    root.mkdir(parents=True)
+OUTCOMES = [(2.0, 50.0), (0.5, 60.0), (3.0, 31.3)]
+"""Agent a's (distance, true return) with the mean action: OUTCOMES[a % 3]. Against the
+untrained control's 31.1 +- 0.1 (threshold 31.4) and 1 m: walks, too short, too low."""
+
+
+def make_snake(
+    root: Path,
+    metrics_dir: str = "metrics",
+    approaches: tuple[str, ...] = ("pair",),
+    agents: tuple[int, ...] = (0, 1, 2),
+) -> tuple[Path, Path, Path]:
+    """Params (``approaches``, ``agents``), a ranking file and metrics under
+    ``root/metrics_dir``: the agents' outcomes are :data:`OUTCOMES`."""
+    root.mkdir(parents=True, exist_ok=True)
     params = root / "params.yaml"
-    overrides = {"reward_net": {"approaches": ["pair"]}, "policy": {"agents": [0, 1, 2]}}
+    overrides = {
+        "reward_net": {"approaches": list(approaches)},
+        "policy": {"agents": list(agents)},
+    }
     params.write_text(yaml.safe_dump(merge_overrides(read_yaml(ROOT / "params.yaml"), overrides)))
     log_std = read_yaml(ROOT / "params.yaml")["policy"]["log_std_init"]
-    ranking = root / "metrics" / "ranking.json"
-    _write(ranking, _ranking({"pair": [0.9, 0.8, 0.7], "triplet": [0.1]}))
+    metrics = root / metrics_dir
+    ranking = metrics / "ranking.json"
+    nets = {a: [0.9 - 0.1 * i - 0.2 * k for i in range(3)] for k, a in enumerate(approaches)}
+    _write(ranking, _ranking({**nets, "stray": [0.1]}))
     episodes = [{"ground_truth_return": r} for r in (31.0, 31.2)]  # mean 31.1, std 0.1
     _write(
-        root / "metrics" / "control" / "untrained.json",
-        {"log_std_init": log_std, "protocols": {"mean_action": {"episodes": episodes}}},
+        metrics / "control" / "untrained.json",
+        {
+            "control": "untrained",
+            "agent": 0,
+            "log_std_init": log_std,
+            "protocols": {"mean_action": {"episodes": episodes}},
+        },
     )
-    for agent, (distance, ret) in enumerate([(2.0, 50.0), (0.5, 60.0), (3.0, 31.3)]):
-        summary = {"distance_mean": distance, "ground_truth_return_mean": ret}
-        _write(
-            root / "metrics" / "policy" / f"pair_{agent}.json",
-            {"protocols": {"mean_action": {"summary": summary, "episodes": []}}},
-        )
-    return params, ranking, root / "metrics"
+    for approach in approaches:
+        for agent in agents:
+            distance, ret = OUTCOMES[agent % 3]
+            summary = {"distance_mean": distance, "ground_truth_return_mean": ret}
+            _write(
+                metrics / "policy" / f"{approach}_{agent}.json",
+                {"protocols": {"mean_action": {"summary": summary, "episodes": []}}},
+            )
+    return params, ranking, metrics
 
 
 def test_the_snake_counts_walking_agents(tmp_path: Path) -> None:
@@ -349,7 +348,16 @@ def test_the_snake_counts_walking_agents(tmp_path: Path) -> None:
     result = _invoke("--task", f"hopper={base}", *snake, "--out", str(out), "--figure", str(figure))
     assert result.exit_code == 0, result.output
     pair = "| 0.80 [0.70, 0.90] | 0.90 [0.85, 0.95] | not in file | 3 | 1 | 0.33 |"
-    assert f"| snake | main | pair | 3 {pair}" in out.read_text()
+    text = out.read_text()
+    assert f"| snake | main | pair | 3 {pair}" in text
+    # the page names the untrained control and the threshold it gave
+    note = (
+        f"Here policy.min_distance is 1 and the untrained control is "
+        f"`{metrics / 'control' / 'untrained.json'}`: one untrained agent, PPO seed 0, at the "
+        "agents' initial log std -1, its 2 mean-action episodes pooled (true return mean "
+        "31.100, std 0.100: threshold 31.400); study 2 pooled"
+    )
+    assert note in text
     # half of the snake's options: refused
     result = _invoke(
         "--task", f"hopper={base}", *snake[:2], "--out", str(out), "--figure", str(figure)
@@ -361,3 +369,104 @@ def test_the_snake_counts_walking_agents(tmp_path: Path) -> None:
     out.unlink()
     result = _invoke("--task", f"hopper={base}", *snake, "--out", str(out), "--figure", str(figure))
     _assert_one_line_error(result, str(missing), out)
+
+
+@pytest.mark.parametrize(
+    ("field", "value", "named"),
+    [("control", "ground_truth", "control: 'ground_truth'"), ("agent", -1, "agent: expected")],
+)
+def test_the_snake_needs_an_untrained_control(tmp_path: Path, field, value, named) -> None:  # type: ignore[no-untyped-def]
+    params, ranking, metrics = make_snake(tmp_path / "snake")
+    control = metrics / "control" / "untrained.json"
+    _write(control, {**json.loads(control.read_text()), field: value})
+    out, figure = tmp_path / "o.md", tmp_path / "o.png"
+    result = _invoke(
+        "--task", f"hopper={make_task(tmp_path / 'results', 'hopper')}",
+        "--snake-params", str(params), "--snake-ranking", str(ranking),
+        "--snake-metrics", str(metrics), "--out", str(out), "--figure", str(figure),
+    )  # fmt: skip
+    _assert_one_line_error(result, str(control), out, figure)
+    assert named in result.output
+
+
+# ---- the cross-task pipeline's stage (cross_task/dvc.yaml), all four tasks -----------
+
+CROSS_TASK = yaml.safe_load((ROOT / "cross_task" / "dvc.yaml").read_text())["stages"][
+    "ranking_vs_rl"
+]
+
+
+def make_repository(root: Path) -> Path:
+    """The files the stage reads, laid out as in the repository (the calibration's three
+    tasks, the snake's params and metrics with the repository's approaches and agents);
+    returns the stage's directory."""
+    for task in ("halfcheetah", "hopper", "swimmer"):
+        make_task(root / "calibration" / "results", task)
+    p = read_yaml(ROOT / "params.yaml")
+    approaches = tuple(p["reward_net"]["approaches"])
+    make_snake(root, "repro/metrics", approaches, tuple(p["policy"]["agents"]))
+    stage_dir = root / "cross_task"
+    stage_dir.mkdir()
+    return stage_dir
+
+
+def _read_files(text: str) -> set[str]:
+    """The paths of the page's "Files read" list."""
+    listed = text.split("Files read", 1)[1]
+    return {p for line in listed.splitlines() for p in line.split("`")[1::2]}
+
+
+def test_the_cross_task_stage_covers_all_four_tasks_and_reads_its_deps(
+    monkeypatch,  # type: ignore[no-untyped-def]
+    tmp_path: Path,
+) -> None:
+    words = shlex.split(CROSS_TASK["cmd"])
+    assert words[:2] == ["repro", "ranking-vs-rl"]
+    monkeypatch.chdir(make_repository(tmp_path))
+    result = runner.invoke(app, words[1:])
+    assert result.exit_code == 0, result.output
+    text = Path("results/ranking_vs_rl.md").read_text()
+    assert Path("results/ranking_vs_rl.png").read_bytes().startswith(b"\x89PNG")
+    for task in ("halfcheetah", "hopper", "swimmer"):
+        assert f"| {task} | thesis | naive_triplet | 3 |" in text
+    approaches = read_yaml(ROOT / "params.yaml")["reward_net"]["approaches"]
+    for approach in approaches:  # 5 agents, agents 0 and 3 walk
+        assert f"| snake | main | {approach} | 3 |" in text
+    assert text.count("| 5 | 2 | 0.40 |") == len(approaches)
+    assert "untrained control is `../repro/metrics/control/untrained.json`" in text
+    assert "| all tasks | Spearman | " in text
+    # the deps are exactly the files read: each one read is a dep or under one, and each
+    # data dep (not a source file) holds a file that was read
+    read = _read_files(text)
+    assert {"../params.yaml", "../repro/metrics/policy/pair_4.json"} <= read
+    read.remove("../params.yaml")  # a params dep (its keys), not a file dep
+    deps = [d for d in CROSS_TASK["deps"] if not d.startswith("../src/")]
+    covered = lambda f, d: f == d or f.startswith(d + "/")  # noqa: E731
+    assert {f for f in read if not any(covered(f, d) for d in deps)} == set()
+    assert [d for d in deps if not any(covered(f, d) for f in read)] == []
+    params = CROSS_TASK["params"][0]["../params.yaml"]
+    assert {"reward_net.approaches", "policy.agents", "policy.min_distance"} <= set(params)
+
+
+@pytest.mark.parametrize(
+    "missing",
+    [
+        "../repro/metrics/ranking.json",
+        "../repro/metrics/control/untrained.json",
+        "../repro/metrics/policy/naive_triplet_4.json",
+        "../calibration/results/swimmer/summary.json",
+    ],
+)
+def test_the_cross_task_stage_names_a_missing_file_and_writes_nothing(
+    monkeypatch,  # type: ignore[no-untyped-def]
+    tmp_path: Path,
+    missing: str,
+) -> None:
+    assert missing in CROSS_TASK["deps"]
+    monkeypatch.chdir(make_repository(tmp_path))
+    Path(missing).unlink()
+    result = runner.invoke(app, shlex.split(CROSS_TASK["cmd"])[1:])
+    _assert_one_line_error(
+        result, missing, Path("results/ranking_vs_rl.md"), Path("results/ranking_vs_rl.png")
+    )
+    assert result.output.strip() == f"error: {missing}: file is missing"

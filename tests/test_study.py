@@ -264,9 +264,17 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
     repo = tmp_path / "repo"
     for name in tracked_files():
         if name.startswith(
-            ("repro/", "calibration/", "studies/calibration_switches/", "data/", "models/")
+            (
+                "repro/",
+                "calibration/",
+                "studies/calibration_switches/",
+                "cross_task/",
+                "data/",
+                "models/",
+            )
         ) or name.endswith("dvc.lock"):
-            continue  # the switch study reads the calibration's files, not copied here
+            continue  # the switch study and the cross-task stage read the calibration's
+            # files, not copied here
         target = repo / name
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(ROOT / name, target)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import re
 from pathlib import Path
@@ -67,16 +68,16 @@ def ranking_vs_rl(
             p = load_params_or_exit(snake_params)
             if p.env.task != "snake":
                 raise fail(f"{snake_params}: env.task is {p.env.task!r}, not the snake")
-            loaded.append(
-                load_snake(
-                    snake_ranking,
-                    snake_metrics,
-                    p.reward_net.approaches,
-                    p.policy.agents,
-                    p.policy.min_distance,
-                    p.policy.log_std_init,
-                )
+            snake_files = load_snake(
+                snake_ranking,
+                snake_metrics,
+                p.reward_net.approaches,
+                p.policy.agents,
+                p.policy.min_distance,
+                p.policy.log_std_init,
             )
+            files = (snake_params, *snake_files.files)
+            loaded.append(dataclasses.replace(snake_files, files=files))
     except FileProblem as err:
         raise fail(str(err)) from None
     try:
@@ -90,6 +91,7 @@ def ranking_vs_rl(
         {t.task: t.commits for t in loaded},
         "repro ranking-vs-rl",
         os.path.relpath(figure, out.parent),
+        {t.task: t.walking for t in loaded if t.walking is not None},
     )
     png = render_figure(table)
     atomic_write_text(out, page)

@@ -19,6 +19,10 @@ from typing import Any
 
 from snake_trex.pipeline.deps import command_deps
 
+TASKS = ("halfcheetah", "hopper", "swimmer")  # swimmer: issue 28, the snake-like task
+"""The calibration pipeline's tasks, in its order (calibration/generate.py); the
+cross-task pipeline (cross_task/generate.py) reads each one's results."""
+
 
 def setting_stages(
     directory: Path,

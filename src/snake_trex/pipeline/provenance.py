@@ -58,6 +58,9 @@ PIPELINE_OUTPUTS: tuple[str, ...] = (
     "studies/calibration_switches/dvc.lock",
     "studies/calibration_switches/models",
     "studies/calibration_switches/results",
+    # the cross-task pipeline (cross_task/dvc.yaml, docs/calibration.md)
+    "cross_task/dvc.lock",
+    "cross_task/results",
 )
 
 

@@ -59,6 +59,30 @@ class ArmInputs:
 
 
 @dataclass(frozen=True)
+class WalkingThreshold:
+    """What a ``walks`` criterion was judged against, as read: ``policy.min_distance`` and
+    the untrained control whose mean-action episodes give the true-return threshold
+    (``mean + k std``); the page names it (study 2 pooled one untrained agent per PPO seed
+    of its agents, the main pipeline has one)."""
+
+    min_distance: float
+    control: str
+    """The control's evaluation file, as given to the command."""
+    seed: int
+    """The control's PPO seed (its file's ``agent``)."""
+    log_std_init: float
+    n_episodes: int
+    mean: float
+    std: float
+    k: float
+
+    @property
+    def threshold(self) -> float:
+        """The true return an agent must exceed."""
+        return self.mean + self.k * self.std
+
+
+@dataclass(frozen=True)
 class Spread:
     """Mean and range of one metric over an arm's nets."""
 

@@ -24,7 +24,7 @@ from typing import Any
 
 from snake_trex.io import FileProblem
 from snake_trex.report.calibration_files import read_json_file
-from snake_trex.report.ranking_vs_rl import ArmInputs
+from snake_trex.report.ranking_vs_rl import ArmInputs, WalkingThreshold
 
 PROTOCOL = "mean_action"
 """The protocol the criterion reads (the goal's and study 2's)."""
@@ -39,6 +39,8 @@ class TaskFiles:
     files: tuple[Path, ...]
     commits: tuple[str, ...]
     """``provenance.git_commit`` of its ranking files (sorted, distinct)."""
+    walking: WalkingThreshold | None = None
+    """The snake's: what its ``walks`` criterion was judged against."""
 
 
 def _mapping(value: Any, path: Path, key: str) -> Mapping[str, Any]:
@@ -202,13 +204,16 @@ def load_snake(
     ``ranking`` and, from ``metrics`` (the main pipeline's ``repro/metrics``), the agents
     ``policy/<approach>_<agent>.json`` judged by study 2's walking criterion against the
     untrained control ``control/untrained.json`` (its mean-action episodes pooled; it must
-    have the agents' initial std ``log_std_init``)."""
+    be an untrained control with the agents' initial std ``log_std_init``)."""
     from snake_trex.evaluation.controls import K_STD
     from snake_trex.report.study import pooled_stat, walks
 
     nets, commit = load_test_metrics(ranking)
     control = metrics / "control" / "untrained.json"
     data = _mapping(read_json_file(control), control, "<root>")
+    if data.get("control") != "untrained":
+        raise FileProblem(control, f"control: {data.get('control')!r}, not 'untrained'")
+    seed = _count(data.get("agent"), control, "agent")
     if data.get("log_std_init") != log_std_init:
         raise FileProblem(
             control,
@@ -221,6 +226,16 @@ def load_snake(
         key = f"protocols.{PROTOCOL}.episodes[{i}].ground_truth_return"
         _number(_mapping(e, control, key).get("ground_truth_return"), control, key)
     untrained = pooled_stat([data], PROTOCOL)
+    threshold = WalkingThreshold(
+        min_distance=min_distance,
+        control=str(control),
+        seed=seed,
+        log_std_init=log_std_init,
+        n_episodes=len(episodes),
+        mean=untrained.mean,
+        std=untrained.std,
+        k=K_STD,
+    )
     files = [ranking, control]
     out = []
     for approach in approaches:
@@ -258,4 +273,4 @@ def load_snake(
                 criterion="walks",
             )
         )
-    return TaskFiles(task, tuple(out), tuple(files), (commit,) if commit else ())
+    return TaskFiles(task, tuple(out), tuple(files), (commit,) if commit else (), threshold)

@@ -14,6 +14,7 @@ from snake_trex.report.ranking_vs_rl import (
     Correlation,
     Row,
     Spread,
+    WalkingThreshold,
 )
 
 TITLE = "Does ranking quality predict RL success?"
@@ -36,6 +37,17 @@ def _cell(s: Spread | None) -> str:
     return f"{_fmt(s.mean)} [{_fmt(s.low)}, {_fmt(s.high)}]"
 
 
+def _walking(w: WalkingThreshold) -> str:
+    """Which threshold a ``walks`` criterion used (the page's note on the untrained control)."""
+    return (
+        f" Here policy.min_distance is {w.min_distance:g} and the untrained control is "
+        f"`{w.control}`: one untrained agent, PPO seed {w.seed}, at the agents' initial "
+        f"log std {w.log_std_init:g}, its {w.n_episodes} mean-action episodes pooled (true "
+        f"return mean {w.mean:.3f}, std {w.std:.3f}: threshold {w.threshold:.3f}); study 2 "
+        "pooled one untrained agent per PPO seed of its agents instead."
+    )
+
+
 def _metrics(table: Sequence[Row]) -> list[str]:
     """The metrics shown: Kendall's τ only where some arm's ranking file holds it."""
     return [m for m in METRICS if m != "kendall" or any(r.kendall is not None for r in table)]
@@ -48,10 +60,11 @@ def render_markdown(
     commits: Mapping[str, Sequence[str]],
     command: str,
     figure: str,
+    walking: Mapping[str, WalkingThreshold] | None = None,
 ) -> str:
     """The page: what it shows, the table (one row per arm), the correlations across arms,
     the figure and the files read (``inputs``: task -> paths; ``commits``: task -> the
-    ranking files' code)."""
+    ranking files' code; ``walking``: task -> the threshold of its ``walks`` criterion)."""
     metrics = _metrics(table)
     tasks = list(dict.fromkeys(r.task for r in table))
     lines = [
@@ -71,7 +84,8 @@ def render_markdown(
     ]
     for task in tasks:
         criterion = next(r.criterion for r in table if r.task == task)
-        lines.append(f"- {task}: an agent passes when {CRITERIA[criterion]}.")
+        note = _walking(walking[task]) if walking and task in walking else ""
+        lines.append(f"- {task}: an agent passes when {CRITERIA[criterion]}.{note}")
     header = [
         "#",
         "task",
@@ -111,7 +125,13 @@ def render_markdown(
         if c.metric in metrics:
             value = _fmt(c.rho) if c.rho is not None else f"none: {c.missing}"
             lines.append(f"| {c.scope} | {NAMES[c.metric]} | {c.n} | {value} |")
-    lines += ["", f"![{TITLE}]({figure})", "", "Files read:", ""]
+    lines += [
+        "",
+        f"![{TITLE}]({figure})",
+        "",
+        "Files read (relative to the directory the command ran in):",
+        "",
+    ]
     for task in tasks:
         code = ", ".join(c[:7] for c in commits.get(task, ())) or "no provenance"
         paths = ", ".join(f"`{p}`" for p in inputs.get(task, ()))
