@@ -12,7 +12,7 @@ SMOKE_DIR ?= /tmp/snake-trex-smoke
 
 CALIBRATION_SMOKE_DIR ?= /tmp/snake-trex-calibration-smoke
 
-.PHONY: repro smoke calibrate calibrate-smoke study study-table test lint lock bench clean-venv
+.PHONY: repro smoke calibrate calibrate-smoke cross-task study study-table test lint lock bench clean-venv
 
 $(STAMP): requirements.lock pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -52,6 +52,13 @@ calibrate-smoke: $(STAMP)
 		repro params --base $$f --overlay calibration/params/smoke.yaml --out $$f || exit 2; done \
 		&& repro run-pipeline --jobs 2 --root calibration --timing results/timing.json \
 		--logs results/logs && cd calibration && dvc repro
+
+## Does ranking quality predict RL success? across HalfCheetah-v5, Hopper-v5, Swimmer-v5 and
+## the snake (docs/calibration.md): the cross-task pipeline's one stage, cross_task/dvc.yaml.
+## It reads outs of both pipelines, so DVC first runs whatever of them is stale, one stage at
+## a time (`make repro` and `make calibrate` first run them two at a time).
+cross-task: $(STAMP)
+	cd cross_task && $(CURDIR)/$(BIN)/dvc repro
 
 ## A study (docs/rl.md "Study 2", "Study 3"): queue every declared variant of
 ## studies/$(STUDY)/study.yaml as a DVC experiment and run them two at a time in the

@@ -14,9 +14,11 @@ stage `results` from each task's `section.md`; every number comes from the pipel
 files under `calibration/results/`. True returns and x distances are means over the
 evaluation seeds; the goal is stated for the mean action.
 
-Across the tasks, [Does ranking quality predict RL success?](ranking_vs_rl.md) sets each
-arm's ranking of the extrapolation demonstrations beside the fraction of its agents above
-the best training demonstration (stage `ranking_vs_rl`, figure `ranking_vs_rl.png`).
+Across these tasks and the snake,
+[Does ranking quality predict RL success?](../../cross_task/results/ranking_vs_rl.md) sets
+each arm's ranking of the extrapolation demonstrations beside the fraction of its agents
+above the best training demonstration (the snake's: walking), with its figure; it is the
+cross-task pipeline's (`cross_task/dvc.yaml`, `make cross-task`), not this one's.
 """
 
 
