@@ -29,6 +29,21 @@ def tracked_files() -> list[str]:
     return [line for line in out.stdout.splitlines() if (ROOT / line).is_file()]
 
 
+def repro_params(cwd: Path, *args: str) -> None:
+    """``repro params ARGS`` run in ``cwd``, in this process: the command no stage runs, and
+    the same file the console script writes, without a process that spends ~2 s importing
+    torch (its check of the loss names; the calibration's fixture merges 12 files)."""
+    from contextlib import chdir
+
+    from typer.testing import CliRunner
+
+    from snake_trex.cli import app
+
+    with chdir(cwd):
+        result = CliRunner().invoke(app, ["params", *args])
+    assert result.exit_code == 0, (args, result.output, result.exception)
+
+
 # Examples run numpy / torch code whose first call can be slow: no per-example deadline.
 settings.register_profile("snake-trex", deadline=None)
 settings.load_profile("snake-trex")

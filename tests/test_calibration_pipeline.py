@@ -18,7 +18,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, tracked_files
+from conftest import ROOT, repro_params, tracked_files
 
 # with the study's DVC-experiment test, on the worker the snake DAG does not take
 pytestmark = pytest.mark.xdist_group("calibration_and_study")
@@ -45,11 +45,10 @@ def calibration_smoke(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
     assert run("git", "init", "-q").returncode == 0
     for params in sorted((repo / "calibration" / "params").glob("*_*.yaml")):
-        merged = run(
-            "repro", "params", "--base", str(params), "--overlay",
-            "calibration/params/smoke.yaml", "--out", str(params),
+        repro_params(
+            repo, "--base", str(params), "--overlay", "calibration/params/smoke.yaml",
+            "--out", str(params),
         )  # fmt: skip
-        assert merged.returncode == 0, merged.stderr
     result = run("dvc", "repro", *TARGETS, cwd=repo / "calibration")
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
     status = run("dvc", "status", *TARGETS, cwd=repo / "calibration")

@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from conftest import ROOT, tracked_files
+from conftest import ROOT, repro_params, tracked_files
 from snake_trex.report.tables import TABLE_SPECS
 
 REGENERATED = [n for n in TABLE_SPECS if n not in ("table_A_1", "table_A_2", "table_A_3")]
@@ -43,8 +43,7 @@ def smoke_repo(tmp_path_factory: pytest.TempPathFactory) -> Path:
     env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
     run = lambda *cmd: subprocess.run(cmd, cwd=repo, env=env, capture_output=True, text=True)  # noqa: E731
     assert run("git", "init", "-q").returncode == 0
-    merged = run("repro", "params", "--overlay", "params/smoke.yaml", "--out", "params.yaml")
-    assert merged.returncode == 0, merged.stderr
+    repro_params(repo, "--overlay", "params/smoke.yaml", "--out", "params.yaml")
     result = run("dvc", "repro")
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
     status = run("dvc", "status")
@@ -224,8 +223,7 @@ def test_stages_spread_over_two_machines(smoke_repo: Path, tmp_path: Path) -> No
             == 0
         )
         (clone / "agents.yaml").write_text("policy: {agents: [1, 2]}\n")
-        merged = run(clone, "repro", "params", "--overlay", "agents.yaml", "--out", "params.yaml")
-        assert merged.returncode == 0, merged.stderr
+        repro_params(clone, "--overlay", "agents.yaml", "--out", "params.yaml")
         machines.append(clone)
     a, b, final = machines
     shares = {a: ["policy@pair-1"], b: ["policy@triplet-2"]}

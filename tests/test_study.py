@@ -18,7 +18,7 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-from conftest import ROOT, tracked_files
+from conftest import ROOT, repro_params, tracked_files
 from snake_trex.cli import app
 from snake_trex.config import merge_overrides, parse_params
 from snake_trex.evaluation.controls import Stat
@@ -281,16 +281,15 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
         return result.stdout
 
     params = "studies/remedies/params.yaml"
-    run("repro", "params", "--base", params, "--overlay", "params/smoke.yaml", "--out", params)
-    tiny = (
-        repo / "tiny.yaml"
-    )  # one net, one agent, 10 PPO batches of 256 steps (9 rounds fit), 6 noise roll-outs
+    repro_params(repo, "--base", params, "--overlay", "params/smoke.yaml", "--out", params)
+    # one net, one agent, 10 PPO batches of 256 steps (9 rounds fit), 6 noise roll-outs
+    tiny = repo / "tiny.yaml"
     tiny.write_text(
         "reward_net: {seeds: [0]}\n"
         "policy: {agents: [0], total_timesteps: 2560, n_steps_total: 256, batch_size: 64}\n"
         "noise_rollout: {levels: [0.0, 0.5, 1.0], episodes_per_level: 2}\n"
     )
-    run("repro", "params", "--base", params, "--overlay", str(tiny), "--out", params)
+    repro_params(repo, "--base", params, "--overlay", str(tiny), "--out", params)
     tiny.unlink()
     run("git", "init", "-q")
     run("git", "add", "-A")
