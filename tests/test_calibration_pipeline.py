@@ -35,6 +35,9 @@ def calibration_smoke(tmp_path_factory: pytest.TempPathFactory) -> Path:
             "calibration/dvc.lock",
         ):
             continue  # committed results: the smoke run makes its own
+        if name == "dvc.yaml" or (name.startswith("studies/") and name.endswith("/dvc.yaml")):
+            continue  # the other pipelines, tested on their own (test_pipeline.py,
+            # test_study.py): DVC would parse them again for every stage it runs
         target = repo / name
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(ROOT / name, target)

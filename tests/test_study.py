@@ -266,6 +266,9 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
             ("repro/", "calibration/", "studies/calibration_switches/", "data/", "models/")
         ) or name.endswith("dvc.lock"):
             continue  # the switch study reads the calibration's files, not copied here
+        if name in ("dvc.yaml", "studies/paper_scale/dvc.yaml"):
+            continue  # the other pipelines (test_pipeline.py; study 2's is study 3's without
+            # the noise stage): DVC would parse them again for every stage it runs
         target = repo / name
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(ROOT / name, target)
