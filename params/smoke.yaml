@@ -11,7 +11,7 @@ demonstrator:
   curriculum:
     warmup_episodes: 4
 rollout:
-  steps: 100
+  steps: 50  # demonstrations, evaluations and the media stage's GIFs (17 frames)
 data:
   n_train: 6
   n_test: 3

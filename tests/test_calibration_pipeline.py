@@ -47,11 +47,14 @@ def calibration_smoke(tmp_path_factory: pytest.TempPathFactory) -> Path:
         return subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
 
     assert run("git", "init", "-q").returncode == 0
+    # roll-outs in the stage's own process: two more processes would spend ~5 s importing
+    # torch for 8 short episodes (the workers' path: test_rl.py and the snake DAG's smoke run)
+    one_process = repo / "one_process.yaml"
+    one_process.write_text("rollout: {workers: 1}\n")
     for params in sorted((repo / "calibration" / "params").glob("*_*.yaml")):
-        repro_params(
-            repo, "--base", str(params), "--overlay", "calibration/params/smoke.yaml",
-            "--out", str(params),
-        )  # fmt: skip
+        for overlay in ("calibration/params/smoke.yaml", one_process.name):
+            repro_params(repo, "--base", str(params), "--overlay", overlay, "--out", str(params))
+    one_process.unlink()
     result = run("dvc", "repro", *TARGETS, cwd=repo / "calibration")
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
     status = run("dvc", "status", *TARGETS, cwd=repo / "calibration")

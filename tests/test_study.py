@@ -285,11 +285,13 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
 
     params = "studies/remedies/params.yaml"
     repro_params(repo, "--base", params, "--overlay", "params/smoke.yaml", "--out", params)
-    # one net, one agent, 10 PPO batches of 256 steps (9 rounds fit), 6 noise roll-outs
+    # one net, one agent, 10 PPO batches of 256 steps (9 rounds fit), 6 noise roll-outs, in
+    # the stage's own process (the workers' path: test_rl.py, and the snake DAG's smoke run)
     tiny = repo / "tiny.yaml"
     tiny.write_text(
         "reward_net: {seeds: [0]}\n"
         "policy: {agents: [0], total_timesteps: 2560, n_steps_total: 256, batch_size: 64}\n"
+        "rollout: {workers: 1}\n"
         "noise_rollout: {levels: [0.0, 0.5, 1.0], episodes_per_level: 2}\n"
     )
     repro_params(repo, "--base", params, "--overlay", str(tiny), "--out", params)
