@@ -18,7 +18,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, tracked_files
+from conftest import ROOT, repro_params, tracked_files
 
 # with the study's DVC-experiment test, on the worker the snake DAG does not take
 pytestmark = pytest.mark.xdist_group("calibration_and_study")
@@ -35,6 +35,12 @@ def calibration_smoke(tmp_path_factory: pytest.TempPathFactory) -> Path:
             "calibration/dvc.lock",
         ):
             continue  # committed results: the smoke run makes its own
+        if name in ("dvc.yaml", "cross_task/dvc.yaml") or (
+            name.startswith("studies/") and name.endswith("/dvc.yaml")
+        ):
+            continue  # the other pipelines, tested on their own (test_pipeline.py,
+            # test_study.py, test_ranking_vs_rl.py): DVC would parse them again for every
+            # stage it runs
         target = repo / name
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(ROOT / name, target)
@@ -44,12 +50,14 @@ def calibration_smoke(tmp_path_factory: pytest.TempPathFactory) -> Path:
         return subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
 
     assert run("git", "init", "-q").returncode == 0
+    # roll-outs in the stage's own process: two more processes would spend ~5 s importing
+    # torch for 8 short episodes (the workers' path: test_rl.py and the snake DAG's smoke run)
+    one_process = repo / "one_process.yaml"
+    one_process.write_text("rollout: {workers: 1}\n")
     for params in sorted((repo / "calibration" / "params").glob("*_*.yaml")):
-        merged = run(
-            "repro", "params", "--base", str(params), "--overlay",
-            "calibration/params/smoke.yaml", "--out", str(params),
-        )  # fmt: skip
-        assert merged.returncode == 0, merged.stderr
+        for overlay in ("calibration/params/smoke.yaml", one_process.name):
+            repro_params(repo, "--base", str(params), "--overlay", overlay, "--out", str(params))
+    one_process.unlink()
     result = run("dvc", "repro", *TARGETS, cwd=repo / "calibration")
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
     status = run("dvc", "status", *TARGETS, cwd=repo / "calibration")

@@ -18,7 +18,7 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-from conftest import ROOT, tracked_files
+from conftest import ROOT, repro_params, tracked_files
 from snake_trex.cli import app
 from snake_trex.config import merge_overrides, parse_params
 from snake_trex.evaluation.controls import Stat
@@ -275,6 +275,10 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
         ) or name.endswith("dvc.lock"):
             continue  # the switch study and the cross-task stage read the calibration's
             # files, not copied here
+        if name in ("dvc.yaml", "studies/paper_scale/dvc.yaml", "studies/swimmer/dvc.yaml"):
+            continue  # the other pipelines (test_pipeline.py; study 2's is study 3's without
+            # the noise stage, study 4's is on Swimmer): DVC would parse them again for
+            # every stage it runs
         target = repo / name
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(ROOT / name, target)
@@ -290,16 +294,17 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
         return result.stdout
 
     params = "studies/remedies/params.yaml"
-    run("repro", "params", "--base", params, "--overlay", "params/smoke.yaml", "--out", params)
-    tiny = (
-        repo / "tiny.yaml"
-    )  # one net, one agent, 10 PPO batches of 256 steps (9 rounds fit), 6 noise roll-outs
+    repro_params(repo, "--base", params, "--overlay", "params/smoke.yaml", "--out", params)
+    # one net, one agent, 10 PPO batches of 256 steps (9 rounds fit), 6 noise roll-outs, in
+    # the stage's own process (the workers' path: test_rl.py, and the snake DAG's smoke run)
+    tiny = repo / "tiny.yaml"
     tiny.write_text(
         "reward_net: {seeds: [0]}\n"
         "policy: {agents: [0], total_timesteps: 2560, n_steps_total: 256, batch_size: 64}\n"
+        "rollout: {workers: 1}\n"
         "noise_rollout: {levels: [0.0, 0.5, 1.0], episodes_per_level: 2}\n"
     )
-    run("repro", "params", "--base", params, "--overlay", str(tiny), "--out", params)
+    repro_params(repo, "--base", params, "--overlay", str(tiny), "--out", params)
     tiny.unlink()
     run("git", "init", "-q")
     run("git", "add", "-A")
