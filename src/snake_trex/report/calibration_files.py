@@ -44,7 +44,8 @@ def read_json_file(path: Path) -> Any:
         raise FileProblem(path, f"not readable JSON ({err})") from None
 
 
-def _number(value: Any, path: Path, key: str) -> float:
+def json_number(value: Any, path: Path, key: str) -> float:
+    """``value`` as a finite number, or :class:`FileProblem` naming ``key`` in ``path``."""
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
         raise FileProblem(path, f"{key}: expected a finite number, got {value!r}")
     return float(value)
@@ -54,10 +55,11 @@ def _numbers(data: Mapping[str, Any], key: str, path: Path) -> list[float]:
     values = data.get(key)
     if not isinstance(values, list):
         raise FileProblem(path, f"{key}: expected a list of numbers")
-    return [_number(v, path, f"{key}[{i}]") for i, v in enumerate(values)]
+    return [json_number(v, path, f"{key}[{i}]") for i, v in enumerate(values)]
 
 
-def _mapping(value: Any, path: Path, key: str) -> Mapping[str, Any]:
+def json_mapping(value: Any, path: Path, key: str) -> Mapping[str, Any]:
+    """``value`` as a JSON object, or :class:`FileProblem` naming ``key`` in ``path``."""
     if not isinstance(value, dict):
         raise FileProblem(path, f"{key}: expected an object, got {type(value).__name__}")
     return value
@@ -65,19 +67,19 @@ def _mapping(value: Any, path: Path, key: str) -> Mapping[str, Any]:
 
 def _protocol_summaries(data: Any, path: Path) -> dict[str, dict[str, float]]:
     """The ``mean_action`` and ``sampled`` summaries of an evaluate-policy file."""
-    protocols = _mapping(_mapping(data, path, "<root>").get("protocols"), path, "protocols")
+    protocols = json_mapping(json_mapping(data, path, "<root>").get("protocols"), path, "protocols")
     out = {}
     for name in PROTOCOLS:
         where = f"protocols.{name}.summary"
-        proto = _mapping(protocols.get(name), path, f"protocols.{name}")
-        summary = _mapping(proto.get("summary"), path, where)
-        out[name] = {k: _number(summary.get(k), path, f"{where}.{k}") for k in SUMMARY_KEYS}
+        proto = json_mapping(protocols.get(name), path, f"protocols.{name}")
+        summary = json_mapping(proto.get("summary"), path, where)
+        out[name] = {k: json_number(summary.get(k), path, f"{where}.{k}") for k in SUMMARY_KEYS}
     return out
 
 
 def load_demonstrations(path: Path) -> tuple[list[float], list[float]]:
     """Timesteps and true returns of a ``rollout --summary`` file."""
-    data = _mapping(read_json_file(path), path, "<root>")
+    data = json_mapping(read_json_file(path), path, "<root>")
     timesteps = _numbers(data, "timestep", path)
     returns = _numbers(data, "return", path)
     if len(timesteps) != len(returns):
@@ -182,19 +184,19 @@ def load_task(
 
 def load_ranking(path: Path) -> dict[str, list[Mapping[str, Any]]]:
     """``evaluate-ranking``'s file: approach -> one record per net (seeds in order)."""
-    data = _mapping(read_json_file(path), path, "<root>")
-    nets = _mapping(data.get("nets"), path, "nets")
+    data = json_mapping(read_json_file(path), path, "<root>")
+    nets = json_mapping(data.get("nets"), path, "nets")
     out: dict[str, list[Mapping[str, Any]]] = {}
     for approach, seeds in sorted(nets.items()):
-        records = _mapping(seeds, path, f"nets.{approach}")
+        records = json_mapping(seeds, path, f"nets.{approach}")
         out[approach] = []
         for seed in sorted(records, key=lambda s: (len(s), s)):
-            record = _mapping(records[seed], path, f"nets.{approach}.{seed}")
+            record = json_mapping(records[seed], path, f"nets.{approach}.{seed}")
             for key in ("spearman_train", "spearman_test"):
-                _number(record.get(key), path, f"nets.{approach}.{seed}.{key}")
+                json_number(record.get(key), path, f"nets.{approach}.{seed}.{key}")
             for key in OPTIONAL_RANKING_KEYS:  # absent from files written before them
                 if key in record:
-                    _number(record[key], path, f"nets.{approach}.{seed}.{key}")
+                    json_number(record[key], path, f"nets.{approach}.{seed}.{key}")
             g = record.get("predicted_returns")
             if not isinstance(g, list) or not all(isinstance(x, int | float) for x in g):
                 raise FileProblem(path, f"nets.{approach}.{seed}.predicted_returns: not numbers")

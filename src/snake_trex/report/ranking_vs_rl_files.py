@@ -16,14 +16,13 @@ table), a ranking file of no declared setting.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from snake_trex.io import FileProblem
-from snake_trex.report.calibration_files import read_json_file
+from snake_trex.report.calibration_files import json_mapping, json_number, read_json_file
 from snake_trex.report.ranking_vs_rl import ArmInputs, WalkingThreshold
 
 PROTOCOL = "mean_action"
@@ -41,18 +40,6 @@ class TaskFiles:
     """``provenance.git_commit`` of its ranking files (sorted, distinct)."""
     walking: WalkingThreshold | None = None
     """The snake's: what its ``walks`` criterion was judged against."""
-
-
-def _mapping(value: Any, path: Path, key: str) -> Mapping[str, Any]:
-    if not isinstance(value, dict):
-        raise FileProblem(path, f"{key}: expected an object, got {type(value).__name__}")
-    return value
-
-
-def _number(value: Any, path: Path, key: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise FileProblem(path, f"{key}: expected a finite number, got {value!r}")
-    return float(value)
 
 
 def _count(value: Any, path: Path, key: str) -> int:
@@ -80,24 +67,24 @@ def load_test_metrics(path: Path) -> tuple[dict[str, NetMetrics], str | None]:
     """``evaluate-ranking``'s file: approach -> its nets' test metrics, and the commit of
     its provenance. ``spearman_test`` and ``ndcg_test`` are required of every net,
     ``kendall_test`` is taken where every net of the approach holds it."""
-    data = _mapping(read_json_file(path), path, "<root>")
-    nets = _mapping(data.get("nets"), path, "nets")
+    data = json_mapping(read_json_file(path), path, "<root>")
+    nets = json_mapping(data.get("nets"), path, "nets")
     out = {}
     for approach, seeds in sorted(nets.items()):
-        records = _mapping(seeds, path, f"nets.{approach}")
+        records = json_mapping(seeds, path, f"nets.{approach}")
         if not records:
             raise FileProblem(path, f"nets.{approach}: no nets")
         values: dict[str, list[float]] = {"spearman": [], "ndcg": [], "kendall": []}
         for seed in sorted(records, key=lambda s: (len(s), s)):
-            record = _mapping(records[seed], path, f"nets.{approach}.{seed}")
+            record = json_mapping(records[seed], path, f"nets.{approach}.{seed}")
             for metric in ("spearman", "ndcg"):
                 key = f"{metric}_test"
                 values[metric].append(
-                    _number(record.get(key), path, f"nets.{approach}.{seed}.{key}")
+                    json_number(record.get(key), path, f"nets.{approach}.{seed}.{key}")
                 )
             if "kendall_test" in record:
                 key = f"nets.{approach}.{seed}.kendall_test"
-                values["kendall"].append(_number(record["kendall_test"], path, key))
+                values["kendall"].append(json_number(record["kendall_test"], path, key))
         kendall = values["kendall"]
         out[approach] = NetMetrics(
             tuple(values["spearman"]),
@@ -112,7 +99,7 @@ def load_calibration_task(task: str, directory: Path) -> TaskFiles:
     ``<directory>/ranking/*.json``: each arm of the summary needs its setting's ranking
     file with the arm's approach, and every ranking file must be of an arm's setting."""
     summary_path = directory / "summary.json"
-    summary = _mapping(read_json_file(summary_path), summary_path, "<root>")
+    summary = json_mapping(read_json_file(summary_path), summary_path, "<root>")
     if summary.get("task") != task:
         raise FileProblem(summary_path, f"task: expected {task!r}, got {summary.get('task')!r}")
     question = summary.get("question")
@@ -120,13 +107,13 @@ def load_calibration_task(task: str, directory: Path) -> TaskFiles:
         raise FileProblem(
             summary_path, "question: missing (written by a calibration report before issue 27)"
         )
-    question = _mapping(question, summary_path, "question")
+    question = json_mapping(question, summary_path, "question")
     arms = question.get("arms")
     if not isinstance(arms, list) or not arms:
         raise FileProblem(summary_path, "question.arms: expected a list of arms")
     outcomes: list[tuple[str, str, int, int]] = []
     for i, arm in enumerate(arms):
-        arm = _mapping(arm, summary_path, f"question.arms[{i}]")
+        arm = json_mapping(arm, summary_path, f"question.arms[{i}]")
         setting, approach = arm.get("setting"), arm.get("approach")
         if not isinstance(setting, str) or not isinstance(approach, str):
             raise FileProblem(summary_path, f"question.arms[{i}]: no setting and approach")
@@ -139,7 +126,7 @@ def load_calibration_task(task: str, directory: Path) -> TaskFiles:
                 summary_path,
                 f"{where}: agents not run: {', '.join(map(str, not_run))} (no half table)",
             )
-        above = _mapping(
+        above = json_mapping(
             arm.get("above_best_demonstration"), summary_path, f"{where}.above_best_demonstration"
         )
         n_above = _count(above.get(PROTOCOL), summary_path, f"{where}.above_best_demonstration")
@@ -186,9 +173,9 @@ def load_calibration_task(task: str, directory: Path) -> TaskFiles:
 
 
 def _mean_action(path: Path) -> Mapping[str, Any]:
-    data = _mapping(read_json_file(path), path, "<root>")
-    protocols = _mapping(data.get("protocols"), path, "protocols")
-    return _mapping(protocols.get(PROTOCOL), path, f"protocols.{PROTOCOL}")
+    data = json_mapping(read_json_file(path), path, "<root>")
+    protocols = json_mapping(data.get("protocols"), path, "protocols")
+    return json_mapping(protocols.get(PROTOCOL), path, f"protocols.{PROTOCOL}")
 
 
 def load_snake(
@@ -210,7 +197,7 @@ def load_snake(
 
     nets, commit = load_test_metrics(ranking)
     control = metrics / "control" / "untrained.json"
-    data = _mapping(read_json_file(control), control, "<root>")
+    data = json_mapping(read_json_file(control), control, "<root>")
     if data.get("control") != "untrained":
         raise FileProblem(control, f"control: {data.get('control')!r}, not 'untrained'")
     seed = _count(data.get("agent"), control, "agent")
@@ -224,7 +211,7 @@ def load_snake(
         raise FileProblem(control, f"protocols.{PROTOCOL}.episodes: expected a list of episodes")
     for i, e in enumerate(episodes):
         key = f"protocols.{PROTOCOL}.episodes[{i}].ground_truth_return"
-        _number(_mapping(e, control, key).get("ground_truth_return"), control, key)
+        json_number(json_mapping(e, control, key).get("ground_truth_return"), control, key)
     untrained = pooled_stat([data], PROTOCOL)
     threshold = WalkingThreshold(
         min_distance=min_distance,
@@ -244,14 +231,14 @@ def load_snake(
         walking = 0
         for agent in agents:
             path = metrics / "policy" / f"{approach}_{agent}.json"
-            summary = _mapping(_mean_action(path).get("summary"), path, "summary")
+            summary = json_mapping(_mean_action(path).get("summary"), path, "summary")
             row = {
-                "distance_mean_action": _number(
+                "distance_mean_action": json_number(
                     summary.get("distance_mean"),
                     path,
                     f"protocols.{PROTOCOL}.summary.distance_mean",
                 ),
-                "true_return_mean_action": _number(
+                "true_return_mean_action": json_number(
                     summary.get("ground_truth_return_mean"),
                     path,
                     f"protocols.{PROTOCOL}.summary.ground_truth_return_mean",
