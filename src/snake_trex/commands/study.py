@@ -131,8 +131,6 @@ def study_table(
     from snake_trex.report.study import (
         PROTOCOL_COLUMNS,
         RELABEL_COLUMNS,
-        STUDY_COLUMNS,
-        SWIM_COLUMNS,
         agent_rows,
         carry_records,
         criterion,
@@ -145,7 +143,6 @@ def study_table(
         record_demonstrations,
         relabel_rows,
         study_rows,
-        swim_note,
     )
 
     try:
@@ -198,11 +195,11 @@ def study_table(
             if row["status"] == "done":
                 row.update(normalised_iqm(records[row["variant"]]["summary"], *stats))
     agents = agent_rows(records, variants)
-    columns = ["rank", *(STUDY_COLUMNS if chosen.snake_demonstrations else SWIM_COLUMNS)]
+    columns = ["rank", *chosen.csv_columns]
     table = markdown_table(rows, chosen.markdown_columns)
-    if chosen.name == "swims":
+    if chosen.note is not None:
         n = max((int(r.get("n_agents") or 0) for r in rows), default=0)
-        table += "\n" + swim_note(n) + "\n"
+        table += "\n" + chosen.note(n) + "\n"
     texts = {
         "study.csv": _csv(rows, columns),
         "agents.csv": _csv(agents, _columns(agents)),

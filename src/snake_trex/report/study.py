@@ -23,7 +23,7 @@ Either way the yardstick passes when a majority of the ground-truth agents meet 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -207,15 +207,19 @@ def noise_return_summary(noise: Sequence[float], returns: Sequence[float]) -> di
 @dataclass(frozen=True)
 class Criterion:
     """A study's declared criterion (``criterion`` in its study.yaml): the summary key of
-    its count (and ``gt_`` + it, the yardstick's), the columns of study.md, and whether
-    the table reads the snake's demonstration measures or the IQM of normalised scores."""
+    its count (and ``gt_`` + it, the yardstick's), the columns of study.md and of
+    study.csv (after ``rank``), whether the table reads the snake's demonstration measures
+    or the IQM of normalised scores, and the note under study.md (of the agents per
+    variant), if any."""
 
     name: str
     verb: str
     count: str
     markdown_columns: tuple[str, ...]
+    csv_columns: tuple[str, ...]
     snake_demonstrations: bool
     normalised_iqm: bool
+    note: Callable[[int], str] | None = None
 
 
 SWIM_MARKDOWN_COLUMNS = (
@@ -479,8 +483,10 @@ SWIM_COLUMNS = (
 """study.csv's columns under the ``swims`` criterion."""
 
 CRITERIA = {
-    "walks": Criterion("walks", "walk", "walking", MARKDOWN_COLUMNS, True, False),
-    "swims": Criterion("swims", "swim", "swimming", SWIM_MARKDOWN_COLUMNS, False, True),
+    "walks": Criterion("walks", "walk", "walking", MARKDOWN_COLUMNS, STUDY_COLUMNS, True, False),
+    "swims": Criterion(
+        "swims", "swim", "swimming", SWIM_MARKDOWN_COLUMNS, SWIM_COLUMNS, False, True, swim_note
+    ),
 }
 """The named criteria a study's study.yaml can declare (module docstring)."""
 
