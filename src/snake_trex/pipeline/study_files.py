@@ -77,6 +77,12 @@ def study_stages(
     def deps(cmd: str) -> list[str]:
         return command_deps(cmd, study_dir)
 
+    if chosen.name == "swims":  # the threshold: the best training demonstration's return
+        threshold = " --demonstrations metrics/demonstrations.json"
+        threshold_deps, threshold_param = ["metrics/demonstrations.json"], "data.n_train"
+    else:  # walks: the distance the agents must cover
+        threshold, threshold_deps, threshold_param = "", [], "policy.min_distance"
+
     out: dict = {
         "demonstrate": {
             "cmd": "repro demonstrate --out data/checkpoints --no-progress",
@@ -170,28 +176,20 @@ def study_stages(
             ],
         },
         "summary": {
-            "cmd": f"repro study-summary --metrics metrics --curves curves --out metrics/{SUMMARY}",
+            "cmd": f"repro study-summary --criterion {chosen.name} --metrics metrics "
+            f"--curves curves{threshold} --out metrics/{SUMMARY}",
             "deps": [
+                *threshold_deps,
                 "metrics/policy",
                 "metrics/control",
                 "curves/policy",
                 "curves/control",
                 *deps("study-summary"),
             ],
-            "params": ["reward_net.approaches", "policy.agents", "policy.min_distance"],
+            "params": ["reward_net.approaches", "policy.agents", threshold_param],
             "metrics": [{f"metrics/{SUMMARY}": {"cache": False}}],
         },
     }
-    summary = out["summary"]
-    summary["cmd"] = summary["cmd"].replace(
-        "study-summary ", f"study-summary --criterion {chosen.name} "
-    )
-    if chosen.name == "swims":  # the threshold: the best training demonstration's return
-        summary["cmd"] = summary["cmd"].replace(
-            " --out ", " --demonstrations metrics/demonstrations.json --out "
-        )
-        summary["deps"] = ["metrics/demonstrations.json", *summary["deps"]]
-        summary["params"] = ["reward_net.approaches", "policy.agents", "data.n_train"]
     if not probe:
         del out["probe"]
     if noise_demonstrations:
