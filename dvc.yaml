@@ -498,7 +498,10 @@ stages:
     params:
       - reward_net.approaches
       - policy.agents
+      - policy.min_distance
+      - policy.evaluation_seeds
       - controls
+      - selection
     outs:
       - repro/controls.md:
           cache: false

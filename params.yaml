@@ -135,3 +135,7 @@ relabel:                   # beyond the thesis (issue 20 (h), docs/rl.md "Relabe
 evaluation:                # 5.1, 5.3
   random_permutations: 10000  # silent; size of the random-ranking NDCG distribution
   random_seed: 0              # silent
+
+selection:                 # beyond the thesis: section 5's 1 m rule (policy.min_distance), measured
+                           # per approach by the controls stage (repro/controls.md)
+  confidence: 0.95         # of the Wilson score interval of each approach's pass rate

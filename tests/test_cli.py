@@ -64,6 +64,7 @@ def test_bad_parameters_name_the_key(tmp_path: Path) -> None:
         "reward_net.masked_inputs": {"reward_net": {"masked_inputs": ["servo_force"]}},
         "reward_net.inputs": {"reward_net": {"inputs": "action"}},  # issue 28
         "controls.kinds": {"controls": {"kinds": ["untrained", "untrained"]}},
+        "selection.confidence": {"selection": {"confidence": 1.0}},
     }
     for key, overrides in cases.items():
         path = _params_with(tmp_path, overrides)
@@ -372,6 +373,7 @@ _FINITE_FLOATS = [
     ("policy", "min_distance"),
     ("reward_net", "weight_decay"),
     ("env", "a1"),
+    ("selection", "confidence"),
 ]
 
 

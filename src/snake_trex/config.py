@@ -329,6 +329,16 @@ class StatisticsParams(_Section):
     profile_points: int = Field(ge=2)
 
 
+class SelectionParams(_Section):
+    """Section 5's selection rule, measured (beyond the thesis; ``repro audit-controls``,
+    :mod:`snake_trex.evaluation.selection`): the confidence level of the Wilson score
+    interval of each approach's pass rate, and so of the agents one would train to print
+    the thesis' count of passing agents. The snake's only (the rule and its printed
+    tables are the thesis')."""
+
+    confidence: float = Field(gt=0, lt=1, allow_inf_nan=False)
+
+
 class Params(_Section):
     env: EnvParams
     demonstrator: DemonstratorParams
@@ -343,6 +353,9 @@ class Params(_Section):
     # the calibration report's (calibration/params/<task>_thesis.yaml); absent elsewhere,
     # and calibration-report refuses a file without it
     statistics: StatisticsParams | None = None
+    # section 5's rule measured by the controls stage: required for the snake, refused
+    # elsewhere (_snake_only_keys)
+    selection: SelectionParams | None = None
 
     @model_validator(mode="after")
     def _snake_only_keys(self) -> Params:
@@ -350,6 +363,7 @@ class Params(_Section):
         for key, value in (
             ("demonstrator.curriculum", self.demonstrator.curriculum),
             ("rollout.target_velocity", self.rollout.target_velocity),
+            ("selection", self.selection),
         ):
             if snake and value is None:
                 raise ValueError(f"{key}: required for task 'snake'")

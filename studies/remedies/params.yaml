@@ -155,3 +155,5 @@ relabel:
 evaluation:
   random_permutations: 10000
   random_seed: 0
+selection:
+  confidence: 0.95

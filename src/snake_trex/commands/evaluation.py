@@ -154,14 +154,19 @@ def audit_controls(
         None, help="Study 2's protocols.csv: which protocol and std the printed rows fit."
     ),
 ) -> None:
-    """Set the printed and regenerated agent results beside the untrained controls."""
+    """Set the printed and regenerated agent results beside the untrained controls, and
+    measure section 5's 1 m rule: per approach and protocol the agents passing it, the
+    pass rate's Wilson interval and the agents to train to print the thesis' count."""
     from snake_trex.commands._params import load_params_or_exit
 
     setup_logging()
     p = load_params_or_exit(params)
+    if p.selection is None:
+        raise fail(f"{params}: selection: the controls audit measures the snake's 1 m rule")
     import csv
 
     from snake_trex.evaluation.controls import QUANTITIES, control_rows, render_controls
+    from snake_trex.evaluation.selection import pass_rates, render_selection, selection_summary
     from snake_trex.io import atomic_write_text
     from snake_trex.report.tables import NET_COLUMN_NAMES
 
@@ -193,12 +198,41 @@ def audit_controls(
             }
         except (OSError, KeyError, ValueError) as err:
             raise fail(f"{path}: cannot read the printed Mean row ({err})") from None
-    text = render_controls(control_rows(printed, means, controls), controls)
+    distances = {  # protocol -> approach -> each agent's mean distance
+        protocol: by_q["distance"] for protocol, by_q in ours.items()
+    }
+    try:
+        rates = pass_rates(
+            distances,
+            _printed_agents(printed_rows["table_5_4"], columns),
+            p.policy.min_distance,
+            p.selection.confidence,
+        )
+    except ValueError as err:
+        raise fail(f"{paper_dir / 'table_5_4.csv'}: {err}") from None
+    confidence = p.selection.confidence
+    text = render_controls(
+        control_rows(printed, means, controls),
+        controls,
+        [selection_summary(rates, p.policy.min_distance, confidence)],
+    )
+    text += "\n" + render_selection(
+        rates, p.policy.min_distance, confidence, len(p.policy.evaluation_seeds)
+    )
     if protocols is not None:
         table = paper_dir / "table_5_3.csv"
         text += "\n" + _protocol_section(protocols, table, printed_rows["table_5_3"], columns)
     atomic_write_text(out, text)
     typer.echo(f"controls audit -> {out}")
+
+
+def _printed_agents(rows: dict[str, dict[str, str]], columns: dict[str, str]) -> dict[str, int]:
+    """The agents a printed table shows per approach: its ``g_<i>`` rows with a value in
+    the approach's column (``rows``: Row -> column -> cell; ``columns``: column -> approach)."""
+    return {
+        approach: sum(1 for row, cells in rows.items() if row.startswith("g_") and cells[column])
+        for column, approach in columns.items()
+    }
 
 
 def _protocol_section(

@@ -71,9 +71,12 @@ def control_rows(
 
 
 def render_controls(
-    rows: Sequence[ControlRow], controls: Mapping[str, Mapping[str, Mapping[str, Stat]]]
+    rows: Sequence[ControlRow],
+    controls: Mapping[str, Mapping[str, Mapping[str, Stat]]],
+    summary: Sequence[str] = (),
 ) -> str:
-    """Markdown: the controls' statistics, then every agent mean with its verdicts."""
+    """Markdown: the verdict paragraph (``summary``'s lines after its own), the controls'
+    statistics, then every agent mean with its verdicts."""
     lines = [
         "# Agents beside the controls",
         "",
@@ -109,16 +112,17 @@ def render_controls(
         )
     thesis = [r for r in rows if r.source == "thesis"]
     same = [r for r in thesis if any(r.verdicts.values())]
-    summary = [
+    verdicts = [
         "## Summary",
         "",
         f"Of the thesis' {len(thesis)} printed agent means, {len(same)} "
         "are indistinguishable from at least one untrained control: "
         + (", ".join(f"{r.table} {r.approach}" for r in same) or "none")
         + ".",
+        *summary,  # the same paragraph: the results page quotes it whole
         "",
     ]
-    return "\n".join(lines[:5] + summary + lines[5:]) + "\n"
+    return "\n".join(lines[:4] + verdicts + lines[4:]) + "\n"
 
 
 @dataclass(frozen=True)

@@ -34,11 +34,15 @@ def _body(table: Table) -> str:
 
 
 def summary_line(report_markdown: str) -> str:
-    """The verdict line of a comparison report (the paragraph after "## Summary")."""
+    """The verdict of a report: the paragraph after "## Summary", its lines joined (the
+    controls audit's holds the controls' verdict and section 5's rule, measured)."""
     lines = report_markdown.splitlines()
     for i, line in enumerate(lines):
         if line.strip() == "## Summary":
-            return next((x for x in lines[i + 1 :] if x.strip()), "").strip()
+            rest = lines[i + 1 :]
+            start = next((j for j, x in enumerate(rest) if x.strip()), len(rest))
+            end = next((j for j, x in enumerate(rest[start:], start) if not x.strip()), len(rest))
+            return " ".join(x.strip() for x in rest[start:end]) or "(no summary found)"
     return "(no summary found)"
 
 
