@@ -64,6 +64,9 @@ def test_bad_parameters_name_the_key(tmp_path: Path) -> None:
         "reward_net.masked_inputs": {"reward_net": {"masked_inputs": ["servo_force"]}},
         "reward_net.inputs": {"reward_net": {"inputs": "action"}},  # issue 28
         "controls.kinds": {"controls": {"kinds": ["untrained", "untrained"]}},
+        # issue 29: an initial std exp(log_std_init) that float32 cannot hold
+        "policy.log_std_init": {"policy": {"log_std_init": -200.0}},
+        "demonstrator.log_std_init": {"demonstrator": {"log_std_init": 89.0}},
         "selection.confidence": {"selection": {"confidence": 1.0}},
     }
     for key, overrides in cases.items():
@@ -88,6 +91,27 @@ def test_bad_parameters_name_the_key(tmp_path: Path) -> None:
             ]
         result = runner.invoke(app, [stage[0], "--params", str(path), *stage[1:]])
         assert result.exit_code == 2 and key in result.output
+
+
+def test_an_initial_std_ppo_cannot_start_from_is_refused_by_name(tmp_path: Path) -> None:
+    # issue 29: PPO's Gaussian starts at std exp(log_std_init) in float32, whose smallest
+    # positive value is 2**-149 (log -103.28) and largest 3.4e38 (log 88.72)
+    for value, problem in ((-104.0, "underflows to 0 in float32"),
+                           (-1e39, "underflows to 0 in float32"),
+                           (88.8, "overflows float32"), (1e300, "overflows float32"),
+                           (float("inf"), "finite number"), (float("nan"), "finite number"),
+                           ("-1.0", "valid number")):  # fmt: skip
+        for section in ("demonstrator", "policy"):
+            path = _params_with(tmp_path, {section: {"log_std_init": value}})
+            result = runner.invoke(app, ["params", "--base", str(path)])
+            assert result.exit_code == 2, (value, result.output)
+            (line,) = result.output.strip().splitlines()
+            assert f"{section}.log_std_init" in line and problem in line, line
+            assert "Traceback" not in result.output
+    for value in (-103.0, 0.0, 88.0):  # std 1.4e-45 (subnormal), 1 and 1.7e38 are float32s
+        path = _params_with(tmp_path, {"policy": {"log_std_init": value}})
+        result = runner.invoke(app, ["params", "--base", str(path)])
+        assert result.exit_code == 0, (value, result.output)
 
 
 def test_a_loss_that_does_not_fit_the_approaches_is_refused_by_name(

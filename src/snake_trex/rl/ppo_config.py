@@ -8,7 +8,8 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, StrictInt, model_validator
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, StrictInt, field_validator, model_validator
 
 ALLOWED_N_ENVS = (1, 2, 4, 8)  # divide both the 2048-step batch and the 5000-step checkpoint
 
@@ -38,6 +39,25 @@ class PPOConfig(BaseModel):
     vf_coef: float = Field(ge=0, allow_inf_nan=False)
     max_grad_norm: float = Field(gt=0, allow_inf_nan=False)
     clip_obs: float = Field(gt=0, allow_inf_nan=False)
+
+    @field_validator("log_std_init")
+    @classmethod
+    def _std_in_float32(cls, value: float) -> float:
+        """PPO's Gaussian policy starts at std ``exp(log_std_init)``, in float32 (SB3's
+        ``log_std`` parameter, the numpy actor and update): a std that underflows to 0 or
+        overflows to inf there is no policy PPO can start from (issue 29)."""
+        with np.errstate(over="ignore", under="ignore"):
+            std = np.exp(np.float32(value))
+        if std == 0.0:
+            raise ValueError(
+                f"the initial std exp({value:g}) underflows to 0 in float32; PPO needs a "
+                "positive std"
+            )
+        if not np.isfinite(std):
+            raise ValueError(
+                f"the initial std exp({value:g}) overflows float32; PPO needs a finite std"
+            )
+        return value
 
     @model_validator(mode="after")
     def _check_batch(self) -> PPOConfig:
