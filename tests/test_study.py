@@ -254,6 +254,64 @@ def test_a_variant_without_a_result_is_carried_from_the_earlier_table() -> None:
     assert rows["std1"]["carried_from"] == "aaaaaaa" and "carried_from" not in rows["baseline"]
 
 
+def test_every_record_keeps_the_commit_its_experiment_ran_from() -> None:
+    done = {"walking": 0, "mean_true_return": 1.0, "yardstick_passes": True}
+    records = experiment_records(
+        _exp_show({"baseline": done, "std1": None}),
+        "paper_scale/params.yaml",
+        "paper_scale/metrics/summary.json",
+    )
+    # the baseline commit of `dvc exp show`, not the experiment's own commit
+    assert records["baseline"]["baseline"] == "1" * 40 and records["baseline"]["rev"] == "0" * 40
+    assert records["std1"]["baseline"] == "1" * 40  # failed: no result, but its commit
+
+
+def test_the_provenance_note_names_each_commit_and_what_ran_there() -> None:
+    from snake_trex.report.study import provenance_note
+
+    note = provenance_note({"baseline": "a" * 40, "relabel": "b" * 40, "drex": "b" * 40})
+    assert note == (
+        "Ran at commit aaaaaaa (the code of that commit, not of the current main): baseline. "
+        "Ran at commit bbbbbbb (the code of that commit, not of the current main): relabel, "
+        "drex."
+    )
+    note = provenance_note({"baseline": None, "std1": "c" * 40})
+    assert note.startswith(
+        "Ran at commit ccccccc (the code of that commit, not of the current main): std1."
+    )
+    assert "The commit is not recorded for baseline (" in note
+    assert provenance_note({}) == "No declared variant has a result yet."
+
+
+def test_the_study_page_says_which_commit_each_carried_variant_ran(tmp_path: Path) -> None:
+    done = {"walking": 0, "mean_true_return": 1.0, "n_agents": 3, "yardstick_passes": True,
+            "agents": {}, "ground_truth": {}}  # fmt: skip
+    previous = tmp_path / "previous"
+    previous.mkdir()
+    records = {
+        "baseline": {"summary": done, "rev": "a" * 40, "baseline": "c" * 40, "status": "success"},
+        "std1": {"summary": done, "rev": "b" * 40, "status": "success"},  # an older record
+    }
+    (previous / "experiments.json").write_text(json.dumps(records))
+    (tmp_path / "none.json").write_text("[]")
+    out = tmp_path / "out"
+    result = CliRunner().invoke(
+        app,
+        ["study-table", "--study", str(STUDY / "study.yaml"), "--exp-json",
+         str(tmp_path / "none.json"), "--out-dir", str(out), "--previous", str(previous)],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    page = (out / "study.md").read_text()
+    first, rest = page.split("\n\n", 1)
+    assert first.startswith(
+        "Ran at commit ccccccc (the code of that commit, not of the current main): baseline. "
+    )
+    assert "The commit is not recorded for std1 (" in first  # git has no commit b...b here
+    assert rest.startswith("| rank | variant |")
+    kept = json.loads((out / "experiments.json").read_text())
+    assert kept["baseline"]["baseline"] == "c" * 40 and kept["std1"]["baseline"] is None
+
+
 @pytest.mark.slow
 @pytest.mark.xdist_group("calibration_and_study")  # beside test_calibration_pipeline
 def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: Path) -> None:
@@ -330,6 +388,16 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
     run("repro", "study-table", "--study", "studies/remedies/study.yaml",
         "--exp-json", "exp.json", "--out-dir", "results")  # fmt: skip
     records = json.loads((repo / "results" / "experiments.json").read_text())
+    # each experiment ran the code of the commit it was made from, its commit's parent
+    head = run("git", "rev-parse", "HEAD").strip()
+    for name in ("baseline", "relabel"):
+        assert records[name]["baseline"] == head
+        assert run("git", "rev-parse", f"{_exp_rev(shown, name)}^1").strip() == head
+    page = (repo / "results" / "study.md").read_text()
+    assert page.startswith(
+        f"Ran at commit {head[:7]} (the code of that commit, not of the current main): "
+        "baseline, relabel."
+    )
     assert records["relabel"]["params"]["relabel"]["rounds"] == 9
     assert records["baseline"]["params"]["relabel"]["rounds"] == 0
     summary = records["baseline"]["summary"]
@@ -403,6 +471,7 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
     for name in ("baseline", "relabel"):
         assert by[name]["status"] == "done"
         assert by[name]["carried_from"] == _exp_rev(shown, name)[:7]
+    assert (repo / "later" / "study.md").read_text().startswith(f"Ran at commit {head[:7]} ")
     assert (repo / "later" / "relabel.csv").read_text().splitlines() == rounds
     for name in ("pair_0", "ground_truth_0"):
         kept = repo / "results" / "curves" / "relabel" / f"{name}.tsv"

@@ -140,6 +140,7 @@ def study_table(
         noise_return_summary,
         normalised_iqm,
         protocol_rows,
+        provenance_note,
         record_demonstrations,
         relabel_rows,
         study_rows,
@@ -189,6 +190,9 @@ def study_table(
             except (KeyError, TypeError, ValueError) as err:
                 raise fail(f"{record['rev']}: {noise}: {err}") from None
     records = carry_records(records, earlier[0], variants)
+    for record in records.values():  # an older record: its experiment's parent, if git has it
+        if record.get("baseline") is None and record.get("summary") is not None:
+            record["baseline"] = _parent(study.parent, record.get("rev"))
     rows = study_rows(variants, records, chosen.count)
     if stats is not None:  # the IQM of the normalised score beside the count (swims)
         for row in rows:
@@ -196,7 +200,9 @@ def study_table(
                 row.update(normalised_iqm(records[row["variant"]]["summary"], *stats))
     agents = agent_rows(records, variants)
     columns = ["rank", *chosen.csv_columns]
-    table = markdown_table(rows, chosen.markdown_columns)
+    done_commits = {r["variant"]: records[r["variant"]].get("baseline") for r in rows
+                    if r["status"] == "done"}  # fmt: skip
+    table = provenance_note(done_commits) + "\n\n" + markdown_table(rows, chosen.markdown_columns)
     if chosen.note is not None:
         n = max((int(r.get("n_agents") or 0) for r in rows), default=0)
         table += "\n" + chosen.note(n) + "\n"
@@ -326,6 +332,20 @@ def _text_at_rev(study_dir: Path, rev: str | None, name: str) -> str | None:
             ["git", "show", f"{rev}:{top}{name}"], cwd=study_dir, capture_output=True,
             text=True, check=True,
         ).stdout  # fmt: skip
+    except (OSError, subprocess.CalledProcessError):
+        return None
+
+
+def _parent(study_dir: Path, rev: str | None) -> str | None:
+    """The commit experiment ``rev`` was made from (its parent: DVC commits an experiment
+    on top of its baseline), or None where git does not have ``rev``."""
+    if not rev or _git_prefix(study_dir) is None:
+        return None
+    try:
+        return subprocess.run(
+            ["git", "rev-parse", "--verify", "--quiet", f"{rev}^1"], cwd=study_dir,
+            capture_output=True, text=True, check=True,
+        ).stdout.strip() or None  # fmt: skip
     except (OSError, subprocess.CalledProcessError):
         return None
 

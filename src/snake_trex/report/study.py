@@ -333,8 +333,9 @@ def record_demonstrations(record: Mapping[str, Any], metrics: Mapping[str, Any])
 def experiment_records(
     exp_show: Sequence[Mapping[str, Any]], params_suffix: str, summary_suffix: str
 ) -> dict[str, dict]:
-    """Every named experiment of ``dvc exp show --json``: its params, summary metrics and
-    its agents' and controls' protocol summaries (``evaluations``).
+    """Every named experiment of ``dvc exp show --json``: its params, summary metrics,
+    its agents' and controls' protocol summaries (``evaluations``), its own commit
+    (``rev``) and the commit it ran from (``baseline``: the code it ran).
 
     Experiments that have not succeeded (DVC's executor state: queued, running, failed)
     are kept with their state and ``summary`` None, so the table names them instead of
@@ -343,6 +344,7 @@ def experiment_records(
     metrics_dir = summary_suffix.rsplit("/", 1)[0] + "/"
     out: dict[str, dict] = {}
     for base in exp_show:
+        baseline = base.get("rev")  # the commit the experiments ran from (their code)
         for exp in base.get("experiments") or []:
             for rev in exp.get("revs") or []:
                 name = rev.get("name")
@@ -353,12 +355,13 @@ def experiment_records(
                 state = (exp.get("executor") or {}).get("state") or ""
                 if state and state != "success":  # queued, running, failed: no result yet
                     out[name] = {"params": None, "summary": None, "evaluations": {},
-                                 "rev": None, "status": state}  # fmt: skip
+                                 "rev": None, "status": state, "baseline": baseline}  # fmt: skip
                     continue
                 out[name] = {
                     "params": _file_data(data.get("params"), params_suffix),
                     "summary": _file_data(metrics, summary_suffix),
                     "rev": rev.get("rev"),
+                    "baseline": baseline,
                     "evaluations": _evaluations(metrics, metrics_dir),
                     "status": state or "success",
                 }
@@ -576,6 +579,31 @@ def _fmt(value: object) -> str:
     if isinstance(value, float):
         return "" if math.isnan(value) else f"{value:.2f}"
     return "" if value is None else str(value)
+
+
+def provenance_note(commits: Mapping[str, str | None]) -> str:
+    """The sentence above the study table: which commit's code each finished variant ran
+    (``commits``: variant -> the commit its experiment ran from, None where its record
+    does not say), so that a reader does not take the results for the current code's."""
+    if not commits:
+        return "No declared variant has a result yet."
+    groups: dict[str | None, list[str]] = {}
+    for variant, commit in commits.items():
+        groups.setdefault(commit, []).append(variant)
+    sentences = [
+        f"Ran at commit {commit[:7]} (the code of that commit, not of the current main): "
+        + ", ".join(variants)
+        + "."
+        for commit, variants in groups.items()
+        if commit is not None
+    ]
+    if None in groups:
+        sentences.append(
+            "The commit is not recorded for "
+            + ", ".join(groups[None])
+            + " (an earlier study table's record, made before study-table kept it)."
+        )
+    return " ".join(sentences)
 
 
 def markdown_table(rows: Sequence[Mapping[str, Any]], columns: Sequence[str]) -> str:
