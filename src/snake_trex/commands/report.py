@@ -163,7 +163,45 @@ def results_page(
     typer.echo(f"results page -> {out}")
 
 
+def readme_results(
+    readme: Path = typer.Option(Path("README.md"), help="The README with generated blocks."),
+    controls: Path = typer.Option(Path("repro/controls.md"), help="The controls audit's page."),
+    check: bool = typer.Option(
+        False, "--check", help="Write nothing; exit 1 if the README's blocks are stale."
+    ),
+) -> None:
+    """The README's generated sentences (snake_trex.report.readme): section 5's 1 m rule,
+    measured, from the controls audit's page; not a stage (the README is no stage's out)."""
+    from snake_trex.io import atomic_write_text
+    from snake_trex.report.readme import selection_sentence, with_block
+    from snake_trex.report.results_page import read_report
+
+    try:
+        page = read_report(controls)
+        text = readme.read_text(encoding="utf-8")
+    except (OSError, ValueError) as err:
+        raise fail(str(err)) from None
+    try:
+        sentence = selection_sentence(page)
+    except ValueError as err:
+        raise fail(f"{controls}: {err}") from None
+    try:
+        updated = with_block(text, "selection", sentence)
+    except ValueError as err:
+        raise fail(f"{readme}: {err}") from None
+    if check:
+        if updated != text:
+            typer.echo(f"{readme}: its selection block differs from {controls}", err=True)
+            raise typer.Exit(1)
+        typer.echo(f"{readme}: up to date with {controls}")
+        return
+    if updated != text:
+        atomic_write_text(readme, updated)
+    typer.echo(f"{readme}: selection block from {controls}")
+
+
 def register(app: typer.Typer) -> None:
     app.command("results-page")(results_page)
+    app.command("readme-results")(readme_results)
     app.command("make-tables")(make_tables)
     app.command("make-figures")(make_figures)

@@ -183,6 +183,10 @@ def _percent(confidence: float) -> str:
     return f"{100 * confidence:g} %"
 
 
+SUMMARY_PREFIX = "Section 5's rule ("
+"""How :func:`selection_summary`'s line starts (the README's generated sentence finds it)."""
+
+
 def _to_train(r: PassRate) -> str:
     t = r.to_train
     return (
@@ -204,7 +208,7 @@ def selection_summary(rates: Sequence[PassRate], min_distance: float, confidence
             + "."
         )
     return (
-        f"Section 5's rule (distance >= {min_distance:g} m) per approach: the agents passing "
+        f"{SUMMARY_PREFIX}distance >= {min_distance:g} m) per approach: the agents passing "
         f"of those trained, and how many one would train on average to print table 5.4's "
         f"{printed} passing agents ({_percent(confidence)} interval from the Wilson bounds of "
         "the pass rate). " + " ".join(clauses)
