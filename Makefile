@@ -21,10 +21,12 @@ $(STAMP): requirements.lock pyproject.toml
 	touch $(STAMP)
 
 ## Regenerate every table at paper scale (params.yaml), two stages at a time, then
-## check with a serial `dvc repro` that nothing is left to do.
+## check with a serial `dvc repro` that nothing is left to do; then the README's
+## generated sentences from the pages (`repro readme-results`).
 repro: $(STAMP)
 	$(BIN)/repro run-pipeline --jobs 2
 	$(BIN)/dvc repro
+	$(BIN)/repro readme-results
 
 ## The same DAG with tiny budgets (params/smoke.yaml), in a scratch copy of the repository.
 ## Fails when a stage fails; the comparison's verdicts on tiny budgets are only reported.

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from typer.testing import CliRunner
 
+from conftest import ROOT
 from snake_trex.cli import app
 from snake_trex.report.readme import begin_marker, end_marker
 
@@ -36,6 +37,11 @@ def _run(readme: Path, controls: Path, *extra: str):  # type: ignore[no-untyped-
     return runner.invoke(
         app, ["readme-results", "--readme", str(readme), "--controls", str(controls), *extra]
     )
+
+
+def test_the_committed_readme_states_the_committed_controls_page() -> None:
+    result = _run(ROOT / "README.md", ROOT / "repro" / "controls.md", "--check")
+    assert result.exit_code == 0, result.output
 
 
 def test_the_block_is_written_from_the_page_and_checked(tmp_path: Path) -> None:
