@@ -94,11 +94,11 @@ def test_bad_parameters_name_the_key(tmp_path: Path) -> None:
 
 
 def test_an_initial_std_ppo_cannot_start_from_is_refused_by_name(tmp_path: Path) -> None:
-    # issue 29: PPO's Gaussian starts at std exp(log_std_init) in float32, whose smallest
-    # positive value is 2**-149 (log -103.28) and largest 3.4e38 (log 88.72)
-    for value, problem in ((-104.0, "underflows to 0 in float32"),
-                           (-1e39, "underflows to 0 in float32"),
-                           (88.8, "overflows float32"), (1e300, "overflows float32"),
+    # issue 29: PPO's Gaussian computes log-probabilities with the variance
+    # exp(2 log_std_init) in float32, whose smallest normal value is 1.18e-38 (log -87.34)
+    # and largest 3.4e38 (log 88.72): |log_std_init| < 43.67 and < 44.36
+    for value, problem in ((-43.7, "underflows float32"), (-1e39, "underflows float32"),
+                           (44.4, "overflows float32"), (1e300, "overflows float32"),
                            (float("inf"), "finite number"), (float("nan"), "finite number"),
                            ("-1.0", "valid number")):  # fmt: skip
         for section in ("demonstrator", "policy"):
@@ -108,7 +108,7 @@ def test_an_initial_std_ppo_cannot_start_from_is_refused_by_name(tmp_path: Path)
             (line,) = result.output.strip().splitlines()
             assert f"{section}.log_std_init" in line and problem in line, line
             assert "Traceback" not in result.output
-    for value in (-103.0, 0.0, 88.0):  # std 1.4e-45 (subnormal), 1 and 1.7e38 are float32s
+    for value in (-43.6, 0.0, 44.3):  # variances 1.2e-38, 1 and 3.3e38 are normal float32s
         path = _params_with(tmp_path, {"policy": {"log_std_init": value}})
         result = runner.invoke(app, ["params", "--base", str(path)])
         assert result.exit_code == 0, (value, result.output)

@@ -43,19 +43,22 @@ class PPOConfig(BaseModel):
     @field_validator("log_std_init")
     @classmethod
     def _std_in_float32(cls, value: float) -> float:
-        """PPO's Gaussian policy starts at std ``exp(log_std_init)``, in float32 (SB3's
-        ``log_std`` parameter, the numpy actor and update): a std that underflows to 0 or
-        overflows to inf there is no policy PPO can start from (issue 29)."""
-        with np.errstate(over="ignore", under="ignore"):
-            std = np.exp(np.float32(value))
-        if std == 0.0:
+        """PPO's Gaussian policy starts at std ``exp(log_std_init)`` and computes its
+        log-probabilities with the variance std², in float32 (SB3's ``log_std`` parameter,
+        torch's Normal, the numpy actor): a variance below float32's smallest normal number
+        or above its largest gives NaN log-probabilities from the first update (issue 29),
+        so |log_std_init| must stay below about 43.6."""
+        info = np.finfo(np.float32)
+        log_variance = 2.0 * value
+        if log_variance < np.log(float(info.tiny)):
             raise ValueError(
-                f"the initial std exp({value:g}) underflows to 0 in float32; PPO needs a "
-                "positive std"
+                f"the initial variance exp(2 x {value:g}) underflows float32 (below "
+                f"{float(info.tiny):.3g}); PPO needs a normal positive variance"
             )
-        if not np.isfinite(std):
+        if log_variance > np.log(float(info.max)):
             raise ValueError(
-                f"the initial std exp({value:g}) overflows float32; PPO needs a finite std"
+                f"the initial variance exp(2 x {value:g}) overflows float32; PPO needs a "
+                "finite variance"
             )
         return value
 
