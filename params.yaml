@@ -84,6 +84,13 @@ reward_net:                # 4.2-4.3, table A.3
   noise_margin: 0.3          # beyond the thesis; D-REX, issue 20: its MuJoCo min_noise_margin
                              # (least ε gap in a noise tuple; noise | mixed only)
 
+extension_listwise:        # beyond the thesis (issue 27, item 6; docs/preference.md): nets of the
+                           # thesis' approaches with a listwise loss on reward_net's demonstrations,
+                           # seeds and every other setting; nets only, repro/extension/listwise.md
+  loss: plackett_luce      # the thesis' outlook's "more sophisticated ranking losses"; Bradley-Terry
+                           # over a pair, the labels' order over a triplet (docs/preference.md)
+  approaches: [pair, triplet, naive_triplet]  # the three of chapter 5, each beside its thesis-loss nets
+
 policy:                    # table A.2 and 5.2
   total_timesteps: 1000000 # max_timesteps 1 million (A.2, 5.2)
   n_steps_total: 2048      # timesteps_per_actorbatch (A.2)

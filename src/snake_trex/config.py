@@ -329,6 +329,27 @@ class StatisticsParams(_Section):
     profile_points: int = Field(ge=2)
 
 
+class ListwiseParams(_Section):
+    """The listwise extension of the snake's ranking half (beyond the thesis; issue 27,
+    item 6; docs/preference.md "The listwise extension page"): nets of ``approaches``
+    trained with ``loss`` instead of ``reward_net.loss``, on the same demonstrations,
+    with ``reward_net``'s seeds and every other training setting, so that net
+    (approach, seed) sees the thesis' net's tuples and starts from its weights. The
+    loss's fit to the approaches is checked with the registries' names
+    (:func:`snake_trex.preference.approaches.check_param_names`), as ``reward_net.loss``'s;
+    the section's relation to ``reward_net`` by :meth:`Params.listwise`, where it runs."""
+
+    loss: StrictStr
+    approaches: tuple[StrictStr, ...] = Field(min_length=1, strict=False)
+
+    @field_validator("approaches")
+    @classmethod
+    def _distinct_approaches(cls, value: tuple[str, ...]) -> tuple[str, ...]:
+        if len(set(value)) != len(value):
+            raise ValueError(f"entries must be distinct, got {list(value)}")
+        return value
+
+
 class Params(_Section):
     env: EnvParams
     demonstrator: DemonstratorParams
@@ -343,6 +364,9 @@ class Params(_Section):
     # the calibration report's (calibration/params/<task>_thesis.yaml); absent elsewhere,
     # and calibration-report refuses a file without it
     statistics: StatisticsParams | None = None
+    # the snake pipeline's listwise extension (params.yaml); absent elsewhere, and the
+    # extension's stages (train-reward --listwise, ...) refuse a file without it
+    extension_listwise: ListwiseParams | None = None
 
     @model_validator(mode="after")
     def _snake_only_keys(self) -> Params:
@@ -400,6 +424,33 @@ class Params(_Section):
                 f"(rollout.steps = {self.rollout.steps}): section 4.1 needs Λ >= λ + 1"
             )
         return self
+
+    def listwise(self) -> Params:
+        """These parameters with ``extension_listwise``'s loss and approaches in
+        ``reward_net`` (every other key as given): what the extension's stages run on.
+
+        ValueError naming the key if the file has no such section, if an approach of it
+        is not one of ``reward_net.approaches`` (each listwise net is set beside the
+        thesis-loss nets of its approach) or if its loss is ``reward_net.loss``. Checked
+        here, where the extension runs, not when the file is validated: a study's
+        params (the repository's params.yaml with other approaches or another loss,
+        studies/) carry the section without running the extension."""
+        ext = self.extension_listwise
+        if ext is None:
+            raise ValueError("extension_listwise: the section is missing (the listwise stages)")
+        absent = [a for a in ext.approaches if a not in self.reward_net.approaches]
+        if absent:
+            raise ValueError(
+                f"extension_listwise.approaches: {absent} not in reward_net.approaches: each "
+                "listwise net is set beside the thesis-loss nets of its approach"
+            )
+        if ext.loss == self.reward_net.loss:
+            raise ValueError(
+                f"extension_listwise.loss: {ext.loss!r} is reward_net.loss; the extension "
+                "would train the thesis' nets again"
+            )
+        net = self.reward_net.model_copy(update={"loss": ext.loss, "approaches": ext.approaches})
+        return self.model_copy(update={"reward_net": net})
 
     @model_validator(mode="after")
     def _noise_pairs_exist(self) -> Params:

@@ -100,6 +100,12 @@ reward_net:
   masked_inputs: []
   demonstrations: checkpoints
   noise_margin: 0.3
+extension_listwise:
+  loss: plackett_luce
+  approaches:
+  - pair
+  - triplet
+  - naive_triplet
 policy:
   total_timesteps: 1000000
   n_steps_total: 2048

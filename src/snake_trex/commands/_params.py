@@ -25,8 +25,21 @@ def load_params_or_exit(path: Path):  # type: ignore[no-untyped-def]
         raise typer.Exit(2) from None
 
 
-def check_approach(params, approach: str) -> None:  # type: ignore[no-untyped-def]
-    """Exit 2 unless ``approach`` is one of ``reward_net.approaches``."""
+def listwise_or_exit(params, path: Path, listwise: bool):  # type: ignore[no-untyped-def]
+    """``params``, or with ``listwise`` its :meth:`~snake_trex.config.Params.listwise`
+    version (the extension's loss and approaches in ``reward_net``); exit 2 naming
+    ``extension_listwise`` if the file has no such section."""
+    if not listwise:
+        return params
+    try:
+        return params.listwise()
+    except ValueError as err:
+        raise fail(f"{path}: {err}") from None
+
+
+def check_approach(params, approach: str, section: str = "reward_net") -> None:  # type: ignore[no-untyped-def]
+    """Exit 2 unless ``approach`` is one of ``reward_net.approaches`` (those of the
+    parameters given; ``section`` names where they came from in the file)."""
     if approach not in params.reward_net.approaches:
         known = ", ".join(params.reward_net.approaches)
-        raise fail(f"--approach: {approach!r} is not in reward_net.approaches ({known})")
+        raise fail(f"--approach: {approach!r} is not in {section}.approaches ({known})")

@@ -19,7 +19,7 @@ def _declared_settings(specs: list[str]):  # type: ignore[no-untyped-def]
     """Each ``NAME=PARAMS`` of ``--setting`` as its plan (snake_trex.report.
     calibration_question), or exit 2 naming the option or the params file."""
     from snake_trex.commands._params import load_params_or_exit
-    from snake_trex.preference.approaches import check_names
+    from snake_trex.preference.approaches import check_param_names
     from snake_trex.report.calibration_question import plan_settings
 
     declared = []
@@ -32,7 +32,7 @@ def _declared_settings(specs: list[str]):  # type: ignore[no-untyped-def]
             )
         p = load_params_or_exit(Path(path))
         try:
-            check_names(p.reward_net.approaches, p.reward_net.loss)
+            check_param_names(p)
         except ValueError as err:
             raise fail(f"{path}: {err}") from None
         declared.append((name, p.model_dump(mode="json")))

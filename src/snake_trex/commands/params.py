@@ -19,7 +19,7 @@ def params(
 
     from snake_trex.config import ConfigError, merge_overrides, parse_params
     from snake_trex.io import YamlError, atomic_write_text, read_yaml
-    from snake_trex.preference.approaches import check_names
+    from snake_trex.preference.approaches import check_param_names
 
     source = str(base)
     try:
@@ -28,8 +28,7 @@ def params(
         if overlay is not None:
             data = merge_overrides(data, read_yaml(overlay, mapping=True))
             source = f"{base} + {overlay}"
-        r = parse_params(data, source).reward_net
-        check_names(r.approaches, r.loss)
+        check_param_names(parse_params(data, source))
     except (ConfigError, YamlError) as err:
         raise fail(str(err)) from None
     except ValueError as err:

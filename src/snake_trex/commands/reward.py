@@ -9,18 +9,27 @@ import typer
 
 from snake_trex.commands._common import DEMOS_OPTION, PARAMS_OPTION, fail, setup_logging
 
+LISTWISE_OPTION = typer.Option(
+    False,
+    "--listwise",
+    help="The listwise extension's nets (beyond the thesis, issue 27): extension_listwise's "
+    "loss and approaches in place of reward_net's, every other setting as reward_net's.",
+)
 
-def _params_with_registered_names(path: Path):  # type: ignore[no-untyped-def]
-    """Validated parameters whose approaches and loss are registered, or exit 2."""
-    from snake_trex.commands._params import load_params_or_exit
-    from snake_trex.preference.approaches import check_names
+
+def _params_with_registered_names(path: Path, listwise: bool = False):  # type: ignore[no-untyped-def]
+    """Validated parameters whose approaches and losses are registered and fit (those of
+    ``reward_net`` and ``extension_listwise``), or exit 2 naming the key; with
+    ``listwise`` the extension's loss and approaches in ``reward_net``."""
+    from snake_trex.commands._params import listwise_or_exit, load_params_or_exit
+    from snake_trex.preference.approaches import check_param_names
 
     p = load_params_or_exit(path)
     try:
-        check_names(p.reward_net.approaches, p.reward_net.loss)
+        check_param_names(p)
     except ValueError as err:
         raise fail(f"{path}: {err}") from None
-    return p
+    return listwise_or_exit(p, path, listwise)
 
 
 def _noise_demonstrations(p, path: Path | None, approach: str):  # type: ignore[no-untyped-def]
@@ -67,25 +76,28 @@ def train_reward(
     out: Path = typer.Option(..., help="PrefNet weights (state_dict) to write."),
     metrics: Path = typer.Option(..., help="JSON file for the dataset and training history."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
+    listwise: bool = LISTWISE_OPTION,
 ) -> None:
     """Build the labelled tuples and train one PrefNet (sections 4.1-4.3, table A.3).
 
     The tuples are the thesis' from the checkpoints' demonstrations, or (beyond the
-    thesis) D-REX's from noise roll-outs, or both: reward_net.demonstrations.
+    thesis) D-REX's from noise roll-outs, or both: reward_net.demonstrations. With
+    --listwise the net is the extension's: the same tuples as the thesis' net of this
+    approach and seed, trained with extension_listwise.loss.
     """
     from snake_trex.commands._demonstrations import load_split_or_exit
     from snake_trex.commands._metrics import write_metrics
     from snake_trex.commands._params import check_approach
 
     setup_logging()
-    p = _params_with_registered_names(params)
+    p = _params_with_registered_names(params, listwise)
     import torch
 
     from snake_trex.preference.noise_ranking import net_tuples
     from snake_trex.preference.prefnet import save_prefnet
     from snake_trex.preference.training import train_prefnet
 
-    check_approach(p, approach)
+    check_approach(p, approach, "extension_listwise" if listwise else "reward_net")
     mode = p.reward_net.demonstrations
     noise = _noise_demonstrations(p, noise_demonstrations, approach)
     torch.set_num_threads(1)
@@ -108,6 +120,7 @@ def train_reward(
         {
             "approach": approach,
             "seed": seed,
+            "loss": p.reward_net.loss,
             "demonstrations": mode,
             "inputs": p.reward_net.inputs,
             "n_tuples": len(dataset),
@@ -116,7 +129,7 @@ def train_reward(
             "history": history.to_dict(),
         },
         params,
-        "reward_net",
+        "reward_net_listwise" if listwise else "reward_net",
         start,
     )
     typer.echo(f"{approach} seed {seed}: {len(dataset)} tuples ({mode}) -> {out}")
@@ -127,15 +140,17 @@ def evaluate_ranking(
     demonstrations: Path = DEMOS_OPTION,
     reward_dir: Path = typer.Option(Path("models/reward"), help="Directory of reward nets."),
     out: Path = typer.Option(Path("repro/metrics/ranking.json"), help="Metrics JSON."),
+    listwise: bool = LISTWISE_OPTION,
 ) -> None:
     """NDCG (section 5.1), Pearson / Spearman correlation (5.3) and Kendall's τ of every
-    reward net."""
+    reward net (with --listwise: of the extension's nets, extension_listwise.approaches x
+    reward_net.seeds)."""
     from snake_trex.commands._demonstrations import load_split_or_exit
     from snake_trex.commands._metrics import write_metrics
 
     start = time.perf_counter()
     setup_logging()
-    p = _params_with_registered_names(params)
+    p = _params_with_registered_names(params, listwise)
     import numpy as np
     import torch
 
@@ -168,13 +183,14 @@ def evaluate_ranking(
     write_metrics(
         out,
         {
+            "loss": p.reward_net.loss,
             "reference": reference,
             "timesteps": [int(t) for t in timesteps([*train, *test])],
             "ground_truth_returns": [float(x) for x in np.concatenate([true_train, true_test])],
             "nets": nets,
         },
         params,
-        "ranking",
+        "ranking_listwise" if listwise else "ranking",
         start,
     )
     typer.echo(f"ranking metrics of {sum(len(v) for v in nets.values())} nets -> {out}")

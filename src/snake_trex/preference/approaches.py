@@ -370,30 +370,40 @@ def build_dataset(
     return dataset_from_pool(pool, approach, rng, n_tuples=n_tuples)
 
 
-def check_names(approaches: Sequence[str], loss: str) -> None:
+def check_names(approaches: Sequence[str], loss: str, section: str = "reward_net") -> None:
     """ValueError naming the key unless every approach and the loss are registered and the
     loss fits every approach: its tuple size (Bradley-Terry takes pairs only) and, for a
-    loss that reads the labels as an order (Plackett-Luce), labels that give one."""
+    loss that reads the labels as an order (Plackett-Luce), labels that give one.
+    ``section`` is the params section that names them (``extension_listwise``, too)."""
     from snake_trex.preference.losses import LOSSES
 
     unknown = [a for a in approaches if a not in APPROACHES]
     if unknown:
         raise ValueError(
-            f"reward_net.approaches: unknown approach(es) {unknown}; known: {sorted(APPROACHES)}"
+            f"{section}.approaches: unknown approach(es) {unknown}; known: {sorted(APPROACHES)}"
         )
     if loss not in LOSSES:
-        raise ValueError(f"reward_net.loss: unknown loss {loss!r}; known: {sorted(LOSSES)}")
+        raise ValueError(f"{section}.loss: unknown loss {loss!r}; known: {sorted(LOSSES)}")
     chosen = LOSSES[loss]
     for name in approaches:
         approach = APPROACHES[name]
         k = approach.tuple_size
         if chosen.tuple_sizes is not None and k not in chosen.tuple_sizes:
             raise ValueError(
-                f"reward_net.loss: {loss!r} takes tuples of {sorted(chosen.tuple_sizes)} "
-                f"members only; reward_net.approaches has {name!r} with {k}"
+                f"{section}.loss: {loss!r} takes tuples of {sorted(chosen.tuple_sizes)} "
+                f"members only; {section}.approaches has {name!r} with {k}"
             )
         if chosen.needs_order and not approach.orders:
             raise ValueError(
-                f"reward_net.loss: {loss!r} needs labels that order each tuple's members; "
-                f"reward_net.approaches has {name!r}, whose labels give no order"
+                f"{section}.loss: {loss!r} needs labels that order each tuple's members; "
+                f"{section}.approaches has {name!r}, whose labels give no order"
             )
+
+
+def check_param_names(params) -> None:  # type: ignore[no-untyped-def]
+    """:func:`check_names` of ``reward_net`` and, where the file has it, of
+    ``extension_listwise`` (``params``: a :class:`snake_trex.config.Params`)."""
+    check_names(params.reward_net.approaches, params.reward_net.loss)
+    ext = params.extension_listwise
+    if ext is not None:
+        check_names(ext.approaches, ext.loss, section="extension_listwise")
