@@ -149,6 +149,128 @@ stages:
       - repro/metrics/ranking.json:
           cache: false
 
+  # Beyond the thesis (issue 27, item 6; docs/preference.md "The listwise extension page"):
+  # the thesis' approaches with extension_listwise.loss, on the same demonstrations, seeds
+  # and settings as reward_net; nets only, on a page of their own beside tables 5.1, 5.2,
+  # 5.5, 5.6 (repro/extension/), never in repro/tables/ (the audit does not read it).
+  reward_net_listwise:
+    matrix:
+      approach: ${extension_listwise.approaches}
+      seed: ${reward_net.seeds}
+    cmd: >-
+      repro train-reward --listwise --approach ${item.approach} --seed ${item.seed}
+      --demonstrations data/demonstrations.npz
+      --out models/reward_listwise/${item.approach}_${item.seed}.pt
+      --metrics repro/extension/listwise/reward/${item.approach}_${item.seed}.json
+      --no-progress
+    deps:
+      - data/demonstrations.npz
+      - src/snake_trex/__init__.py
+      - src/snake_trex/cli.py
+      - src/snake_trex/commands/__init__.py
+      - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_demonstrations.py
+      - src/snake_trex/commands/_metrics.py
+      - src/snake_trex/commands/_params.py
+      - src/snake_trex/commands/reward.py
+      - src/snake_trex/config.py
+      - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/input_groups.py
+      - src/snake_trex/envs/task_ids.py
+      - src/snake_trex/io.py
+      - src/snake_trex/pipeline/__init__.py
+      - src/snake_trex/pipeline/provenance.py
+      - src/snake_trex/preference
+      - src/snake_trex/registry.py
+      - src/snake_trex/rl/__init__.py
+      - src/snake_trex/rl/ppo_config.py
+    params:
+      - data
+      - reward_net
+      - extension_listwise
+    outs:
+      - models/reward_listwise/${item.approach}_${item.seed}.pt
+    metrics:
+      - repro/extension/listwise/reward/${item.approach}_${item.seed}.json:
+          cache: false
+
+  ranking_listwise:
+    cmd: >-
+      repro evaluate-ranking --listwise --demonstrations data/demonstrations.npz
+      --reward-dir models/reward_listwise --out repro/extension/listwise/ranking.json
+    deps:
+      - data/demonstrations.npz
+      - models/reward_listwise
+      - src/snake_trex/__init__.py
+      - src/snake_trex/cli.py
+      - src/snake_trex/commands/__init__.py
+      - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_demonstrations.py
+      - src/snake_trex/commands/_metrics.py
+      - src/snake_trex/commands/_params.py
+      - src/snake_trex/commands/reward.py
+      - src/snake_trex/config.py
+      - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/input_groups.py
+      - src/snake_trex/envs/task_ids.py
+      - src/snake_trex/evaluation
+      - src/snake_trex/io.py
+      - src/snake_trex/pipeline/__init__.py
+      - src/snake_trex/pipeline/provenance.py
+      - src/snake_trex/preference
+      - src/snake_trex/registry.py
+      - src/snake_trex/rl/__init__.py
+      - src/snake_trex/rl/ppo_config.py
+    params:
+      - data
+      - reward_net
+      - extension_listwise
+      - evaluation
+    metrics:
+      - repro/extension/listwise/ranking.json:
+          cache: false
+
+  listwise_page:
+    cmd: >-
+      repro listwise-page --thesis repro/metrics/ranking.json
+      --listwise repro/extension/listwise/ranking.json
+      --out repro/extension/listwise.md --csv repro/extension/listwise.csv
+    deps:
+      - repro/metrics/ranking.json
+      - repro/extension/listwise/ranking.json
+      - src/snake_trex/__init__.py
+      - src/snake_trex/cli.py
+      - src/snake_trex/commands/__init__.py
+      - src/snake_trex/commands/_common.py
+      - src/snake_trex/commands/_params.py
+      - src/snake_trex/commands/extension.py
+      - src/snake_trex/config.py
+      - src/snake_trex/envs/__init__.py
+      - src/snake_trex/envs/input_groups.py
+      - src/snake_trex/envs/task_ids.py
+      - src/snake_trex/evaluation/__init__.py
+      - src/snake_trex/evaluation/selection.py
+      - src/snake_trex/io.py
+      - src/snake_trex/preference/__init__.py
+      - src/snake_trex/preference/train_config.py
+      - src/snake_trex/report/__init__.py
+      - src/snake_trex/report/builders.py
+      - src/snake_trex/report/listwise.py
+      - src/snake_trex/report/markdown.py
+      - src/snake_trex/report/tables.py
+      - src/snake_trex/rl/__init__.py
+      - src/snake_trex/rl/ppo_config.py
+    params:
+      - reward_net.loss
+      - reward_net.approaches
+      - reward_net.seeds
+      - extension_listwise
+    outs:
+      - repro/extension/listwise.md:
+          cache: false
+      - repro/extension/listwise.csv:
+          cache: false
+
   policy:
     matrix:
       approach: ${reward_net.approaches}

@@ -151,6 +151,58 @@ def test_learned_reward_outputs(smoke_repo: Path) -> None:
         assert (smoke_repo / "repro" / "figures" / name).read_bytes()[:4] == b"\x89PNG"
 
 
+@pytest.mark.slow
+def test_listwise_extension_page(smoke_repo: Path) -> None:
+    """Issue 27, item 6: the thesis' approaches with the listwise loss, nets only, on a page
+    of their own: its thesis-loss rows are the regenerated tables' cells of every net, each
+    listwise net has its thesis net's tuples, and nothing of it is in the thesis' tables or
+    their audit."""
+    import json
+
+    from snake_trex.config import load_params
+    from snake_trex.report.tables import NDCG_COLUMN_NAMES, NET_COLUMN_NAMES, read_table_csv
+
+    p = load_params(smoke_repo / "params.yaml")
+    assert p.extension_listwise is not None
+    approaches, seeds = p.extension_listwise.approaches, p.reward_net.seeds
+    extension = smoke_repo / "repro" / "extension"
+    page = (extension / "listwise.md").read_text()
+    assert page.count("(beside table_5_") == 4 and "Kendall" in page
+    with (extension / "listwise.csv").open() as handle:
+        rows = list(csv.DictReader(handle))
+    assert len(rows) == 5 * len(approaches) * 2 * (len(seeds) + 2)
+    values = {(r["metric"], r["approach"], r["loss"], r["row"]): float(r["value"]) for r in rows}
+    assert all(math.isfinite(v) for v in values.values())
+    for name, metric in (
+        ("table_5_1", "ndcg_train"),
+        ("table_5_2", "ndcg_test"),
+        ("table_5_5", "pearson_train"),
+        ("table_5_6", "spearman_train"),
+    ):
+        table = read_table_csv(smoke_repo / "repro" / "tables" / "unfiltered" / f"{name}.csv")
+        names = NDCG_COLUMN_NAMES if metric.startswith("ndcg") else NET_COLUMN_NAMES
+        for approach in approaches:
+            for row in ("Mean", "Span"):
+                cell = table.get(row, names[approach])
+                assert values[(metric, approach, p.reward_net.loss, row)] == cell, (name, row)
+    for approach in approaches:
+        for seed in seeds:
+            net = f"{approach}_{seed}.json"
+            listwise = json.loads((extension / "listwise" / "reward" / net).read_text())
+            thesis = json.loads((smoke_repo / "repro" / "metrics" / "reward" / net).read_text())
+            assert (thesis["loss"], listwise["loss"]) == ("thesis_bce", "plackett_luce")
+            assert listwise["n_tuples"] == thesis["n_tuples"]
+            assert listwise["provenance"]["stage"] == "reward_net_listwise"
+    audited = [
+        *(smoke_repo / "repro" / "tables").rglob("*.*"),
+        *(smoke_repo / "repro" / name for name in ("comparison.md", "comparison_unfiltered.md")),
+        smoke_repo / "repro" / "results.md",
+    ]
+    for path in audited:
+        text = path.read_text()
+        assert "plackett" not in text and "listwise" not in text, path
+
+
 def _env() -> dict[str, str]:
     return {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
 
