@@ -74,7 +74,7 @@ reward_net:                # 4.2-4.3, table A.3
   batch_size: 64           # silent; docs/preference.md
   loss: thesis_bce         # sigmoid + BCE per member (4.3); bradley_terry is T-REX's
   keep: best_val_loss      # silent; docs/preference.md
-  matmul_precision: medium # silent; bfloat16 products where the CPU has them (docs/preference.md)
+  matmul_precision: highest # silent; plain float32 products, the same bytes on any x86 CPU (docs/pipeline.md)
   input_normalization: none  # silent; none | zscore (mitigation study, docs/rl.md)
   weight_decay: 0.0          # silent; Adam L2 (T-REX's MuJoCo nets used 0.01; mitigation study)
   inputs: observation       # r̂ of the reached state s' (4.3); beyond the thesis, issue 28:

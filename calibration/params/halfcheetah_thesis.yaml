@@ -60,7 +60,7 @@ reward_net:                # table A.3
   batch_size: 64
   loss: thesis_bce
   keep: best_val_loss
-  matmul_precision: medium
+  matmul_precision: highest
   input_normalization: none
   weight_decay: 0.0
   inputs: observation      # the thesis' r̂(s') (4.3); issue 28: observation_action | transition

@@ -77,7 +77,7 @@ reward_net:
   batch_size: 64
   loss: plackett_luce
   keep: last
-  matmul_precision: medium
+  matmul_precision: highest
   input_normalization: none
   weight_decay: 0.02
   inputs: observation

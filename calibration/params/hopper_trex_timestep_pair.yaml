@@ -76,7 +76,7 @@ reward_net:
   batch_size: 64
   loss: bradley_terry
   keep: last
-  matmul_precision: medium
+  matmul_precision: highest
   input_normalization: none
   weight_decay: 0.02
   inputs: observation

@@ -77,7 +77,7 @@ reward_net:                # T-REX's preference_learning.py
   batch_size: 64
   loss: bradley_terry      # softmax cross-entropy over the pair's returns
   keep: last               # no early stopping
-  matmul_precision: medium
+  matmul_precision: highest
   input_normalization: none
   weight_decay: 0.02       # its loss adds 0.01 * Σ w², whose gradient is Adam's decay 0.02 * w
   inputs: observation      # T-REX's runs: --include_action off (its flag's default); r̂ of the observation
