@@ -7,6 +7,7 @@ stages:
     cmd: repro demonstrate --out data/checkpoints --no-progress
     deps:
       - src/snake_trex/__init__.py
+      - src/snake_trex/_kernels.py
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
@@ -41,6 +42,7 @@ stages:
     deps:
       - data/checkpoints
       - src/snake_trex/__init__.py
+      - src/snake_trex/_kernels.py
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
@@ -89,6 +91,7 @@ stages:
     deps:
       - data/demonstrations.npz
       - src/snake_trex/__init__.py
+      - src/snake_trex/_kernels.py
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
@@ -122,6 +125,7 @@ stages:
       - data/demonstrations.npz
       - models/reward
       - src/snake_trex/__init__.py
+      - src/snake_trex/_kernels.py
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
@@ -166,6 +170,7 @@ stages:
     deps:
       - data/demonstrations.npz
       - src/snake_trex/__init__.py
+      - src/snake_trex/_kernels.py
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
@@ -202,6 +207,7 @@ stages:
       - data/demonstrations.npz
       - models/reward_listwise
       - src/snake_trex/__init__.py
+      - src/snake_trex/_kernels.py
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
@@ -239,6 +245,7 @@ stages:
       - repro/metrics/ranking.json
       - repro/extension/listwise/ranking.json
       - src/snake_trex/__init__.py
+      - src/snake_trex/_kernels.py
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
@@ -249,6 +256,7 @@ stages:
       - src/snake_trex/envs/input_groups.py
       - src/snake_trex/envs/task_ids.py
       - src/snake_trex/evaluation/__init__.py
+      - src/snake_trex/evaluation/intervals.py
       - src/snake_trex/evaluation/selection.py
       - src/snake_trex/io.py
       - src/snake_trex/preference/__init__.py
@@ -283,6 +291,7 @@ stages:
       - models/reward
       - data/demonstrations.npz
       - src/snake_trex/__init__.py
+      - src/snake_trex/_kernels.py
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
@@ -329,6 +338,7 @@ stages:
     deps:
       - models/policy/${item.approach}_${item.agent}
       - src/snake_trex/__init__.py
+      - src/snake_trex/_kernels.py
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
@@ -366,6 +376,7 @@ stages:
       repro train-control --kind ${item.kind} --out models/control --no-progress
     deps:
       - src/snake_trex/__init__.py
+      - src/snake_trex/_kernels.py
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
@@ -399,6 +410,7 @@ stages:
     deps:
       - models/control/${item.kind}
       - src/snake_trex/__init__.py
+      - src/snake_trex/_kernels.py
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
@@ -438,6 +450,7 @@ stages:
       - models/reward
       - models/policy
       - src/snake_trex/__init__.py
+      - src/snake_trex/_kernels.py
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
@@ -471,6 +484,7 @@ stages:
       - repro/metrics/policy
       - repro/metrics/demonstrations.json
       - src/snake_trex/__init__.py
+      - src/snake_trex/_kernels.py
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
@@ -506,6 +520,7 @@ stages:
       - repro/curves
       - repro/probe/probe.csv
       - src/snake_trex/__init__.py
+      - src/snake_trex/_kernels.py
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
@@ -546,6 +561,7 @@ stages:
       - repro/tables
       - paper_tables
       - src/snake_trex/__init__.py
+      - src/snake_trex/_kernels.py
       - src/snake_trex/audit
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
@@ -569,6 +585,7 @@ stages:
       - repro/metrics/demonstrations.json
       - models/policy
       - src/snake_trex/__init__.py
+      - src/snake_trex/_kernels.py
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
@@ -601,6 +618,7 @@ stages:
       - paper_tables
       - studies/paper_scale/results/protocols.csv
       - src/snake_trex/__init__.py
+      - src/snake_trex/_kernels.py
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py
       - src/snake_trex/commands/_common.py
@@ -639,6 +657,7 @@ stages:
       - repro/comparison_unfiltered.md
       - repro/controls.md
       - src/snake_trex/__init__.py
+      - src/snake_trex/_kernels.py
       - src/snake_trex/audit
       - src/snake_trex/cli.py
       - src/snake_trex/commands/__init__.py

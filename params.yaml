@@ -32,7 +32,7 @@ demonstrator:              # table A.1 (PPO1 names -> SB3, see snake_trex.rl.ppo
   inference: numpy         # silent; the roll-out's policy forward pass in numpy, same noise,
                            # float32 rounding differs from SB3's (torch: SB3's); docs/pipeline.md
   net_arch: [64, 64]       # PPO1 MlpPolicy default: 2 x 64 tanh
-  log_std_init: -1.0       # silent; std 0.37 instead of 1.0 (docs/rl.md "Demonstrator")
+  log_std_init: 0.0        # PPO1's initial std 1.0; won the declared rule (docs/rl.md)
   vf_coef: 0.5             # silent; SB3 default
   max_grad_norm: 0.5       # silent; SB3 default (PPO1 did not clip gradients)
   clip_obs: 5.0            # PPO1's observation normalisation clipped to +-5
@@ -107,7 +107,7 @@ policy:                    # table A.2 and 5.2
   update: numpy            # silent; as the demonstrator
   inference: numpy         # silent; as the demonstrator, and the learned reward R̂ in numpy too
   net_arch: [64, 64]       # as the demonstrator
-  log_std_init: -1.0       # as the demonstrator
+  log_std_init: 0.0        # as the demonstrator
   vf_coef: 0.5             # SB3 default
   max_grad_norm: 0.5       # SB3 default
   clip_obs: 5.0            # as the demonstrator

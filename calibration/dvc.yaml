@@ -15,6 +15,7 @@ stages:
       --no-progress
     deps:
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -55,6 +56,7 @@ stages:
     deps:
     - data/halfcheetah/checkpoints
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -114,6 +116,7 @@ stages:
     deps:
     - data/halfcheetah/demonstrations.npz
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -158,6 +161,7 @@ stages:
     - data/halfcheetah/demonstrations.npz
     - models/halfcheetah/trex/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -211,6 +215,7 @@ stages:
     deps:
     - models/halfcheetah/trex/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -272,6 +277,7 @@ stages:
     deps:
     - models/halfcheetah/trex/policy/${item.approach}_${item.agent}
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -336,6 +342,7 @@ stages:
     deps:
     - data/halfcheetah/demonstrations.npz
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -380,6 +387,7 @@ stages:
     - data/halfcheetah/demonstrations.npz
     - models/halfcheetah/thesis/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -430,6 +438,7 @@ stages:
     deps:
     - models/halfcheetah/thesis/reward/${item.approach}_${item.agent}.pt
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -491,6 +500,7 @@ stages:
     deps:
     - models/halfcheetah/thesis/policy/${item.approach}_${item.agent}
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -556,6 +566,7 @@ stages:
     deps:
     - data/halfcheetah/demonstrations.npz
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -600,6 +611,7 @@ stages:
     - data/halfcheetah/demonstrations.npz
     - models/halfcheetah/trex_triplet/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -653,6 +665,7 @@ stages:
     deps:
     - models/halfcheetah/trex_triplet/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -714,6 +727,7 @@ stages:
     deps:
     - models/halfcheetah/trex_triplet/policy/${item.approach}_${item.agent}
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -779,6 +793,7 @@ stages:
     deps:
     - data/halfcheetah/demonstrations.npz
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -823,6 +838,7 @@ stages:
     - data/halfcheetah/demonstrations.npz
     - models/halfcheetah/trex_timestep_pair/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -876,6 +892,7 @@ stages:
     deps:
     - models/halfcheetah/trex_timestep_pair/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -938,6 +955,7 @@ stages:
     deps:
     - models/halfcheetah/trex_timestep_pair/policy/${item.approach}_${item.agent}
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1004,6 +1022,7 @@ stages:
     deps:
     - data/halfcheetah/demonstrations.npz
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1049,6 +1068,7 @@ stages:
     - data/halfcheetah/demonstrations.npz
     - models/halfcheetah/trex_timestep_triplet/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1103,6 +1123,7 @@ stages:
     deps:
     - models/halfcheetah/trex_timestep_triplet/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1165,6 +1186,7 @@ stages:
     deps:
     - models/halfcheetah/trex_timestep_triplet/policy/${item.approach}_${item.agent}
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1223,6 +1245,7 @@ stages:
       --no-progress
     deps:
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1274,6 +1297,7 @@ stages:
     deps:
     - models/halfcheetah/control/${item.kind}
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1333,6 +1357,7 @@ stages:
     - results/halfcheetah/curves
     - results/halfcheetah/ranking
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1388,6 +1413,7 @@ stages:
     cmd: repro demonstrate --params params/hopper_thesis.yaml --out data/hopper/checkpoints --no-progress
     deps:
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1428,6 +1454,7 @@ stages:
     deps:
     - data/hopper/checkpoints
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1487,6 +1514,7 @@ stages:
     deps:
     - data/hopper/demonstrations.npz
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1531,6 +1559,7 @@ stages:
     - data/hopper/demonstrations.npz
     - models/hopper/trex/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1584,6 +1613,7 @@ stages:
     deps:
     - models/hopper/trex/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1645,6 +1675,7 @@ stages:
     deps:
     - models/hopper/trex/policy/${item.approach}_${item.agent}
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1709,6 +1740,7 @@ stages:
     deps:
     - data/hopper/demonstrations.npz
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1753,6 +1785,7 @@ stages:
     - data/hopper/demonstrations.npz
     - models/hopper/thesis/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1803,6 +1836,7 @@ stages:
     deps:
     - models/hopper/thesis/reward/${item.approach}_${item.agent}.pt
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1864,6 +1898,7 @@ stages:
     deps:
     - models/hopper/thesis/policy/${item.approach}_${item.agent}
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1929,6 +1964,7 @@ stages:
     deps:
     - data/hopper/demonstrations.npz
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -1973,6 +2009,7 @@ stages:
     - data/hopper/demonstrations.npz
     - models/hopper/trex_triplet/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -2026,6 +2063,7 @@ stages:
     deps:
     - models/hopper/trex_triplet/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -2087,6 +2125,7 @@ stages:
     deps:
     - models/hopper/trex_triplet/policy/${item.approach}_${item.agent}
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -2152,6 +2191,7 @@ stages:
     deps:
     - data/hopper/demonstrations.npz
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -2196,6 +2236,7 @@ stages:
     - data/hopper/demonstrations.npz
     - models/hopper/trex_timestep_pair/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -2249,6 +2290,7 @@ stages:
     deps:
     - models/hopper/trex_timestep_pair/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -2310,6 +2352,7 @@ stages:
     deps:
     - models/hopper/trex_timestep_pair/policy/${item.approach}_${item.agent}
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -2376,6 +2419,7 @@ stages:
     deps:
     - data/hopper/demonstrations.npz
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -2420,6 +2464,7 @@ stages:
     - data/hopper/demonstrations.npz
     - models/hopper/trex_timestep_triplet/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -2474,6 +2519,7 @@ stages:
     deps:
     - models/hopper/trex_timestep_triplet/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -2535,6 +2581,7 @@ stages:
     deps:
     - models/hopper/trex_timestep_triplet/policy/${item.approach}_${item.agent}
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -2593,6 +2640,7 @@ stages:
       --no-progress
     deps:
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -2644,6 +2692,7 @@ stages:
     deps:
     - models/hopper/control/${item.kind}
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -2703,6 +2752,7 @@ stages:
     - results/hopper/curves
     - results/hopper/ranking
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -2758,6 +2808,7 @@ stages:
     cmd: repro demonstrate --params params/swimmer_thesis.yaml --out data/swimmer/checkpoints --no-progress
     deps:
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -2798,6 +2849,7 @@ stages:
     deps:
     - data/swimmer/checkpoints
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -2857,6 +2909,7 @@ stages:
     deps:
     - data/swimmer/demonstrations.npz
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -2901,6 +2954,7 @@ stages:
     - data/swimmer/demonstrations.npz
     - models/swimmer/trex/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -2954,6 +3008,7 @@ stages:
     deps:
     - models/swimmer/trex/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -3015,6 +3070,7 @@ stages:
     deps:
     - models/swimmer/trex/policy/${item.approach}_${item.agent}
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -3079,6 +3135,7 @@ stages:
     deps:
     - data/swimmer/demonstrations.npz
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -3123,6 +3180,7 @@ stages:
     - data/swimmer/demonstrations.npz
     - models/swimmer/thesis/reward
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -3173,6 +3231,7 @@ stages:
     deps:
     - models/swimmer/thesis/reward/${item.approach}_${item.agent}.pt
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -3234,6 +3293,7 @@ stages:
     deps:
     - models/swimmer/thesis/policy/${item.approach}_${item.agent}
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -3292,6 +3352,7 @@ stages:
       --no-progress
     deps:
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -3343,6 +3404,7 @@ stages:
     deps:
     - models/swimmer/control/${item.kind}
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -3400,6 +3462,7 @@ stages:
     - results/swimmer/curves
     - results/swimmer/ranking
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py
@@ -3456,6 +3519,7 @@ stages:
     - results/hopper/section.md
     - results/swimmer/section.md
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py

@@ -36,6 +36,7 @@ stages:
     - ../repro/metrics/policy/naive_triplet_3.json
     - ../repro/metrics/policy/naive_triplet_4.json
     - ../src/snake_trex/__init__.py
+    - ../src/snake_trex/_kernels.py
     - ../src/snake_trex/cli.py
     - ../src/snake_trex/commands/__init__.py
     - ../src/snake_trex/commands/_common.py

@@ -495,6 +495,31 @@ def test_provenance_record(tmp_path: Path) -> None:
         read_provenance(path)
 
 
+def test_provenance_records_what_decides_the_kernels(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # issue 29, item 4: the CPU's ISA flags, torch's capability and BLAS, numpy's BLAS
+    # and the variables that restrict them decide whether another machine gives the bytes
+    import torch  # noqa: F401 (loaded, as in every stage that trains)
+
+    from snake_trex.pipeline.provenance import KERNEL_CPU_FLAGS, KERNEL_ENV_VARS
+
+    monkeypatch.setenv("MKL_CBWR", "COMPATIBLE")
+    monkeypatch.delenv("ONEDNN_MAX_CPU_ISA", raising=False)
+    kernels = collect_provenance(tmp_path / "none.yaml", "x", 0)["kernels"]
+    assert kernels["env"]["MKL_CBWR"] == "COMPATIBLE"
+    assert kernels["env"]["ONEDNN_MAX_CPU_ISA"] == "unset"
+    assert set(kernels["env"]) == set(KERNEL_ENV_VARS)
+    flags = kernels["cpu_flags"]
+    assert set(flags) == set(KERNEL_CPU_FLAGS) and all(isinstance(v, bool) for v in flags.values())
+    cpuinfo = Path("/proc/cpuinfo").read_text(encoding="utf-8")
+    assert flags["avx2"] == (" avx2" in cpuinfo)
+    assert kernels["torch"]["cpu_capability"] in {"DEFAULT", "AVX2", "AVX512", "ZVECTOR", "NO AVX"}
+    assert kernels["torch"]["blas"] != ""
+    assert any(lib["internal_api"] for lib in kernels["numpy_blas"])
+    json.dumps(kernels)  # it goes into every sidecar
+
+
 def test_git_commit_is_dirty_for_code_not_for_pipeline_outputs(tmp_path: Path) -> None:
     # A run rewrites the committed dvc.lock and repro/ while later stages record their
     # provenance; that is still HEAD's code. A changed source file is not.

@@ -122,6 +122,7 @@ def test_registering_the_commands_reaches_no_steps_code() -> None:
     }
     assert reached - commands == {
         "snake_trex",
+        "snake_trex._kernels",  # the package's import pins the kernels (issue 29)
         "snake_trex.cli",
         "snake_trex.commands",
         "snake_trex.io",

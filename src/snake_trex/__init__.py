@@ -1,11 +1,16 @@
 """snake-trex: a reproduction of preference-based IRL (T-REX) on a MuJoCo snake robot.
 
-Importing the package registers the Gymnasium environment ``snake_trex/PlanarSnake-v0``.
+Importing the package registers the Gymnasium environment ``snake_trex/PlanarSnake-v0``
+and, before numpy and torch load, holds their kernels at AVX2 (:mod:`snake_trex._kernels`).
 """
 
 from __future__ import annotations
 
-import gymnasium
+from snake_trex._kernels import pin_kernels
+
+pin_kernels()
+
+import gymnasium  # noqa: E402 (after the kernels' variables)
 
 __version__ = "0.1.0"
 

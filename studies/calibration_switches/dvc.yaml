@@ -20,6 +20,7 @@ stages:
     deps:
     - ../../calibration/data/halfcheetah/demonstrations.npz
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -64,6 +65,7 @@ stages:
     - ../../calibration/data/halfcheetah/demonstrations.npz
     - models/halfcheetah/switch_labels/reward
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -114,6 +116,7 @@ stages:
     deps:
     - models/halfcheetah/switch_labels/reward/${item.approach}_${item.agent}.pt
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -175,6 +178,7 @@ stages:
     deps:
     - models/halfcheetah/switch_labels/policy/${item.approach}_${item.agent}
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -238,6 +242,7 @@ stages:
     deps:
     - ../../calibration/data/halfcheetah/demonstrations.npz
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -282,6 +287,7 @@ stages:
     - ../../calibration/data/halfcheetah/demonstrations.npz
     - models/halfcheetah/switch_loss/reward
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -332,6 +338,7 @@ stages:
     deps:
     - models/halfcheetah/switch_loss/reward/${item.approach}_${item.agent}.pt
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -393,6 +400,7 @@ stages:
     deps:
     - models/halfcheetah/switch_loss/policy/${item.approach}_${item.agent}
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -457,6 +465,7 @@ stages:
     deps:
     - ../../calibration/data/halfcheetah/demonstrations.npz
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -501,6 +510,7 @@ stages:
     - ../../calibration/data/halfcheetah/demonstrations.npz
     - models/halfcheetah/switch_training/reward
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -551,6 +561,7 @@ stages:
     deps:
     - models/halfcheetah/switch_training/reward/${item.approach}_${item.agent}.pt
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -612,6 +623,7 @@ stages:
     deps:
     - models/halfcheetah/switch_training/policy/${item.approach}_${item.agent}
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -676,6 +688,7 @@ stages:
     deps:
     - ../../calibration/data/halfcheetah/demonstrations.npz
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -720,6 +733,7 @@ stages:
     - ../../calibration/data/halfcheetah/demonstrations.npz
     - models/halfcheetah/switch_wrapper/reward
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -770,6 +784,7 @@ stages:
     deps:
     - models/halfcheetah/switch_wrapper/reward
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -831,6 +846,7 @@ stages:
     deps:
     - models/halfcheetah/switch_wrapper/policy/${item.approach}_${item.agent}
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -892,6 +908,7 @@ stages:
     - ../../calibration/results/halfcheetah/metrics/demonstrations.json
     - ../../calibration/results/halfcheetah/metrics/control
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py

@@ -9,6 +9,7 @@ stages:
     cmd: repro demonstrate --out data/checkpoints --no-progress
     deps:
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -47,6 +48,7 @@ stages:
     deps:
     - data/checkpoints
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -99,6 +101,7 @@ stages:
     deps:
     - data/demonstrations.npz
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -142,6 +145,7 @@ stages:
     - data/demonstrations.npz
     - models/reward
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -188,6 +192,7 @@ stages:
     - models/reward
     - data/demonstrations.npz
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -251,6 +256,7 @@ stages:
     deps:
     - models/policy/${item.approach}_${item.agent}
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -309,6 +315,7 @@ stages:
       --no-progress
     deps:
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -378,6 +385,7 @@ stages:
     deps:
     - models/control/${item.agent}/${item.kind}
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -436,6 +444,7 @@ stages:
     - models/reward
     - models/policy
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -493,6 +502,7 @@ stages:
     - curves/policy
     - curves/control
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py

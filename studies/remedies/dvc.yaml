@@ -9,6 +9,7 @@ stages:
     cmd: repro demonstrate --out data/checkpoints --no-progress
     deps:
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -47,6 +48,7 @@ stages:
     deps:
     - data/checkpoints
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -95,6 +97,7 @@ stages:
     deps:
     - data/checkpoints
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -147,6 +150,7 @@ stages:
     - data/demonstrations.npz
     - data/noise_demonstrations.npz
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -190,6 +194,7 @@ stages:
     - data/demonstrations.npz
     - models/reward
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -236,6 +241,7 @@ stages:
     - models/reward
     - data/demonstrations.npz
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -299,6 +305,7 @@ stages:
     deps:
     - models/policy/${item.approach}_${item.agent}
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -357,6 +364,7 @@ stages:
       --no-progress
     deps:
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -426,6 +434,7 @@ stages:
     deps:
     - models/control/${item.agent}/${item.kind}
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -484,6 +493,7 @@ stages:
     - models/reward
     - models/policy
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -541,6 +551,7 @@ stages:
     - curves/policy
     - curves/control
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py

@@ -93,7 +93,7 @@ reward_net:
   batch_size: 64
   loss: thesis_bce
   keep: best_val_loss
-  matmul_precision: highest
+  matmul_precision: medium
   input_normalization: none
   weight_decay: 0.0
   inputs: observation

@@ -43,10 +43,14 @@
 criterion: walks            # the criterion above (snake_trex.report.study.CRITERIA)
 
 scale:                      # the study's params.yaml = ../../params.yaml with these keys
+  demonstrator:
+    log_std_init: -1.0      # the default when the study ran (std 0.37; issue 29 made it 1.0)
   reward_net:
     approaches: [pair]
+    matmul_precision: medium  # the default when the study ran (issue 29 made it highest)
   policy:
     agents: [0, 1, 2]
+    log_std_init: -1.0      # as the demonstrator
   controls:
     kinds: [untrained, ground_truth]
 

@@ -10,6 +10,7 @@ stages:
     cmd: repro demonstrate --out data/checkpoints --no-progress
     deps:
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -48,6 +49,7 @@ stages:
     deps:
     - data/checkpoints
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -96,6 +98,7 @@ stages:
     deps:
     - data/checkpoints
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -149,6 +152,7 @@ stages:
     - data/demonstrations.npz
     - data/noise_demonstrations.npz
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -192,6 +196,7 @@ stages:
     - data/demonstrations.npz
     - models/reward
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -238,6 +243,7 @@ stages:
     - models/reward
     - data/demonstrations.npz
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -300,6 +306,7 @@ stages:
     deps:
     - models/policy/${item.approach}_${item.agent}
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -358,6 +365,7 @@ stages:
       --no-progress
     deps:
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -426,6 +434,7 @@ stages:
     deps:
     - models/control/${item.agent}/${item.kind}
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py
@@ -486,6 +495,7 @@ stages:
     - curves/policy
     - curves/control
     - ../../src/snake_trex/__init__.py
+    - ../../src/snake_trex/_kernels.py
     - ../../src/snake_trex/cli.py
     - ../../src/snake_trex/commands/__init__.py
     - ../../src/snake_trex/commands/_common.py

@@ -4,6 +4,12 @@ Every regenerated table, metrics file and figure gets a sidecar JSON (see
 :func:`sidecar_path`) or the table directory one ``provenance.json``; ``repro
 compare-tables`` prints it at the top of its report. Cheap by design: no heavy imports
 (torch's thread count is read only if torch is already imported by the calling stage).
+
+``kernels`` records what decides which arithmetic kernels ran, and so whether another
+machine can give the same bytes (issue 29; docs/pipeline.md, "Same bytes on another
+machine"): the CPU's vendor and instruction-set flags, torch's CPU capability and BLAS
+(if torch is loaded), numpy's BLAS and the core type it chose (if numpy is loaded), and
+the environment variables that hold those libraries below what the CPU offers.
 """
 
 from __future__ import annotations
@@ -13,6 +19,7 @@ import importlib.metadata
 import json
 import os
 import platform
+import re
 import subprocess
 import sys
 from collections.abc import Mapping
@@ -37,6 +44,38 @@ REQUIRED_KEYS: tuple[str, ...] = (
     "cpu_model",
     "cpu_count",
     "wall_time_s",
+)
+
+#: CPU flags (``/proc/cpuinfo``) the libraries' kernel dispatch reads: ATen's CPU
+#: capability (AVX2 / AVX-512), MKL's code path, oneDNN's bfloat16 products
+#: (AVX512-BF16, AMX) under ``matmul_precision: medium``, OpenBLAS's core type.
+KERNEL_CPU_FLAGS: tuple[str, ...] = (
+    "sse4_2",
+    "avx",
+    "avx2",
+    "fma",
+    "f16c",
+    "avx_vnni",
+    "avx512f",
+    "avx512dq",
+    "avx512bw",
+    "avx512vl",
+    "avx512_vnni",
+    "avx512_bf16",
+    "avx512_fp16",
+    "amx_tile",
+    "amx_bf16",
+    "amx_int8",
+)
+#: Environment variables that hold a library's kernels below what the CPU offers (read
+#: when the library loads): oneDNN (and its old name), ATen, MKL, OpenBLAS.
+KERNEL_ENV_VARS: tuple[str, ...] = (
+    "ONEDNN_MAX_CPU_ISA",
+    "DNNL_MAX_CPU_ISA",
+    "ATEN_CPU_CAPABILITY",
+    "MKL_CBWR",
+    "MKL_ENABLE_INSTRUCTIONS",
+    "OPENBLAS_CORETYPE",
 )
 
 
@@ -118,13 +157,89 @@ def package_versions(names: tuple[str, ...] = TRACKED_PACKAGES) -> dict[str, str
 
 def cpu_model() -> str:
     """CPU model name from ``/proc/cpuinfo`` (Linux), else :func:`platform.processor`."""
+    return _cpuinfo_field("model name") or platform.processor() or "unknown"
+
+
+def _cpuinfo_field(name: str) -> str | None:
+    """The first processor's ``name`` field of ``/proc/cpuinfo``, None if unreadable."""
     try:
         for line in Path("/proc/cpuinfo").read_text(encoding="utf-8").splitlines():
-            if line.lower().startswith("model name"):
-                return line.split(":", 1)[1].strip()
+            key, sep, value = line.partition(":")
+            if sep and key.strip().lower() == name:
+                return value.strip()
     except OSError:
         pass
-    return platform.processor() or "unknown"
+    return None
+
+
+def cpu_flags(names: tuple[str, ...] = KERNEL_CPU_FLAGS) -> dict[str, bool] | str:
+    """Whether the CPU has each flag of ``names`` (``/proc/cpuinfo``), else ``'unknown'``."""
+    flags = _cpuinfo_field("flags")
+    if flags is None:
+        return "unknown"
+    present = set(flags.split())
+    return {name: name in present for name in names}
+
+
+def torch_kernels() -> dict[str, str] | str:
+    """torch's CPU capability and BLAS if torch is already imported, else ``'torch not loaded'``.
+
+    ``cpu_capability``: the vector width of ATen's own kernels (``DEFAULT``, ``AVX2``,
+    ``AVX512``); ``blas``, ``mkl``, ``onednn``: what ``torch.__config__.show()`` says it
+    was built with (``'none'`` where it names none).
+    """
+    torch = sys.modules.get("torch")
+    if torch is None:
+        return "torch not loaded"
+    try:
+        config = torch.__config__.show()
+        capability = str(torch.backends.cpu.get_cpu_capability())
+    except Exception:  # pragma: no cover - defensive, torch half-initialised
+        return "unknown"
+
+    def found(pattern: str) -> str:
+        match = re.search(pattern, config)
+        return match.group(1).strip() if match else "none"
+
+    return {
+        "cpu_capability": capability,
+        "blas": found(r"BLAS_INFO=([^,\s]+)"),
+        "mkl": found(r"Math Kernel Library Version ([^\n]+)"),
+        "onednn": found(r"(?:MKL-DNN|oneDNN) (v[^\s]+)"),
+    }
+
+
+def numpy_blas() -> list[dict[str, str]] | str:
+    """The BLAS libraries loaded in this process and the core type each chose
+    (``threadpoolctl``), if numpy is already imported, else ``'numpy not loaded'``.
+
+    numpy's OpenBLAS picks its kernels (``architecture``, e.g. ``Haswell``, ``SkylakeX``)
+    by the CPU when it loads; torch's MKL is linked into torch and not listed here.
+    """
+    if "numpy" not in sys.modules:
+        return "numpy not loaded"
+    try:
+        import threadpoolctl
+
+        info = threadpoolctl.threadpool_info()
+    except Exception:  # pragma: no cover - defensive, threadpoolctl missing or failing
+        return "unknown"
+    return [
+        {key: str(lib.get(key, "unknown")) for key in ("internal_api", "version", "architecture")}
+        for lib in info
+        if lib.get("user_api") == "blas"
+    ]
+
+
+def kernel_record() -> dict[str, Any]:
+    """What decides the arithmetic kernels of this process (module docstring, issue 29)."""
+    return {
+        "cpu_vendor": _cpuinfo_field("vendor_id") or "unknown",
+        "cpu_flags": cpu_flags(),
+        "torch": torch_kernels(),
+        "numpy_blas": numpy_blas(),
+        "env": {name: os.environ.get(name, "unset") for name in KERNEL_ENV_VARS},
+    }
 
 
 def torch_threads() -> int | str:
@@ -152,6 +267,7 @@ def collect_provenance(params_path: Path | str, stage: str, wall_time_s: float) 
         "cpu_count": os.cpu_count(),
         "torch_threads": torch_threads(),
         "omp_num_threads": os.environ.get("OMP_NUM_THREADS", "unset"),
+        "kernels": kernel_record(),
         "wall_time_s": round(float(wall_time_s), 3),
     }
 

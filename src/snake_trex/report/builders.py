@@ -253,16 +253,14 @@ def _per_seed(
     return out
 
 
-def build_all_tables(
-    ranking: Mapping[str, Any],
-    agents: Mapping[str, Mapping[int, AgentResult]],
-    demos: DemonstrationStats,
-    selection: Selection | None,
+def build_ranking_tables(
+    ranking: Mapping[str, Any], kept_nets: Mapping[str, Sequence[int]] | None = None
 ) -> list[Table]:
-    """Tables 5.1-5.6 and A.4-A.7; with a ``selection``, only its kept nets and agents."""
+    """Tables 5.1, 5.2, 5.5, 5.6 and A.4-A.7 (in that order) from ``evaluate-ranking``'s
+    output: the nets' NDCG (section 5.1) and correlations (section 5.3), of every net or
+    only ``kept_nets`` (approach -> seeds; the others keep their rows, empty)."""
     ref = ranking["reference"]
     n_train, n_test = int(ref["train"]["n"]), int(ref["test"]["n"])
-    kept_nets = selection.kept_nets if selection else None
     by_n = {n_train: ref["train"], n_test: ref["test"]}
     t51, t52, a4, a5 = build_ndcg_tables(
         _per_seed(ranking, "ndcg_train", kept_nets),
@@ -277,6 +275,19 @@ def build_all_tables(
         _per_seed(ranking, "pearson_train", kept_nets),
         _per_seed(ranking, "spearman_train", kept_nets),
         n_train,
+    )
+    return [t51, t52, t55, t56, a4, a5, a6, a7]
+
+
+def build_all_tables(
+    ranking: Mapping[str, Any],
+    agents: Mapping[str, Mapping[int, AgentResult]],
+    demos: DemonstrationStats,
+    selection: Selection | None,
+) -> list[Table]:
+    """Tables 5.1-5.6 and A.4-A.7; with a ``selection``, only its kept nets and agents."""
+    t51, t52, t55, t56, a4, a5, a6, a7 = build_ranking_tables(
+        ranking, selection.kept_nets if selection else None
     )
     per_agent: dict[str, list[tuple[float, float] | None]] = {}
     for approach, results in agents.items():
