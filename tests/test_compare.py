@@ -517,6 +517,7 @@ def test_provenance_records_what_decides_the_kernels(
     assert kernels["torch"]["cpu_capability"] in {"DEFAULT", "AVX2", "AVX512", "ZVECTOR", "NO AVX"}
     assert kernels["torch"]["blas"] != ""
     assert any(lib["internal_api"] for lib in kernels["numpy_blas"])
+    assert isinstance(kernels["numpy_simd"], list)
     json.dumps(kernels)  # it goes into every sidecar
 
 

@@ -23,6 +23,7 @@ def test_every_library_is_pinned_before_it_loads() -> None:
         "MKL_CBWR",
         "ONEDNN_MAX_CPU_ISA",
         "OPENBLAS_CORETYPE",
+        "NPY_DISABLE_CPU_FEATURES",
     }
 
 

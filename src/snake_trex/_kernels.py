@@ -1,8 +1,8 @@
 """The arithmetic kernels every stage runs, held at one instruction set (issue 29, item 4).
 
-torch (ATen's own kernels, MKL, oneDNN) and numpy (OpenBLAS) choose their kernels by the
-CPU when they load: on an AVX-512 CPU other kernels than on an AVX2 one, and other
-floating-point sums, so a reward net or an agent trained on the same inputs has other
+torch (ATen's own kernels, MKL, oneDNN) and numpy (OpenBLAS, its own SIMD loops) choose
+their kernels by the CPU when they load: on an AVX-512 CPU other kernels than on an AVX2
+one, and other floating-point sums, so a reward net or an agent trained on the same inputs has other
 bytes (measured: ``benchmarks/matmul_bytes.py``; docs/pipeline.md, "Same bytes on
 another machine"). :func:`pin_kernels` sets each library's own variable before either
 loads (:data:`AVX2_KERNELS`), so every x86-64 CPU with AVX2 and FMA runs the kernels this
@@ -26,9 +26,12 @@ AVX2_KERNELS: Mapping[str, str] = {
     "MKL_CBWR": "COMPATIBLE",  # torch's BLAS: the one code path of every x86 CPU, any vendor
     "ONEDNN_MAX_CPU_ISA": "AVX2",  # oneDNN (no bfloat16 or AMX products)
     "OPENBLAS_CORETYPE": "Haswell",  # numpy's BLAS (the numpy PPO update)
+    # numpy's own SIMD loops (tanh, exp, ... of the numpy PPO and R̂): no AVX-512 targets
+    "NPY_DISABLE_CPU_FEATURES": "X86_V4 AVX512_ICL AVX512_SPR",
 }
-"""Each library's variable and its value: AVX2 (with FMA: Haswell) for ATen, oneDNN and
-OpenBLAS, whose kernels are the same code on every vendor's CPU; MKL's conditional
+"""Each library's variable and its value: AVX2 (with FMA: Haswell) for ATen, oneDNN,
+OpenBLAS and numpy's own SIMD loops (numpy 2.4's target names), whose kernels are the
+same code on every vendor's CPU; MKL's conditional
 numerical reproducibility in its ``COMPATIBLE`` mode, since its ``AVX2`` mode holds only on
 Intel CPUs (on others MKL falls back to its ``AUTO`` branch; Intel's oneMKL guide,
 "Getting Started with Conditional Numerical Reproducibility"). Cost, measured: MKL's

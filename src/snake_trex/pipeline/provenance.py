@@ -76,6 +76,7 @@ KERNEL_ENV_VARS: tuple[str, ...] = (
     "MKL_CBWR",
     "MKL_ENABLE_INSTRUCTIONS",
     "OPENBLAS_CORETYPE",
+    "NPY_DISABLE_CPU_FEATURES",
 )
 
 
@@ -231,6 +232,18 @@ def numpy_blas() -> list[dict[str, str]] | str:
     ]
 
 
+def numpy_simd() -> list[str] | str:
+    """The SIMD targets numpy's own loops may dispatch to in this process (those of its
+    build that this CPU has and ``NPY_DISABLE_CPU_FEATURES`` left on), if numpy is loaded."""
+    if "numpy" not in sys.modules:
+        return "numpy not loaded"
+    try:
+        from numpy._core._multiarray_umath import __cpu_dispatch__, __cpu_features__
+    except ImportError:  # pragma: no cover - another numpy layout
+        return "unknown"
+    return [name for name in __cpu_dispatch__ if __cpu_features__.get(name)]
+
+
 def kernel_record() -> dict[str, Any]:
     """What decides the arithmetic kernels of this process (module docstring, issue 29)."""
     return {
@@ -238,6 +251,7 @@ def kernel_record() -> dict[str, Any]:
         "cpu_flags": cpu_flags(),
         "torch": torch_kernels(),
         "numpy_blas": numpy_blas(),
+        "numpy_simd": numpy_simd(),
         "env": {name: os.environ.get(name, "unset") for name in KERNEL_ENV_VARS},
     }
 
