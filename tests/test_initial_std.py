@@ -93,3 +93,14 @@ def test_bad_candidates_exit_2_and_write_nothing(
         (line,) = capsys.readouterr().err.strip().splitlines()
         assert problem in line, line
         assert not out.exists()
+
+
+def test_the_committed_decision_is_what_the_committed_candidates_give(tmp_path: Path) -> None:
+    results = ROOT / "studies/initial_std/results"
+    out = tmp_path / "again"
+    args = [f"--candidate=std_0.37={results / 'std_0.37'}",
+            f"--candidate=std_1.0={results / 'std_1.0'}", "--out", str(out)]  # fmt: skip
+    assert compare.main(args) == 0
+    for name in ("decision.json", "README.md"):
+        assert (out / name).read_bytes() == (results / name).read_bytes(), name
+    assert json.loads((out / "decision.json").read_text(encoding="utf-8"))["winner"] == "std_1.0"
