@@ -354,7 +354,8 @@ def test_the_snake_counts_walking_agents(tmp_path: Path) -> None:
     note = (
         f"Here policy.min_distance is 1 and the untrained control is "
         f"`{metrics / 'control' / 'untrained.json'}`: one untrained agent, PPO seed 0, at the "
-        "agents' initial log std -1, its 2 mean-action episodes pooled (true return mean "
+        f"agents' initial log std {read_yaml(ROOT / 'params.yaml')['policy']['log_std_init']:g}, "
+        "its 2 mean-action episodes pooled (true return mean "
         "31.100, std 0.100: threshold 31.400); study 2 pooled"
     )
     assert note in text

@@ -27,9 +27,9 @@ schedule                linear                            both ``learning_rate``
 
 Choices the tables are silent on (SB3 defaults unless stated): ``vf_coef`` 0.5,
 ``max_grad_norm`` 0.5, advantages normalised per minibatch (PPO1: per batch), and the
-initial log standard deviation of the Gaussian policy ``log_std_init`` = -1 (std 0.37
-instead of 1.0): with std 1.0 the demonstrator learns to snap its head back and forth
-for velocity reward without travelling (the original environment's notes; measured in docs/rl.md).
+initial log standard deviation of the Gaussian policy ``log_std_init`` from params (0,
+std 1.0 as PPO1's, by the declared rule of docs/rl.md, "The initial std"; std 0.37 before,
+kept as ``params/initial_std_0.37.yaml``).
 """
 
 from __future__ import annotations
