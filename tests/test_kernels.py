@@ -72,6 +72,7 @@ def test_a_stage_process_runs_the_avx2_kernels_and_records_them() -> None:
     user = _child("import snake_trex; " + REPORT, ATEN_CPU_CAPABILITY="default")
     assert user["aten"] == "DEFAULT" and user["env"]["ATEN_CPU_CAPABILITY"] == "default"
     native = _child("import snake_trex; " + REPORT, SNAKE_TREX_NATIVE_KERNELS="1")
+    assert native["env"].pop("SNAKE_TREX_NATIVE_KERNELS") == "1"
     assert set(native["env"].values()) == {"unset"}
     late = _child("import numpy; import snake_trex; " + REPORT)
     assert late["env"]["OPENBLAS_CORETYPE"] == "unset"

@@ -68,7 +68,9 @@ KERNEL_CPU_FLAGS: tuple[str, ...] = (
     "amx_int8",
 )
 #: Environment variables that hold a library's kernels below what the CPU offers (read
-#: when the library loads): oneDNN (and its old name), ATen, MKL, OpenBLAS.
+#: when the library loads, MKL's at its first call): oneDNN (and its old name), ATen, MKL,
+#: OpenBLAS, numpy's own loops; and the switch that turns the package's pins off
+#: (:mod:`snake_trex._kernels`).
 KERNEL_ENV_VARS: tuple[str, ...] = (
     "ONEDNN_MAX_CPU_ISA",
     "DNNL_MAX_CPU_ISA",
@@ -77,6 +79,7 @@ KERNEL_ENV_VARS: tuple[str, ...] = (
     "MKL_ENABLE_INSTRUCTIONS",
     "OPENBLAS_CORETYPE",
     "NPY_DISABLE_CPU_FEATURES",
+    "SNAKE_TREX_NATIVE_KERNELS",
 )
 
 
