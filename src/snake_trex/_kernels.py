@@ -31,11 +31,11 @@ AVX2_KERNELS: Mapping[str, str] = {
 }
 """Each library's variable and its value: AVX2 (with FMA: Haswell) for ATen, oneDNN,
 OpenBLAS and numpy's own SIMD loops (numpy 2.4's target names), whose kernels are the
-same code on every vendor's CPU; MKL's conditional
-numerical reproducibility in its ``COMPATIBLE`` mode, since its ``AVX2`` mode holds only on
-Intel CPUs (on others MKL falls back to its ``AUTO`` branch; Intel's oneMKL guide,
-"Getting Started with Conditional Numerical Reproducibility"). Cost, measured: MKL's
-compatible path takes 2.36 x the CPU time of a snake reward net's epoch (docs/pipeline.md)."""
+same code on every vendor's CPU; MKL's conditional numerical reproducibility in its
+``COMPATIBLE`` mode, since its ``AVX2`` mode holds only on Intel CPUs (on others MKL falls
+back to its ``AUTO`` branch; Intel's oneMKL guide, "Getting Started with Conditional
+Numerical Reproducibility"). Cost, measured: MKL's compatible path takes 2.36 x the CPU
+time of a snake reward net's epoch (docs/pipeline.md)."""
 
 REQUIRED_FLAGS: tuple[str, ...] = ("avx2", "fma")
 NATIVE_VARIABLE = "SNAKE_TREX_NATIVE_KERNELS"
