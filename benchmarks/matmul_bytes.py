@@ -48,6 +48,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from snake_trex.pipeline.provenance import KERNEL_ENV_VARS, cpu_model, kernel_record
+
 ROOT = Path(__file__).resolve().parents[1]
 
 #: Kernel paths: environment variables that hold a library below what the CPU offers.
@@ -84,7 +86,9 @@ NET_SETTINGS: tuple[tuple[str, str], ...] = (
     ("highest", "mkl_avx2_cnr"),
 )
 #: Every variable a path or pin sets (cleared from the parent's environment first).
-KERNEL_VARIABLES = sorted({k for env in [*PATHS.values(), *PINS.values()] for k in env})
+KERNEL_VARIABLES = sorted(
+    {k for env in [*PATHS.values(), *PINS.values()] for k in env} | set(KERNEL_ENV_VARS)
+)
 
 
 def _md5(data: bytes) -> str:
@@ -93,15 +97,9 @@ def _md5(data: bytes) -> str:
 
 def _kernel_report() -> dict[str, object]:
     """What this process's libraries chose (torch is imported by then)."""
-    import threadpoolctl
-    import torch
-
-    blas = [
-        f"{i.get('internal_api')} {i.get('architecture', '')}".strip()
-        for i in threadpoolctl.threadpool_info()
-        if i.get("user_api") == "blas"
-    ]
-    return {"aten": torch.backends.cpu.get_cpu_capability(), "numpy_blas": blas}
+    record = kernel_record()
+    blas = [f"{lib['internal_api']} {lib['architecture']}" for lib in record["numpy_blas"]]
+    return {"aten": record["torch"]["cpu_capability"], "numpy_blas": blas}
 
 
 def child_prefnet(params: Path, precision: str, epochs: int, seed: int) -> dict[str, object]:
@@ -314,7 +312,7 @@ def main() -> None:
     import torch
 
     print(
-        f"machine: {_cpu_model()}, {os.cpu_count()} CPUs, load "
+        f"machine: {cpu_model()}, {os.cpu_count()} CPUs, load "
         f"{os.getloadavg()[0]:.2f}; torch {torch.__version__}; python {platform.python_version()}"
     )
     print(f"command: {' '.join(sys.argv)}")
@@ -326,13 +324,6 @@ def main() -> None:
     if 3 in parts:
         part_cost(args.params, args.epochs, args.rounds, args.seed)
     print(f"\n{time.perf_counter() - started:.0f} s in all (load {os.getloadavg()[0]:.2f})")
-
-
-def _cpu_model() -> str:
-    for line in Path("/proc/cpuinfo").read_text().splitlines():
-        if line.startswith("model name"):
-            return line.split(":", 1)[1].strip()
-    return platform.processor()
 
 
 if __name__ == "__main__":

@@ -43,13 +43,19 @@ NATIVE_VARIABLE = "SNAKE_TREX_NATIVE_KERNELS"
 unrestricted path; results then depend on the CPU)."""
 
 
-def cpu_has(flags: tuple[str, ...], cpuinfo: str) -> bool:
-    """Whether the first ``flags`` line of ``/proc/cpuinfo`` text lists every flag."""
+def cpuinfo_field(cpuinfo: str, name: str) -> str | None:
+    """The first processor's ``name`` field of ``/proc/cpuinfo`` text, None if absent."""
     for line in cpuinfo.splitlines():
         key, sep, value = line.partition(":")
-        if sep and key.strip() == "flags":
-            return set(flags) <= set(value.split())
-    return False
+        if sep and key.strip().lower() == name:
+            return value.strip()
+    return None
+
+
+def cpu_has(flags: tuple[str, ...], cpuinfo: str) -> bool:
+    """Whether the first ``flags`` line of ``/proc/cpuinfo`` text lists every flag."""
+    present = cpuinfo_field(cpuinfo, "flags")
+    return present is not None and set(flags) <= set(present.split())
 
 
 def kernel_pins(

@@ -166,14 +166,12 @@ def cpu_model() -> str:
 
 def _cpuinfo_field(name: str) -> str | None:
     """The first processor's ``name`` field of ``/proc/cpuinfo``, None if unreadable."""
+    from snake_trex._kernels import cpuinfo_field
+
     try:
-        for line in Path("/proc/cpuinfo").read_text(encoding="utf-8").splitlines():
-            key, sep, value = line.partition(":")
-            if sep and key.strip().lower() == name:
-                return value.strip()
+        return cpuinfo_field(Path("/proc/cpuinfo").read_text(encoding="utf-8"), name)
     except OSError:
-        pass
-    return None
+        return None
 
 
 def cpu_flags(names: tuple[str, ...] = KERNEL_CPU_FLAGS) -> dict[str, bool] | str:
