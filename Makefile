@@ -65,11 +65,12 @@ cross-task: $(STAMP)
 ## A study (docs/rl.md "Study 2", "Study 3"): queue every declared variant of
 ## studies/$(STUDY)/study.yaml as a DVC experiment and run them two at a time in the
 ## background (`dvc queue status`, `dvc exp show`). STUDY=paper_scale (study 2, default),
-## remedies (study 3) or swimmer (study 4). Commit first: the queue runs the checkout's code, so do not
+## remedies (study 3), swimmer (study 4) or swimmer_on_snake (study 5, which takes
+## VARIANTS='observation ...': the variants study 4 carried). Commit first: the queue runs the checkout's code, so do not
 ## edit src/ while it runs (or queue from a clone).
 STUDY ?= paper_scale
 study: $(STAMP)
-	$(BIN)/python studies/$(STUDY)/queue_variants.py
+	$(BIN)/python studies/$(STUDY)/queue_variants.py $(VARIANTS)
 	$(BIN)/dvc queue start --jobs 2
 
 ## The study table from the finished experiments (every declared variant, the losers and

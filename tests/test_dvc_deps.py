@@ -23,6 +23,8 @@ REMEDIES_STAGES = yaml.safe_load((REMEDIES / "dvc.yaml").read_text())["stages"]
 SWITCHES = ROOT / "studies" / "calibration_switches"  # the calibration's switch study
 SWIMMER = ROOT / "studies" / "swimmer"  # study 4 (issue 28): T-REX's recipe on Swimmer-v5
 SWIMMER_STAGES = yaml.safe_load((SWIMMER / "dvc.yaml").read_text())["stages"]
+ON_SNAKE = ROOT / "studies" / "swimmer_on_snake"  # study 5 (issue 28): study 4's on the snake
+ON_SNAKE_STAGES = yaml.safe_load((ON_SNAKE / "dvc.yaml").read_text())["stages"]
 SWITCHES_STAGES = yaml.safe_load((SWITCHES / "dvc.yaml").read_text())["stages"]
 CROSS_TASK = ROOT / "cross_task"  # issue 28, item 5: reads the calibration's and the snake's
 CROSS_TASK_STAGES = yaml.safe_load((CROSS_TASK / "dvc.yaml").read_text())["stages"]
@@ -34,6 +36,7 @@ ALL_STAGES = (
     + [(REMEDIES, name, spec) for name, spec in REMEDIES_STAGES.items()]
     + [(SWITCHES, name, spec) for name, spec in SWITCHES_STAGES.items()]
     + [(SWIMMER, name, spec) for name, spec in SWIMMER_STAGES.items()]
+    + [(ON_SNAKE, name, spec) for name, spec in ON_SNAKE_STAGES.items()]
     + [(CROSS_TASK, name, spec) for name, spec in CROSS_TASK_STAGES.items()]
 )
 
@@ -147,11 +150,11 @@ def test_every_output_lies_under_the_outputs_provenance_ignores() -> None:
     # an output elsewhere would make every later stage's record "-dirty" in a run.
     from snake_trex.pipeline.provenance import PIPELINE_OUTPUTS
 
-    # Studies 2, 3 and 4 are not in the list: they run as DVC experiments, whose workspace
+    # Studies 2 to 5 are not in the list: they run as DVC experiments, whose workspace
     # differs from HEAD by design (a variant's -S params), so their records say "-dirty" and the
     # experiment's params (dvc exp show) say what differs.
     for root, name, stage in ALL_STAGES:
-        if root in (STUDY, REMEDIES, SWIMMER):
+        if root in (STUDY, REMEDIES, SWIMMER, ON_SNAKE):
             continue
         spec = stage.get("do", stage)
         for kind in ("outs", "metrics", "plots"):
@@ -164,8 +167,8 @@ def test_every_output_lies_under_the_outputs_provenance_ignores() -> None:
 
 @pytest.mark.parametrize(
     "pipeline",
-    [CALIBRATION, STUDY, REMEDIES, SWITCHES, SWIMMER, CROSS_TASK],
-    ids=["calibration", "study", "remedies", "switches", "swimmer", "cross_task"],
+    [CALIBRATION, STUDY, REMEDIES, SWITCHES, SWIMMER, ON_SNAKE, CROSS_TASK],
+    ids=["calibration", "study", "remedies", "switches", "swimmer", "on_snake", "cross_task"],
 )
 def test_generated_pipelines_are_what_their_generator_writes(pipeline, capsys) -> None:  # type: ignore[no-untyped-def]
     import runpy

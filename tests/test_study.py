@@ -333,10 +333,14 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
         ) or name.endswith("dvc.lock"):
             continue  # the switch study and the cross-task stage read the calibration's
             # files, not copied here
-        if name in ("dvc.yaml", "studies/paper_scale/dvc.yaml", "studies/swimmer/dvc.yaml"):
+        if name == "dvc.yaml" or (
+            name.startswith("studies/")
+            and name.endswith("/dvc.yaml")
+            and name != "studies/remedies/dvc.yaml"
+        ):
             continue  # the other pipelines (test_pipeline.py; study 2's is study 3's without
-            # the noise stage, study 4's is on Swimmer): DVC would parse them again for
-            # every stage it runs
+            # the noise stage, studies 4 and 5 are study 3's generalised): DVC would parse
+            # them again for every stage it runs
         target = repo / name
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(ROOT / name, target)

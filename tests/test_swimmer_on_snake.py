@@ -1,0 +1,107 @@
+"""Study 5 (issue 28, item 4; docs/rl.md, "Study 5"): study 4's variants on the snake,
+declared before study 4's results. Its base is T-REX's recipe on the snake's params, its
+variants study 4's key for key, its pipeline study 4's with the snake's probe and study
+2's criterion."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+
+from conftest import ROOT
+from snake_trex.config import merge_overrides, parse_params, read_yaml
+from snake_trex.pipeline import study_queue
+
+STUDY = ROOT / "studies" / "swimmer_on_snake"
+DECLARATION = yaml.safe_load((STUDY / "study.yaml").read_text())
+PARAMS = yaml.safe_load((STUDY / "params.yaml").read_text())
+SWIMMER = yaml.safe_load((ROOT / "studies" / "swimmer" / "study.yaml").read_text())
+CALIBRATION = ROOT / "calibration" / "params"
+
+
+def _flat(tree: dict, prefix: str = "") -> dict:
+    out: dict = {}
+    for key, value in tree.items():
+        if isinstance(value, dict):
+            out.update(_flat(value, f"{prefix}{key}."))
+        else:
+            out[f"{prefix}{key}"] = value
+    return out
+
+
+def test_the_variants_are_study_4s_key_for_key_in_its_order() -> None:
+    assert list(DECLARATION["variants"]) == list(SWIMMER["variants"])
+    for name, variant in DECLARATION["variants"].items():
+        assert variant["set"] == SWIMMER["variants"][name]["set"], name
+    assert DECLARATION["criterion"] == "walks" and SWIMMER["criterion"] == "swims"
+    assert DECLARATION["statistics"] == SWIMMER["statistics"]
+
+
+def test_the_base_is_the_snake_with_every_key_of_trex_recipe() -> None:
+    """T-REX's recipe = the keys in which swimmer_trex.yaml differs from swimmer_thesis.yaml
+    (but the number of nets and agents, which are the study's scale), at its values."""
+    trex = _flat(read_yaml(CALIBRATION / "swimmer_trex.yaml"))
+    thesis = _flat(read_yaml(CALIBRATION / "swimmer_thesis.yaml"))
+    recipe = {
+        k: v
+        for k, v in trex.items()
+        if thesis.get(k) != v and k not in ("reward_net.seeds", "policy.agents")
+    }
+    scale = _flat(DECLARATION["scale"])
+    assert recipe and {k: scale[k] for k in recipe} == recipe
+    extra = set(scale) - set(recipe)
+    assert extra == {"reward_net.seeds", "policy.agents", "controls.kinds"}
+    snake = read_yaml(ROOT / "params.yaml")
+    for section in ("env", "demonstrator", "rollout"):  # the main pipeline's demonstrations
+        assert PARAMS[section] == snake[section], section
+    assert PARAMS["env"]["task"] == "snake"
+    changed = {k for k, v in _flat(PARAMS).items() if _flat(snake).get(k) != v}
+    assert changed == set(scale) - {k for k in scale if _flat(snake).get(k) == scale[k]}
+
+
+def test_every_variant_is_valid_params_on_three_nets_and_agents() -> None:
+    for name, variant in DECLARATION["variants"].items():
+        overrides: dict = {}
+        for key, value in variant["set"].items():
+            *path, last = key.split(".")
+            node = overrides
+            for part in path:
+                node = node.setdefault(part, {})
+            node[last] = value
+        p = parse_params(merge_overrides(PARAMS, overrides), f"variant {name}")
+        assert p.reward_net.approaches == ("trex_pair",) and p.reward_net.seeds == (0, 1, 2)
+        assert p.policy.agents == (0, 1, 2)
+        assert p.controls.kinds == ("untrained", "ground_truth")
+
+
+def test_the_pipeline_is_study_4s_with_the_snakes_probe_and_walks() -> None:
+    stages = yaml.safe_load((STUDY / "dvc.yaml").read_text())["stages"]
+    swimmer = yaml.safe_load((ROOT / "studies" / "swimmer" / "dvc.yaml").read_text())["stages"]
+    assert set(stages) == set(swimmer) | {"probe"}
+    assert "--criterion walks" in stages["summary"]["cmd"]
+    assert stages["noise_rollout"]["cmd"].endswith("--last-training")
+    assert "--noise-demonstrations" in stages["reward_net"]["cmd"]
+
+
+def test_queueing_names_the_variants_with_their_keys() -> None:
+    commands = study_queue.queue_commands(
+        DECLARATION, ["observation", "transition"], False, Path("studies/swimmer_on_snake")
+    )
+    assert [c[5] for c in commands] == ["observation", "transition"]
+    assert commands[1][-1] == "studies/swimmer_on_snake/dvc.yaml"
+    assert 'studies/swimmer_on_snake/params.yaml:reward_net.inputs="transition"' in commands[1]
+
+
+def test_queueing_without_variant_names_exits_2_with_one_line() -> None:
+    import subprocess
+    import sys
+
+    out = subprocess.run(
+        [sys.executable, str(STUDY / "queue_variants.py"), "--dry-run"],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+    )
+    assert out.returncode == 2 and out.stdout == ""
+    assert out.stderr.count("\n") == 1 and "study 4 carried" in out.stderr
