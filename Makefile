@@ -62,16 +62,20 @@ calibrate-smoke: $(STAMP)
 cross-task: $(STAMP)
 	cd cross_task && $(CURDIR)/$(BIN)/dvc repro
 
-## A study (docs/rl.md "Study 2", "Study 3"): queue every declared variant of
-## studies/$(STUDY)/study.yaml as a DVC experiment and run them two at a time in the
-## background (`dvc queue status`, `dvc exp show`). STUDY=paper_scale (study 2, default),
-## remedies (study 3), swimmer (study 4) or swimmer_on_snake (study 5, which takes
-## VARIANTS='observation ...': the variants study 4 carried). Commit first: the queue runs the checkout's code, so do not
-## edit src/ while it runs (or queue from a clone).
+## A study (docs/rl.md "Study 2", "Study 3"; docs/calibration.md "Study 4"): queue each
+## declared variant of studies/$(STUDY)/study.yaml as a DVC experiment, run the variants'
+## stages on both cores into DVC's run-cache (`repro study-prewarm`, in the foreground:
+## hours at paper scale; Ctrl-C stops it, the same repro command resumes), then one queue
+## worker record the experiments from the run-cache (`dvc queue status`, `dvc exp show`;
+## more workers fail experiments, treeverse/dvc#10673). STUDY=paper_scale (study 2,
+## default), remedies (study 3), swimmer (study 4) or swimmer_on_snake (study 5, which
+## takes VARIANTS='observation ...': the variants study 4 carried). Commit first: the queue
+## runs the checkout's code, so do not edit src/ while it runs (or queue from a clone).
 STUDY ?= paper_scale
 study: $(STAMP)
 	$(BIN)/python studies/$(STUDY)/queue_variants.py $(VARIANTS)
-	$(BIN)/dvc queue start --jobs 2
+	$(BIN)/repro study-prewarm --study studies/$(STUDY)/study.yaml $(VARIANTS)
+	$(BIN)/dvc queue start --jobs 1
 
 ## The study table from the finished experiments (every declared variant, the losers and
 ## the not-yet-run included) into studies/$(STUDY)/results/; a variant this clone has no

@@ -238,6 +238,19 @@ def test_study_commands_name_a_bad_input_and_write_nothing(tmp_path: Path) -> No
     )  # fmt: skip
     assert result.exit_code == 2 and "experiments.json: file is missing" in result.output
     assert not out.exists()
+    # study-prewarm: an unknown variant, a study without its pipeline; params.yaml untouched
+    before = (STUDY / "params.yaml").read_bytes()
+    result = runner.invoke(app, ["study-prewarm", "--study", str(STUDY / "study.yaml"), "nope"])
+    assert result.exit_code == 2 and "unknown variant(s) nope" in result.output
+    assert len(result.output.strip().splitlines()) == 1
+    lone = tmp_path / "lone"
+    lone.mkdir()
+    shutil.copy(STUDY / "study.yaml", lone / "study.yaml")
+    shutil.copy(STUDY / "params.yaml", lone / "params.yaml")
+    result = runner.invoke(app, ["study-prewarm", "--study", str(lone / "study.yaml")])
+    assert result.exit_code == 2 and "holds no dvc.yaml" in result.output
+    assert (STUDY / "params.yaml").read_bytes() == before
+    assert (lone / "params.yaml").read_bytes() == before and not (lone / "prewarm").exists()
 
 
 def test_a_variant_without_a_result_is_carried_from_the_earlier_table() -> None:
@@ -372,11 +385,21 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
     run("git", "add", "-A")
     run("git", "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "smoke")
     declaration = yaml.safe_load((REMEDIES / "study.yaml").read_text())
-    logs = {}
-    for name in ("baseline", "relabel"):
+
+    def experiment(name: str) -> str:
         (cmd,) = queue_commands(declaration, [name], stage_b=False, study=REMEDIES)
         cmd = [c for c in cmd if c != "--queue"]
-        logs[name] = run(*cmd[:3], "--temp", *cmd[3:])
+        return run(*cmd[:3], "--temp", *cmd[3:])
+
+    experiment("baseline")
+    # the relabelling variant's stages on both cores into the run-cache: what the baseline
+    # ran is restored, what relabelling changes runs; params.yaml keeps its bytes
+    params_bytes = (repo / params).read_bytes()
+    prewarmed = run("repro", "study-prewarm", "--study", "studies/remedies/study.yaml",
+                    "relabel", "--jobs", "2")  # fmt: skip
+    assert prewarmed.startswith("variant relabel: relabel.rounds=9, relabel.pairs_per_round=100")
+    assert (repo / params).read_bytes() == params_bytes
+    stage_logs = repo / "studies" / "remedies" / "prewarm" / "relabel"
     cached = (
         "demonstrate",
         "rollout",
@@ -385,8 +408,13 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
         "control@ground_truth-0",
     )
     for stage in cached:
-        assert f"Stage 'studies/remedies/dvc.yaml:{stage}' is cached" in logs["relabel"], stage
-    assert "Running stage 'studies/remedies/dvc.yaml:policy@pair-0'" in logs["relabel"]
+        text = (stage_logs / f"{stage.replace('@', '_')}.log").read_text()
+        assert f"Stage '{stage}' is cached" in text, (stage, text[-2000:])
+    assert "Running stage 'policy@pair-0'" in (stage_logs / "policy_pair-0.log").read_text()
+    assert json.loads((stage_logs / "timing.json").read_text())["jobs"] == 2
+    # then the experiment itself runs nothing: every stage comes from the run-cache
+    relabel = experiment("relabel")
+    assert "Running stage" not in relabel and "is cached" in relabel, relabel[-3000:]
     shown = json.loads(run("dvc", "exp", "show", "--json"))
     (repo / "exp.json").write_text(json.dumps(shown))
     run("repro", "study-table", "--study", "studies/remedies/study.yaml",
@@ -633,3 +661,17 @@ def test_a_finished_experiment_whose_files_are_missing_is_named(tmp_path: Path) 
 
 def _path_env() -> dict[str, str]:
     return {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+
+
+def test_a_variants_keys_set_as_dvc_sets_them_and_the_input_kept() -> None:
+    params = {"policy": {"agents": [0], "ctrl_cost": 0.0}, "env": {"task": "snake"}}
+    keys = study_queue.variant_settings(DECLARATION, ["trex_recipe"], stage_b=False)
+    assert list(keys) == ["trex_recipe"]
+    out = study_queue.with_settings(params, {**keys["trex_recipe"], "relabel.rounds": 9})
+    assert out["policy"]["ctrl_cost"] == 0.1 and out["policy"]["agents"] == [0]
+    assert out["reward_net"]["loss"] == "bradley_terry" and out["relabel"] == {"rounds": 9}
+    assert params == {"policy": {"agents": [0], "ctrl_cost": 0.0}, "env": {"task": "snake"}}
+    everything = study_queue.variant_settings(DECLARATION, [], stage_b=False)
+    assert list(everything) == list(DECLARATION["variants"])
+    with pytest.raises(ValueError, match="unknown variant"):
+        study_queue.variant_settings(DECLARATION, ["nope"], stage_b=False)

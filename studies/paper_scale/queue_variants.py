@@ -1,5 +1,5 @@
-"""Queue the variants of studies/paper_scale/study.yaml as DVC experiments (issue 20), then run
-`dvc queue start --jobs 2` (:mod:`snake_trex.pipeline.study_queue`).
+"""Queue the variants of studies/paper_scale/study.yaml as DVC experiments (issue 20), the first
+step of `make study` (:mod:`snake_trex.pipeline.study_queue`; then `repro study-prewarm`).
 
     python studies/paper_scale/queue_variants.py [--dry-run] [--stage-b] [VARIANT ...]
 """

@@ -1,8 +1,8 @@
 # Study 2 of the learned-reward RL on the snake (issue 20): the paper-scale study.
 # Declared before any of its runs; docs/rl.md "Study 2" explains it. Each variant is a
 # DVC experiment of studies/paper_scale/dvc.yaml (`make study`, studies/paper_scale/queue_variants.py):
-# `dvc exp run --queue -n <variant> -S <key>=<value> ...`, two at a time
-# (`dvc queue start --jobs 2`); unchanged stages come back from DVC's run-cache.
+# `dvc exp run --queue -n <variant> -S <key>=<value> ...`, their stages two at a time
+# (`make study`); unchanged stages come back from DVC's run-cache.
 #
 # Question: which choice lets agents trained on a learned reward R̂ learn forward
 # locomotion at the thesis' scale (1 M agent steps, table A.2)?

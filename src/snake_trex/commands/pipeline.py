@@ -46,6 +46,12 @@ def run_pipeline(
     130 SIGINT, 143 SIGTERM) interrupted.
     """
     setup_logging()
+    run_stages(root, jobs, timing, logs, stages)
+
+
+def run_stages(root: Path, jobs: int, timing: Path, logs: Path, stages: list[str]) -> None:
+    """What ``repro run-pipeline`` does (``timing`` and ``logs`` relative to ``root``);
+    raises typer.Exit with its exit code where it does not end in 0."""
     from snake_trex.pipeline.parallel import (
         Stop,
         dvc_launcher,

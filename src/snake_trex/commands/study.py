@@ -483,8 +483,56 @@ def study_pull(
     _share("pull", study, git_remote, variants or [], rev, dvc_remote, stage_b)
 
 
+def study_prewarm(
+    study: Path = typer.Option(..., help="The study's declaration (studies/<study>/study.yaml)."),
+    variants: list[str] = typer.Argument(
+        None, help="The declared variants to run, in order (default: every one)."
+    ),
+    stage_b: bool = typer.Option(False, "--stage-b", help="With the declaration's stage B keys."),
+    jobs: int = typer.Option(2, "--jobs", "-j", min=1, help="Stages to run at once (cores)."),
+    logs: Path = typer.Option(
+        Path("prewarm"), help="Per-variant stage logs and timing (relative to the study)."
+    ),
+) -> None:
+    """Run each variant's stages --jobs at a time into DVC's run-cache, for its queued
+    experiment to restore.
+
+    DVC's queue runs one experiment at a time (more workers fail experiments:
+    treeverse/dvc#10673) and an experiment its stages one by one; this runs a variant's
+    stages as ``repro run-pipeline`` does, in the workspace, with the study's params.yaml
+    set to the variant's keys as ``dvc exp run -S`` sets them, and restores params.yaml's
+    bytes afterwards (also when a stage fails or a signal stops it). The workspace's study
+    outputs are the last variant's afterwards. Then ``queue_variants.py`` and
+    ``dvc queue start --jobs 1`` record the experiments from the run-cache.
+    """
+    import yaml
+
+    from snake_trex.commands.pipeline import run_stages
+    from snake_trex.pipeline.study_queue import variant_settings, with_settings
+
+    study_dir = study.parent
+    params_path = study_dir / "params.yaml"
+    try:
+        declaration = yaml.safe_load(study.read_text(encoding="utf-8"))
+        settings = variant_settings(declaration, variants or [], stage_b)
+        original = params_path.read_bytes()
+        params = yaml.safe_load(original)
+    except (OSError, yaml.YAMLError, ValueError, KeyError, TypeError) as err:
+        raise fail(f"--study: {study}: {err}") from None
+    if not (study_dir / "dvc.yaml").is_file():
+        raise fail(f"--study: {study_dir} holds no dvc.yaml")
+    for name, keys in settings.items():
+        typer.echo(f"variant {name}: {', '.join(f'{k}={v}' for k, v in keys.items()) or 'base'}")
+        params_path.write_text(yaml.safe_dump(with_settings(params, keys), sort_keys=False))
+        try:
+            run_stages(study_dir, jobs, logs / name / "timing.json", logs / name, [])
+        finally:
+            params_path.write_bytes(original)
+
+
 def register(app: typer.Typer) -> None:
     app.command("study-summary")(study_summary)
     app.command("study-table")(study_table)
     app.command("study-push")(study_push)
     app.command("study-pull")(study_pull)
+    app.command("study-prewarm")(study_prewarm)

@@ -2,7 +2,7 @@
 
 Each declared variant of a study's ``study.yaml`` becomes
 ``dvc exp run --queue -n <variant> -S <study>/params.yaml:<key>=<value> ... <study>/dvc.yaml``;
-DVC's queue runs them (``dvc queue start --jobs 2``) and its run-cache restores the
+DVC's queue runs them (one worker, ``make study``) and its run-cache restores the
 stages a variant leaves unchanged. Run from the repository's root, with the study files
 committed (an experiment starts from the workspace). Each study's ``queue_variants.py``
 calls :func:`main` with its directory.
@@ -10,6 +10,7 @@ calls :func:`main` with its directory.
 
 from __future__ import annotations
 
+import copy
 import json
 import subprocess
 import sys
@@ -41,20 +42,38 @@ def set_args(params: Path, settings: dict[str, Any]) -> list[str]:
     return args
 
 
-def queue_commands(
-    declaration: dict, names: list[str], stage_b: bool, study: Path
-) -> list[list[str]]:
-    """One ``dvc exp run --queue`` per variant of the study in ``study`` (relative to the
-    repository's root); ValueError naming an unknown variant."""
+def variant_settings(declaration: dict, names: list[str], stage_b: bool) -> dict[str, dict]:
+    """The keys each named variant sets (every declared variant where ``names`` is empty),
+    stage B's keys under them with ``stage_b``; ValueError naming an unknown variant."""
     variants = declaration["variants"]
     unknown = [n for n in names if n not in variants]
     if unknown:
         known = ", ".join(variants)
         raise ValueError(f"unknown variant(s) {', '.join(unknown)} (study.yaml: {known})")
     extra = flatten(declaration["stage_b"]) if stage_b else {}
+    return {name: {**extra, **variants[name].get("set", {})} for name in names or list(variants)}
+
+
+def with_settings(params: dict[str, Any], settings: dict[str, Any]) -> dict[str, Any]:
+    """``params`` with the dotted ``settings`` set, as ``dvc exp run -S`` sets them (a
+    missing section is created); the input is not changed."""
+    out = copy.deepcopy(params)
+    for key, value in settings.items():
+        *sections, last = key.split(".")
+        node = out
+        for section in sections:
+            node = node.setdefault(section, {})
+        node[last] = value
+    return out
+
+
+def queue_commands(
+    declaration: dict, names: list[str], stage_b: bool, study: Path
+) -> list[list[str]]:
+    """One ``dvc exp run --queue`` per variant of the study in ``study`` (relative to the
+    repository's root); ValueError naming an unknown variant."""
     commands = []
-    for name in names or list(variants):
-        settings = {**extra, **variants[name].get("set", {})}
+    for name, settings in variant_settings(declaration, names, stage_b).items():
         exp_name = f"{name}-b" if stage_b else name
         args = set_args(study / "params.yaml", settings)
         commands.append(
