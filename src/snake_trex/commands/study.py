@@ -524,8 +524,9 @@ def study_prewarm(
     for name, keys in settings.items():
         typer.echo(f"variant {name}: {', '.join(f'{k}={v}' for k, v in keys.items()) or 'base'}")
         params_path.write_text(yaml.safe_dump(with_settings(params, keys), sort_keys=False))
+        run_logs = logs / (f"{name}-b" if stage_b else name)  # the experiment's name
         try:
-            run_stages(study_dir, jobs, logs / name / "timing.json", logs / name, [])
+            run_stages(study_dir, jobs, run_logs / "timing.json", run_logs, [])
         finally:
             params_path.write_bytes(original)
 
