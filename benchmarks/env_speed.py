@@ -26,11 +26,13 @@ from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
+import snake_trex  # first: the stages' kernel pins (snake_trex._kernels)
+
+# isort: split
 import gymnasium as gym
 import mujoco
 import numpy as np
 
-import snake_trex
 from snake_trex.envs.gait import GaitController
 from snake_trex.envs.model import CTRL_RANGE, build_snake_xml
 from snake_trex.envs.snake import PlanarSnakeEnv

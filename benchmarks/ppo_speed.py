@@ -23,6 +23,9 @@ import os
 import statistics
 import time
 
+import snake_trex  # noqa: F401  (first: the stages' kernel pins, snake_trex._kernels)
+
+# isort: split
 import torch
 from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize

@@ -21,6 +21,9 @@ import logging
 import platform
 import time
 
+import snake_trex  # noqa: F401  (first: the stages' kernel pins, snake_trex._kernels)
+
+# isort: split
 import numpy as np
 import torch
 

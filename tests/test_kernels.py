@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 
+from conftest import ROOT
 from snake_trex._kernels import AVX2_KERNELS, cpu_has, kernel_pins
 
 AVX2_CPU = "processor\t: 0\nflags\t\t: fpu sse4_2 avx avx2 fma f16c\n"
@@ -76,3 +77,22 @@ def test_a_stage_process_runs_the_avx2_kernels_and_records_them() -> None:
     assert set(native["env"].values()) == {"unset"}
     late = _child("import numpy; import snake_trex; " + REPORT)
     assert late["env"]["OPENBLAS_CORETYPE"] == "unset"
+
+
+def test_every_benchmark_loads_the_package_before_the_libraries_it_pins() -> None:
+    """A benchmark times what the stages run: ``snake_trex`` (its kernel pins) is imported
+    before numpy, torch, gymnasium, mujoco or stable-baselines3 at module level."""
+    import ast
+
+    pinned = {"numpy", "torch", "gymnasium", "mujoco", "stable_baselines3"}
+    for path in sorted((ROOT / "benchmarks").glob("*.py")):
+        order = []
+        for node in ast.parse(path.read_text()).body:
+            if isinstance(node, ast.Import):
+                order += [alias.name.split(".")[0] for alias in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+                order.append(node.module.split(".")[0])
+        libraries = [i for i, name in enumerate(order) if name in pinned]
+        if libraries:
+            assert "snake_trex" in order, path.name
+            assert order.index("snake_trex") < libraries[0], path.name
