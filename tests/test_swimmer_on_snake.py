@@ -10,7 +10,7 @@ from pathlib import Path
 import yaml
 
 from conftest import ROOT
-from snake_trex.config import merge_overrides, parse_params, read_yaml
+from snake_trex.config import parse_params, read_yaml
 from snake_trex.pipeline import study_queue
 
 STUDY = ROOT / "studies" / "swimmer_on_snake"
@@ -62,14 +62,7 @@ def test_the_base_is_the_snake_with_every_key_of_trex_recipe() -> None:
 
 def test_every_variant_is_valid_params_on_three_nets_and_agents() -> None:
     for name, variant in DECLARATION["variants"].items():
-        overrides: dict = {}
-        for key, value in variant["set"].items():
-            *path, last = key.split(".")
-            node = overrides
-            for part in path:
-                node = node.setdefault(part, {})
-            node[last] = value
-        p = parse_params(merge_overrides(PARAMS, overrides), f"variant {name}")
+        p = parse_params(study_queue.with_settings(PARAMS, variant["set"]), f"variant {name}")
         assert p.reward_net.approaches == ("trex_pair",) and p.reward_net.seeds == (0, 1, 2)
         assert p.policy.agents == (0, 1, 2)
         assert p.controls.kinds == ("untrained", "ground_truth")
