@@ -66,7 +66,7 @@ cross-task: $(STAMP)
 ## declared variant of studies/$(STUDY)/study.yaml as a DVC experiment, run the variants'
 ## stages on both cores into DVC's run-cache (`repro study-prewarm`, in the foreground:
 ## hours at paper scale; Ctrl-C stops it, the same repro command resumes), then one queue
-## worker record the experiments from the run-cache (`dvc queue status`, `dvc exp show`;
+## worker records the experiments from the run-cache (`dvc queue status`, `dvc exp show`;
 ## more workers fail experiments, treeverse/dvc#10673). STUDY=paper_scale (study 2,
 ## default), remedies (study 3), swimmer (study 4) or swimmer_on_snake (study 5, which
 ## takes VARIANTS='observation ...': the variants study 4 carried). Commit first: the queue
