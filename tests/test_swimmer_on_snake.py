@@ -98,3 +98,13 @@ def test_queueing_without_variant_names_exits_2_with_one_line() -> None:
     )
     assert out.returncode == 2 and out.stdout == ""
     assert out.stderr.count("\n") == 1 and "study 4 carried" in out.stderr
+    # and repro study-prewarm, by the same rule (study_queue.variant_settings)
+    from typer.testing import CliRunner
+
+    from snake_trex.cli import app
+
+    before = (STUDY / "params.yaml").read_bytes()
+    result = CliRunner().invoke(app, ["study-prewarm", "--study", str(STUDY / "study.yaml")])
+    assert result.exit_code == 2 and "study 4 carried" in result.output
+    assert len(result.output.strip().splitlines()) == 1
+    assert (STUDY / "params.yaml").read_bytes() == before and not (STUDY / "prewarm").exists()

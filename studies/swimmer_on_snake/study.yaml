@@ -35,6 +35,9 @@
 
 criterion: walks
 
+# Only the variants named on the command line run (queue_variants.py, repro study-prewarm):
+only_named: those study 4 carried, and observation beside them (docs/rl.md, Study 5)
+
 statistics:                 # the IQM's bootstrap (as study 4's)
   bootstrap_reps: 2000
   confidence: 0.95

@@ -43,13 +43,16 @@ def set_args(params: Path, settings: dict[str, Any]) -> list[str]:
 
 
 def variant_settings(declaration: dict, names: list[str], stage_b: bool) -> dict[str, dict]:
-    """The keys each named variant sets (every declared variant where ``names`` is empty),
-    stage B's keys under them with ``stage_b``; ValueError naming an unknown variant."""
+    """The keys each named variant sets (every declared variant where ``names`` is empty,
+    unless the declaration sets ``only_named``), stage B's keys under them with
+    ``stage_b``; ValueError naming an unknown variant or the missing names."""
     variants = declaration["variants"]
     unknown = [n for n in names if n not in variants]
     if unknown:
         known = ", ".join(variants)
         raise ValueError(f"unknown variant(s) {', '.join(unknown)} (study.yaml: {known})")
+    if not names and declaration.get("only_named"):  # a study that runs chosen variants only
+        raise ValueError(f"name the variants to run: {declaration['only_named']}")
     extra = flatten(declaration["stage_b"]) if stage_b else {}
     return {name: {**extra, **variants[name].get("set", {})} for name in names or list(variants)}
 
