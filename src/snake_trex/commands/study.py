@@ -508,7 +508,7 @@ def study_prewarm(
     import yaml
 
     from snake_trex.commands.pipeline import run_stages
-    from snake_trex.pipeline.study_queue import variant_settings, with_settings
+    from snake_trex.pipeline.study_queue import experiment_name, variant_settings, with_settings
 
     study_dir = study.parent
     params_path = study_dir / "params.yaml"
@@ -524,7 +524,7 @@ def study_prewarm(
     for name, keys in settings.items():
         typer.echo(f"variant {name}: {', '.join(f'{k}={v}' for k, v in keys.items()) or 'base'}")
         params_path.write_text(yaml.safe_dump(with_settings(params, keys), sort_keys=False))
-        run_logs = logs / (f"{name}-b" if stage_b else name)  # the experiment's name
+        run_logs = logs / experiment_name(name, stage_b)
         try:
             run_stages(study_dir, jobs, run_logs / "timing.json", run_logs, [])
         finally:

@@ -42,6 +42,11 @@ def set_args(params: Path, settings: dict[str, Any]) -> list[str]:
     return args
 
 
+def experiment_name(variant: str, stage_b: bool) -> str:
+    """The DVC experiment of a declared variant: ``<variant>-b`` for its stage B."""
+    return f"{variant}-b" if stage_b else variant
+
+
 def variant_settings(declaration: dict, names: list[str], stage_b: bool) -> dict[str, dict]:
     """The keys each named variant sets (every declared variant where ``names`` is empty,
     unless the declaration sets ``only_named``), stage B's keys under them with
@@ -77,8 +82,8 @@ def queue_commands(
     repository's root); ValueError naming an unknown variant."""
     commands = []
     for name, settings in variant_settings(declaration, names, stage_b).items():
-        exp_name = f"{name}-b" if stage_b else name
         args = set_args(study / "params.yaml", settings)
+        exp_name = experiment_name(name, stage_b)
         commands.append(
             ["dvc", "exp", "run", "--queue", "-n", exp_name, *args, str(study / "dvc.yaml")]
         )

@@ -30,9 +30,10 @@ class Share:
 
 
 def experiment_names(variants: Iterable[str], stage_b: bool) -> list[str]:
-    """The DVC experiment names of declared ``variants`` (``<variant>-b`` for stage B, as
-    :func:`snake_trex.pipeline.study_queue.queue_commands` names them)."""
-    return [f"{v}-b" if stage_b else v for v in variants]
+    """The DVC experiment names of declared ``variants``, as the queue names them."""
+    from snake_trex.pipeline.study_queue import experiment_name
+
+    return [experiment_name(v, stage_b) for v in variants]
 
 
 def choose(declared: Sequence[str], requested: Sequence[str]) -> list[str]:
