@@ -153,15 +153,8 @@ def test_every_declared_variant_is_valid_params(study: Path) -> None:
     assert declaration["variants"]["baseline"]["set"] == {}
     for name, spec in declaration["variants"].items():
         assert set(spec) <= {"within_thesis", "set"}, name
-        overrides: dict = {}
-        for key, value in spec["set"].items():
-            *path, last = key.split(".")
-            node = overrides
-            for part in path:
-                node = node.setdefault(part, {})
-            node[last] = value
         assert all(k.split(".")[0] in base for k in spec["set"]), name
-        parse_params(merge_overrides(base, overrides), f"variant {name}")
+        parse_params(study_queue.with_settings(base, spec["set"]), f"variant {name}")
     stage_b = merge_overrides(base, declaration["stage_b"])
     assert parse_params(stage_b, "stage_b").policy.agents == (0, 1, 2, 3, 4)
 

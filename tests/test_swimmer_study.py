@@ -12,7 +12,7 @@ from typer.testing import CliRunner
 
 from conftest import ROOT
 from snake_trex.cli import app
-from snake_trex.config import merge_overrides, parse_params, read_yaml
+from snake_trex.config import parse_params, read_yaml
 from snake_trex.evaluation.controls import Stat
 from snake_trex.pipeline import study_queue
 from snake_trex.report.study import (
@@ -47,14 +47,7 @@ DOCS_VARIANTS = {  # docs/calibration.md's table, key for key
 
 
 def _variant(name: str) -> dict:
-    overrides: dict = {}
-    for key, value in DECLARATION["variants"][name]["set"].items():
-        *path, last = key.split(".")
-        node = overrides
-        for part in path:
-            node = node.setdefault(part, {})
-        node[last] = value
-    return merge_overrides(PARAMS, overrides)
+    return study_queue.with_settings(PARAMS, DECLARATION["variants"][name]["set"])
 
 
 def test_the_variants_are_the_declared_ones_in_order_and_valid_params() -> None:
