@@ -14,8 +14,8 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from snake_trex.pipeline.generated import stages_yaml, write_or_check
-from snake_trex.pipeline.study_files import study_params, study_stages
+from snake_trex.pipeline.generated import write_or_check
+from snake_trex.pipeline.study_files import study_pipeline_files
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
@@ -30,10 +30,7 @@ HEADER = """# Study 2 of the learned-reward RL (issue 20, docs/rl.md "Study 2"):
 
 
 def main(check: bool) -> int:
-    files = {
-        HERE / "dvc.yaml": stages_yaml(HEADER, study_stages(HERE)),
-        HERE / "params.yaml": study_params(HERE, ROOT),
-    }
+    files = study_pipeline_files(HERE, ROOT, HEADER)
     return write_or_check(files, ROOT, "studies/paper_scale/generate.py", check)
 
 

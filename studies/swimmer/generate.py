@@ -17,8 +17,8 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from snake_trex.pipeline.generated import stages_yaml, write_or_check
-from snake_trex.pipeline.study_files import study_data, study_params, study_stages
+from snake_trex.pipeline.generated import write_or_check
+from snake_trex.pipeline.study_files import study_pipeline_files
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
@@ -34,17 +34,14 @@ HEADER = """# Study 4 (issue 28, item 3; docs/calibration.md, "Study 4 on Swimme
 
 
 def main(check: bool) -> int:
-    stages = study_stages(
+    files = study_pipeline_files(
         HERE,
+        ROOT,
+        HEADER,
         noise_demonstrations=True,
         probe=False,  # the probe's fixed behaviours are the snake's
         noise_from_training=True,
-        params=study_data(HERE, ROOT),
     )
-    files = {
-        HERE / "dvc.yaml": stages_yaml(HEADER, stages),
-        HERE / "params.yaml": study_params(HERE, ROOT),
-    }
     return write_or_check(files, ROOT, "studies/swimmer/generate.py", check)
 
 

@@ -16,8 +16,8 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from snake_trex.pipeline.generated import stages_yaml, write_or_check
-from snake_trex.pipeline.study_files import study_data, study_params, study_stages
+from snake_trex.pipeline.generated import write_or_check
+from snake_trex.pipeline.study_files import study_pipeline_files
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
@@ -33,13 +33,9 @@ HEADER = """# Study 5 (issue 28, item 4; docs/rl.md, "Study 5"): study 4's varia
 
 
 def main(check: bool) -> int:
-    stages = study_stages(
-        HERE, noise_demonstrations=True, noise_from_training=True, params=study_data(HERE, ROOT)
+    files = study_pipeline_files(
+        HERE, ROOT, HEADER, noise_demonstrations=True, noise_from_training=True
     )
-    files = {
-        HERE / "dvc.yaml": stages_yaml(HEADER, stages),
-        HERE / "params.yaml": study_params(HERE, ROOT),
-    }
     return write_or_check(files, ROOT, "studies/swimmer_on_snake/generate.py", check)
 
 

@@ -24,6 +24,7 @@ import yaml
 from snake_trex.config import merge_overrides, parse_params
 from snake_trex.io import read_yaml
 from snake_trex.pipeline.deps import command_deps
+from snake_trex.pipeline.generated import stages_yaml
 from snake_trex.rl.ppo_config import PPOConfig
 
 SUMMARY = "summary.json"
@@ -261,3 +262,16 @@ def study_params(study_dir: Path, root: Path) -> str:
 # `dvc exp run -S` (queue_variants.py), never by editing this file.
 """
     return header + yaml.safe_dump(data, sort_keys=False, allow_unicode=True)
+
+
+def study_pipeline_files(
+    study_dir: Path, root: Path, header: str, **stage_options: bool
+) -> dict[Path, str]:
+    """A study's generated files, its ``dvc.yaml`` (``header`` over :func:`study_stages`
+    with ``stage_options``) and its ``params.yaml`` (:func:`study_params`), for its
+    ``generate.py`` to write or check (:func:`snake_trex.pipeline.generated.write_or_check`)."""
+    stages = study_stages(study_dir, params=study_data(study_dir, root), **stage_options)
+    return {
+        study_dir / "dvc.yaml": stages_yaml(header, stages),
+        study_dir / "params.yaml": study_params(study_dir, root),
+    }
