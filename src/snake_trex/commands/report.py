@@ -166,38 +166,59 @@ def results_page(
 def readme_results(
     readme: Path = typer.Option(Path("README.md"), help="The README with generated blocks."),
     controls: Path = typer.Option(Path("repro/controls.md"), help="The controls audit's page."),
+    comparison: Path = typer.Option(
+        Path("repro/comparison.md"), help="The comparison page under section 5's 1 m filter."
+    ),
+    comparison_unfiltered: Path = typer.Option(
+        Path("repro/comparison_unfiltered.md"), help="The comparison page on all nets and agents."
+    ),
     check: bool = typer.Option(
         False, "--check", help="Write nothing; exit 1 if the README's blocks are stale."
     ),
 ) -> None:
     """The README's generated sentences (snake_trex.report.readme): section 5's 1 m rule,
-    measured, from the controls audit's page; not a stage (the README is no stage's out)."""
+    measured, from the controls audit's page, and the audit's verdicts from both comparison
+    pages; not a stage (the README is no stage's out)."""
     from snake_trex.io import atomic_write_text
-    from snake_trex.report.readme import selection_sentence, with_block
+    from snake_trex.report.readme import (
+        comparison_verdict,
+        selection_sentence,
+        standing_sentence,
+        with_block,
+    )
     from snake_trex.report.results_page import read_report
 
+    pages: dict[Path, str] = {}
     try:
-        page = read_report(controls)
+        for page in (controls, comparison_unfiltered, comparison):
+            pages[page] = read_report(page)
         text = readme.read_text(encoding="utf-8")
     except (OSError, ValueError) as err:
         raise fail(str(err)) from None
     try:
-        sentence = selection_sentence(page)
+        selection = selection_sentence(pages[controls])
     except ValueError as err:
         raise fail(f"{controls}: {err}") from None
+    for page in (comparison_unfiltered, comparison):
+        try:
+            comparison_verdict(pages[page])
+        except ValueError as err:
+            raise fail(f"{page}: {err}") from None
+    standing = standing_sentence(pages[comparison_unfiltered], pages[comparison])
     try:
-        updated = with_block(text, "selection", sentence)
+        updated = with_block(with_block(text, "selection", selection), "standing", standing)
     except ValueError as err:
         raise fail(f"{readme}: {err}") from None
+    sources = f"{controls}, {comparison_unfiltered} and {comparison}"
     if check:
         if updated != text:
-            typer.echo(f"{readme}: its selection block differs from {controls}", err=True)
+            typer.echo(f"{readme}: its generated blocks differ from {sources}", err=True)
             raise typer.Exit(1)
-        typer.echo(f"{readme}: up to date with {controls}")
+        typer.echo(f"{readme}: up to date with {sources}")
         return
     if updated != text:
         atomic_write_text(readme, updated)
-    typer.echo(f"{readme}: selection block from {controls}")
+    typer.echo(f"{readme}: selection and standing blocks from {sources}")
 
 
 def register(app: typer.Typer) -> None:

@@ -2,8 +2,10 @@
 written from a generated page by ``repro readme-results`` (``--check``: only compare), so
 that the README states a result without anyone typing its numbers.
 
-One block so far, ``selection``: the verdict line of section 5's 1 m rule, measured, from
-``repro/controls.md`` (:func:`snake_trex.evaluation.selection.selection_summary`).
+Two blocks: ``selection``, the verdict line of section 5's 1 m rule, measured, from
+``repro/controls.md`` (:func:`snake_trex.evaluation.selection.selection_summary`); and
+``standing``, the audit's verdict on the regenerated tables (cells and claims not passing)
+from ``repro/comparison_unfiltered.md`` and ``repro/comparison.md``.
 """
 
 from __future__ import annotations
@@ -46,3 +48,56 @@ def with_block(readme: str, name: str, text: str) -> str:
     if j < i:
         raise ValueError(f"{end!r} comes before {begin!r}")
     return "".join(lines[: i + 1]) + text.rstrip("\n") + "\n" + "".join(lines[j:])
+
+
+def _section_lines(markdown: str, heading: str) -> list[str]:
+    """The lines of section ``## heading`` (up to the next ``## ``); ValueError if absent."""
+    lines = [line.rstrip() for line in markdown.splitlines()]
+    if f"## {heading}" not in lines:
+        raise ValueError(f"no '## {heading}' section")
+    body = lines[lines.index(f"## {heading}") + 1 :]
+    end = next((i for i, line in enumerate(body) if line.startswith("## ")), len(body))
+    return body[:end]
+
+
+def comparison_verdict(comparison_markdown: str) -> tuple[str, dict[str, int], list[str]]:
+    """A comparison page's (:func:`snake_trex.audit.render.render_markdown`) summary line,
+    its failing or missing cells counted per table, and the ids of its failing or missing
+    claims, in the page's order; ValueError if the page has no summary line."""
+    body = _section_lines(comparison_markdown, "Summary")
+    summary = next((line for line in body if line.startswith(("PASS:", "FAIL:"))), None)
+    if summary is None:
+        raise ValueError("its summary has no line starting 'PASS:' or 'FAIL:'")
+    per_table: dict[str, int] = {}
+    claims: list[str] = []
+    for line in body:
+        words = line.split()
+        if len(words) < 3 or words[0] != "-" or not words[1].isupper():
+            continue
+        if words[2] == "claim" and len(words) > 3:
+            claims.append(words[3])
+        elif len(words) > 3 and words[3] == "/":
+            per_table[words[2]] = per_table.get(words[2], 0) + 1
+    return summary, per_table, claims
+
+
+def _verdict_clause(where: str, page: str, comparison_markdown: str) -> str:
+    summary, per_table, claims = comparison_verdict(comparison_markdown)
+    cells = ", ".join(f"{table} {n}" for table, n in per_table.items()) or "none"
+    failed_claims = ", ".join(claims) or "none"
+    return (
+        f"{where} (`{page}`): {summary}; cells not passing per table: {cells}; "
+        f"claims not passing: {failed_claims}."
+    )
+
+
+def standing_sentence(unfiltered_markdown: str, filtered_markdown: str) -> str:
+    """The audit's verdict on the regenerated tables, on all nets and agents and under
+    section 5's 1 m filter (chapter 5's opening), from the two comparison pages."""
+    return (
+        _verdict_clause(
+            "On all nets and agents", "repro/comparison_unfiltered.md", unfiltered_markdown
+        )
+        + " "
+        + _verdict_clause("Under section 5's 1 m filter", "repro/comparison.md", filtered_markdown)
+    )
