@@ -199,12 +199,13 @@ def readme_results(
         selection = selection_sentence(pages[controls])
     except ValueError as err:
         raise fail(f"{controls}: {err}") from None
+    verdicts = {}
     for page in (comparison_unfiltered, comparison):
         try:
-            comparison_verdict(pages[page])
+            verdicts[page] = comparison_verdict(pages[page])
         except ValueError as err:
             raise fail(f"{page}: {err}") from None
-    standing = standing_sentence(pages[comparison_unfiltered], pages[comparison])
+    standing = standing_sentence(verdicts[comparison_unfiltered], verdicts[comparison])
     try:
         updated = with_block(with_block(text, "selection", selection), "standing", standing)
     except ValueError as err:
