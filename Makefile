@@ -40,10 +40,12 @@ smoke: $(STAMP)
 ## The calibration pipeline (docs/calibration.md): the chain on HalfCheetah-v5, Hopper-v5 and
 ## Swimmer-v5, T-REX's recipe beside the thesis' set-up, two stages at a time; not part of
 ## `make repro`. STAGE='*_swimmer*' runs one task (the stages matching it and their upstream).
+## Then the README's generated sentences, whose Swimmer block reads the calibration's summary.
 calibrate: $(STAMP)
 	$(BIN)/repro run-pipeline --jobs 2 --root calibration --timing results/timing.json \
 		--logs results/logs $(if $(STAGE),--stage '$(STAGE)')
 	cd calibration && $(CURDIR)/$(BIN)/dvc repro $(if $(STAGE),--glob '$(STAGE)')
+	$(BIN)/repro readme-results
 
 ## The calibration pipeline with tiny budgets (calibration/params/smoke.yaml) in a scratch copy.
 calibrate-smoke: $(STAMP)
@@ -80,6 +82,7 @@ study: $(STAMP)
 ## The study table from the finished experiments (every declared variant, the losers and
 ## the not-yet-run included) into studies/$(STUDY)/results/; a variant this clone has no
 ## result for is carried from the committed table (column carried_from), if it has one.
+## Then the README's generated sentences (its Swimmer block reads studies 4 and 5's tables).
 STUDY_SHOW := $(or $(TMPDIR),/tmp)/snake-trex-exp-show.json
 STUDY_RESULTS = studies/$(STUDY)/results
 study-table: $(STAMP)
@@ -87,6 +90,7 @@ study-table: $(STAMP)
 	$(BIN)/repro study-table --study studies/$(STUDY)/study.yaml --exp-json $(STUDY_SHOW) \
 		--out-dir $(STUDY_RESULTS) \
 		$(if $(wildcard $(STUDY_RESULTS)/experiments.json),--previous $(STUDY_RESULTS))
+	$(BIN)/repro readme-results
 
 ## Run the whole test suite (lint included) on both cores: pytest-xdist, each integration
 ## pipeline's tests kept on one worker (--dist loadgroup), the 15 slowest tests printed.

@@ -29,6 +29,20 @@ def tracked_files() -> list[str]:
     return [line for line in out.stdout.splitlines() if (ROOT / line).is_file()]
 
 
+def agent_metrics(distance: float, true_return: float, power_reward: float = 500.0) -> dict:
+    """One agent's evaluation as a study's summary reads it (snake_trex.report.study.agent_row),
+    both protocols alike."""
+    return {
+        "distance_mean_action": distance,
+        "true_return_mean_action": true_return,
+        "power_reward_mean_action": power_reward,
+        "distance_sampled": distance,
+        "true_return_sampled": true_return,
+        "learned_return_end": 1.0,
+        "true_return_end": true_return,
+    }
+
+
 def repro_params(cwd: Path, *args: str) -> None:
     """``repro params ARGS`` run in ``cwd``, in this process: the command no stage runs, and
     the same file the console script writes, without a process that spends ~2 s importing

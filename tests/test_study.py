@@ -18,7 +18,7 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-from conftest import ROOT, repro_params, tracked_files
+from conftest import ROOT, agent_metrics, repro_params, tracked_files
 from snake_trex.cli import app
 from snake_trex.config import merge_overrides, parse_params
 from snake_trex.evaluation.controls import Stat
@@ -42,15 +42,7 @@ def queue_commands(declaration: dict, names: list[str], stage_b: bool, study: Pa
 
 
 def _row(distance: float, true_return: float) -> dict:
-    return {
-        "distance_mean_action": distance,
-        "true_return_mean_action": true_return,
-        "power_reward_mean_action": 500.0,
-        "distance_sampled": distance,
-        "true_return_sampled": true_return,
-        "learned_return_end": 1.0,
-        "true_return_end": true_return,
-    }
+    return agent_metrics(distance, true_return)
 
 
 UNTRAINED = Stat(30.0, 2.0)  # walks above 36

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import yaml
 
-from conftest import ROOT
+from conftest import ROOT, agent_metrics
 from snake_trex.config import parse_params, read_yaml
 from snake_trex.pipeline import study_queue
 
@@ -108,3 +108,59 @@ def test_queueing_without_variant_names_exits_2_with_one_line() -> None:
     assert result.exit_code == 2 and "study 4 carried" in result.output
     assert len(result.output.strip().splitlines()) == 1
     assert (STUDY / "params.yaml").read_bytes() == before and not (STUDY / "prewarm").exists()
+
+
+def test_the_declared_statistics_put_the_iqm_beside_the_walking_count() -> None:
+    """Study 5 declares study 4's ``statistics`` under study 2's ``walks``: its table gets
+    the normalised score's IQM and the note, which study 2's and 3's tables (no
+    ``statistics``) do not."""
+    import pytest
+
+    from snake_trex.evaluation.controls import Stat
+    from snake_trex.report.study import (
+        IQM_COLUMNS,
+        criterion,
+        experiment_summary,
+        normalised_iqm,
+        with_statistics,
+    )
+
+    walks = criterion("walks")
+    with_iqm = with_statistics(walks)
+    for columns in (with_iqm.markdown_columns, with_iqm.csv_columns):
+        i = columns.index("mean_learned_return_end")
+        assert columns[i + 1 : i + 4] == IQM_COLUMNS
+    assert set(with_iqm.csv_columns) - set(walks.csv_columns) == set(IQM_COLUMNS)
+    assert not set(IQM_COLUMNS) & set(walks.csv_columns) and not walks.normalised_iqm
+    assert with_iqm.note is not None and "3 agents per variant" in with_iqm.note(3)
+    assert with_statistics(criterion("swims")) == criterion("swims")  # has its own
+    truth = {"g0": agent_metrics(4.0, 690.0), "g1": agent_metrics(4.5, 710.0)}
+    agents = {
+        "a0": agent_metrics(0.0, 31.0),
+        "a1": agent_metrics(2.0, 365.5),
+        "a2": agent_metrics(4.0, 700.0),
+    }
+    summary = experiment_summary(agents, truth, Stat(31.0, 1.0), min_distance=1.0)
+    got = normalised_iqm(summary, 200, 0.95, 0)
+    assert got["iqm"] == pytest.approx(0.5)  # scores 0, 0.5, 1 against 31 and 700
+
+
+def test_the_study_table_of_study_5_has_the_iqm_columns(tmp_path: Path) -> None:
+    from typer.testing import CliRunner
+
+    from snake_trex.cli import app
+
+    (tmp_path / "exp.json").write_text("[]")  # nothing recorded: every variant "not run"
+    args = ["study-table", "--study", str(STUDY / "study.yaml"), "--exp-json"]
+    result = CliRunner().invoke(
+        app, [*args, str(tmp_path / "exp.json"), "--out-dir", str(tmp_path / "o")]
+    )
+    assert result.exit_code == 0, result.output
+    header = (tmp_path / "o" / "study.csv").read_text().splitlines()[0].split(",")
+    assert header[header.index("mean_learned_return_end") + 1 :][:3] == [
+        "iqm",
+        "iqm_low",
+        "iqm_high",
+    ]
+    page = (tmp_path / "o" / "study.md").read_text()
+    assert "| iqm | iqm_low | iqm_high |" in page and "too few to order variants" in page

@@ -10,7 +10,7 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-from conftest import ROOT
+from conftest import ROOT, agent_metrics
 from snake_trex.cli import app
 from snake_trex.config import parse_params, read_yaml
 from snake_trex.evaluation.controls import Stat
@@ -103,15 +103,7 @@ def test_queueing_the_base_first_with_its_keys_set() -> None:
 
 
 def _row(distance: float, true_return: float) -> dict:
-    return {
-        "distance_mean_action": distance,
-        "true_return_mean_action": true_return,
-        "power_reward_mean_action": float("nan"),
-        "distance_sampled": distance,
-        "true_return_sampled": true_return,
-        "learned_return_end": 1.0,
-        "true_return_end": true_return,
-    }
+    return agent_metrics(distance, true_return, power_reward=float("nan"))
 
 
 def test_an_agent_swims_above_the_best_training_demonstration_where_it_would_not_walk() -> None:

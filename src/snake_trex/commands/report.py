@@ -172,18 +172,31 @@ def readme_results(
     comparison_unfiltered: Path = typer.Option(
         Path("repro/comparison_unfiltered.md"), help="The comparison page on all nets and agents."
     ),
+    swimmer_summary: Path = typer.Option(
+        Path("calibration/results/swimmer/summary.json"),
+        help="The calibration's Swimmer-v5 summary (stage results).",
+    ),
+    swimmer_study: Path = typer.Option(
+        Path("studies/swimmer/results"), help="Study 4's table (study.csv, experiments.json)."
+    ),
+    snake_study: Path = typer.Option(
+        Path("studies/swimmer_on_snake/results"),
+        help="Study 5's table (study.csv, experiments.json).",
+    ),
     check: bool = typer.Option(
         False, "--check", help="Write nothing; exit 1 if the README's blocks are stale."
     ),
 ) -> None:
     """The README's generated sentences (snake_trex.report.readme): section 5's 1 m rule,
-    measured, from the controls audit's page, and the audit's verdicts from both comparison
-    pages; not a stage (the README is no stage's out)."""
+    measured, from the controls audit's page, the audit's verdicts from both comparison
+    pages, and Swimmer-v5's answer (issue 28) from the calibration's Swimmer summary and
+    the tables of studies 4 and 5; not a stage (the README is no stage's out)."""
     from snake_trex.io import atomic_write_text
     from snake_trex.report.readme import (
         comparison_verdict,
         selection_sentence,
         standing_sentence,
+        swimmer_sentence,
         with_block,
     )
     from snake_trex.report.results_page import read_report
@@ -206,11 +219,27 @@ def readme_results(
         except ValueError as err:
             raise fail(f"{page}: {err}") from None
     standing = standing_sentence(verdicts[comparison_unfiltered], verdicts[comparison])
+    calibration = read_json(swimmer_summary)
+    swimmer_rows, swimmer_commits = _study_table(swimmer_study)
+    snake_rows, snake_commits = _study_table(snake_study)
+    try:
+        swimmer = swimmer_sentence(
+            calibration, swimmer_rows, swimmer_commits, snake_rows, snake_commits
+        )
+    except (KeyError, TypeError, ValueError, AttributeError) as err:
+        raise fail(
+            f"{swimmer_summary}, {swimmer_study} or {snake_study}: not a summary and study "
+            f"tables of this code ({type(err).__name__}: {err})"
+        ) from None
     try:
         updated = with_block(with_block(text, "selection", selection), "standing", standing)
+        updated = with_block(updated, "swimmer", swimmer)
     except ValueError as err:
         raise fail(f"{readme}: {err}") from None
-    sources = f"{controls}, {comparison_unfiltered} and {comparison}"
+    sources = (
+        f"{controls}, {comparison_unfiltered}, {comparison}, {swimmer_summary}, "
+        f"{swimmer_study} and {snake_study}"
+    )
     if check:
         if updated != text:
             typer.echo(f"{readme}: its generated blocks differ from {sources}", err=True)
@@ -219,7 +248,28 @@ def readme_results(
         return
     if updated != text:
         atomic_write_text(readme, updated)
-    typer.echo(f"{readme}: selection and standing blocks from {sources}")
+    typer.echo(f"{readme}: selection, standing and swimmer blocks from {sources}")
+
+
+def _study_table(results: Path) -> tuple[list[dict[str, str]], list[str | None]]:
+    """A study's ``study.csv`` rows and the commits its finished variants ran at
+    (``experiments.json``'s ``baseline``); exit 2 naming the file that is missing or bad."""
+    import csv
+
+    table = results / "study.csv"
+    try:
+        rows = list(csv.DictReader(table.read_text(encoding="utf-8").splitlines()))
+    except OSError as err:
+        raise fail(f"{table}: not readable ({err.strerror or err})") from None
+    if not rows or not {"variant", "status", "rank"} <= set(rows[0]):
+        raise fail(f"{table}: not a study table (needs rows with variant, status and rank)")
+    records = read_json(results / "experiments.json")
+    if not isinstance(records, dict):
+        raise fail(f"{results / 'experiments.json'}: not a mapping of variants")
+    done = {r["variant"] for r in rows if r["status"] == "done"}
+    commits = [r.get("baseline") if isinstance(r := records.get(v), dict) else None
+               for v in sorted(done)]  # fmt: skip
+    return rows, commits
 
 
 def register(app: typer.Typer) -> None:

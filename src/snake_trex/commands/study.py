@@ -144,6 +144,7 @@ def study_table(
         record_demonstrations,
         relabel_rows,
         study_rows,
+        with_statistics,
     )
 
     try:
@@ -155,6 +156,8 @@ def study_table(
         raise fail(f"{study}: 'variants' must be a non-empty mapping")
     try:
         chosen = criterion(declaration.get("criterion"))
+        if "statistics" in declaration:  # the IQM beside any criterion's count (study 5)
+            chosen = with_statistics(chosen)
         stats = _statistics(declaration) if chosen.normalised_iqm else None
     except ValueError as err:
         raise fail(f"{study}: {err}") from None
@@ -194,7 +197,7 @@ def study_table(
         if record.get("baseline") is None and record.get("summary") is not None:
             record["baseline"] = _parent(study.parent, record.get("rev"))
     rows = study_rows(variants, records, chosen.count)
-    if stats is not None:  # the IQM of the normalised score beside the count (swims)
+    if stats is not None:  # the IQM of the normalised score beside the count
         for row in rows:
             if row["status"] == "done":
                 row.update(normalised_iqm(records[row["variant"]]["summary"], *stats))

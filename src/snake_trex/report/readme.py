@@ -2,13 +2,20 @@
 written from a generated page by ``repro readme-results`` (``--check``: only compare), so
 that the README states a result without anyone typing its numbers.
 
-Two blocks: ``selection``, the verdict line of section 5's 1 m rule, measured, from
-``repro/controls.md`` (:func:`snake_trex.evaluation.selection.selection_summary`); and
+Three blocks: ``selection``, the verdict line of section 5's 1 m rule, measured, from
+``repro/controls.md`` (:func:`snake_trex.evaluation.selection.selection_summary`);
 ``standing``, the audit's verdict on the regenerated tables (cells and claims not passing)
-from ``repro/comparison_unfiltered.md`` and ``repro/comparison.md``.
+from ``repro/comparison_unfiltered.md`` and ``repro/comparison.md``; and ``swimmer``,
+whether the snake's failure is shared by Swimmer-v5 and which change carries both (issue
+28), from the calibration's Swimmer summary and the study tables of studies 4 and 5
+(:func:`swimmer_sentence`).
 """
 
 from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Mapping, Sequence
+from typing import Any
 
 from snake_trex.evaluation.selection import SUMMARY_PREFIX
 
@@ -97,4 +104,124 @@ def standing_sentence(unfiltered: Verdict, filtered: Verdict) -> str:
         _verdict_clause("On all nets and agents", "repro/comparison_unfiltered.md", unfiltered)
         + " "
         + _verdict_clause("Under section 5's 1 m filter", "repro/comparison.md", filtered)
+    )
+
+
+StudyRow = Mapping[str, str]
+"""One row of a study's ``study.csv`` (:func:`snake_trex.report.study.study_rows`)."""
+
+
+def _number(value: object) -> float:
+    """A number of a summary or a study.csv cell; NaN where the cell is empty."""
+    if value is None or value == "":
+        return math.nan
+    return float(value)  # type: ignore[arg-type]
+
+
+def _iqm(point: object, low: object, high: object) -> str:
+    values = [_number(v) for v in (point, low, high)]
+    if not all(math.isfinite(v) for v in values):
+        return ""
+    return f"IQM {values[0]:.2f} [{values[1]:.2f}, {values[2]:.2f}]"
+
+
+def _commits(commits: Iterable[str | None]) -> str:
+    named = sorted({c[:7] for c in commits if c})
+    return "commit " + " and ".join(named) if named else "a commit its record does not name"
+
+
+def _carries(row: StudyRow, count: str) -> bool:
+    """A variant carries the criterion when a majority of its agents meet it, its study's
+    yardstick passing (studies 4 and 5, docs/calibration.md and docs/rl.md)."""
+    if row.get("status") != "done" or row.get("yardstick_passes") != "True":
+        return False
+    return 2 * int(_number(row[count])) > int(_number(row["n_agents"]))
+
+
+def study_clause(
+    rows: Sequence[StudyRow], count: str, verb: str, commits: Iterable[str | None]
+) -> str:
+    """What one study table says per variant in the table's rank order (``count`` its
+    criterion's column, ``verb`` its verb), with the yardstick and the commit it ran;
+    the variants without a result named as such."""
+    done = sorted((r for r in rows if r.get("status") == "done"), key=lambda r: int(r["rank"]))
+    if not done:
+        return "no declared variant has a result yet"
+    first = done[0]
+    gt = f"{int(_number(first['gt_' + count]))}"
+    if first.get("gt_n_agents"):  # a walks table has no gt_n_agents column (study 2's columns)
+        gt += f" of {int(_number(first['gt_n_agents']))}"
+    passes = "passes" if first.get("yardstick_passes") == "True" else "fails"
+    yardstick = f"yardstick {gt} ground-truth agents {verb}, it {passes}"
+    parts = []
+    for r in done:
+        iqm = _iqm(r.get("iqm"), r.get("iqm_low"), r.get("iqm_high"))
+        parts.append(
+            f"{r['variant']} {int(_number(r[count]))} of {int(_number(r['n_agents']))} {verb}"
+            + (f" ({iqm})" if iqm else "")
+        )
+    others = [r["variant"] for r in rows if r.get("status") != "done"]
+    rest = f"; without a result: {', '.join(others)}" if others else ""
+    return f"{'; '.join(parts)} ({yardstick}; ran at {_commits(commits)}){rest}"
+
+
+SETTING_NAMES = {"trex": "T-REX's recipe", "thesis": "the thesis' set-up"}
+"""How the sentence names the calibration's settings (docs/calibration.md)."""
+
+
+def calibration_clause(summary: Mapping[str, Any]) -> str:
+    """The calibration's Swimmer-v5 arms (``calibration/results/swimmer/summary.json``): per
+    arm its agents above the best training demonstration with the mean action and its
+    IQM, beside that demonstration's and the ground-truth control's true return."""
+    demos, truth = summary["demonstrations"], summary["controls"]["ground_truth"]
+    best, gt = float(demos["train_best"]), float(truth["true_return_mean_action"])
+    settings: dict[str, list[str]] = {}
+    for arm in summary["question"]["arms"]:
+        iqm = arm["iqm"]["mean_action"]
+        above = arm["above_best_demonstration"]["mean_action"]
+        text = _iqm(iqm["point"], iqm["low"], iqm["high"])
+        settings.setdefault(arm["setting"], []).append(
+            f"{arm['approach']} {above} of {len(arm['agents'])}" + (f" ({text})" if text else "")
+        )
+    arms = "; ".join(
+        f"{SETTING_NAMES.get(setting, setting)}: {', '.join(parts)}"
+        for setting, parts in settings.items()
+    )
+    return (
+        f"agents above the best training demonstration (true return {best:.2f}; the "
+        f"ground-truth control {gt:.2f}, {gt / best:.2f} x it) per arm, {arms}"
+    )
+
+
+def swimmer_sentence(
+    calibration: Mapping[str, Any],
+    swimmer: Sequence[StudyRow],
+    swimmer_commits: Iterable[str | None],
+    snake: Sequence[StudyRow],
+    snake_commits: Iterable[str | None],
+) -> str:
+    """Issue 28's answer as it stands in the committed results: whether T-REX's recipe
+    passes its headline test on Swimmer-v5 (the calibration's verdict), the calibration's
+    Swimmer arms (:func:`calibration_clause`), study 4's variants on Swimmer (``swims``), study 5's
+    on the snake (``walks``), and which variants carry swimming and the snake both."""
+    swims = [r["variant"] for r in swimmer if _carries(r, "swimming")]
+    walks = {r["variant"] for r in snake if _carries(r, "walking")}
+    both = [v for v in swims if v in walks]
+    study4 = study_clause(swimmer, "swimming", "swim", swimmer_commits)
+    study5 = study_clause(snake, "walking", "walk", snake_commits)
+    trex = calibration["verdicts"]["trex"]
+    passed, above, n = bool(trex["passed"]), int(trex["n_above_best_demo"]), int(trex["n_agents"])
+    headline = (
+        f"T-REX's headline test on Swimmer-v5 (at least {int(trex['min_above'])} of {n} agents "
+        f"above the best training demonstration) {'passes' if passed else 'fails'} with "
+        f"{above} of {n}: the snake's failure {'is not' if passed else 'is'} shared by the "
+        "snake-like standard task."
+    )
+    return (
+        f"{headline} Swimmer-v5 in the calibration (`calibration/results/swimmer/summary.json`, "
+        f"mean action): {calibration_clause(calibration)}. Study 4 on Swimmer "
+        f"(`studies/swimmer/results/study.csv`): {study4}. Study 5 on the snake "
+        f"(`studies/swimmer_on_snake/results/study.csv`): {study5}. Carrying swimming (a "
+        f"majority of the agents): {', '.join(swims) or 'none'}; carrying the snake's "
+        f"locomotion as well: {', '.join(both) or 'none'}."
     )

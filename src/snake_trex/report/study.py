@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -236,6 +236,47 @@ def criterion(name: object) -> Criterion:
     if not isinstance(name, str) or name not in CRITERIA:
         raise ValueError(f"criterion: expected one of {', '.join(CRITERIA)}, got {name!r}")
     return CRITERIA[name]
+
+
+IQM_COLUMNS = ("iqm", "iqm_low", "iqm_high")
+"""The normalised score's IQM and its interval (:func:`normalised_iqm`) in a table."""
+
+
+def walk_note(n_agents: int) -> str:
+    """The sentence under a ``walks`` table that declares ``statistics`` (study 5, docs/rl.md)."""
+    return (
+        "An agent walks when its mean-action distance is at least min_distance and its "
+        "mean-action true return is above true_return_threshold (the untrained control's "
+        f"mean plus {K_STD:g} standard deviations). {n_agents} agents per variant are too few "
+        "to order variants whose counts differ by one; iqm is the interquartile mean of "
+        "(R - untrained) / (ground truth - untrained) with its 95 % stratified-bootstrap "
+        "interval [iqm_low, iqm_high]. The study decides only where the yardstick passes "
+        "(a majority of the ground-truth agents walk)."
+    )
+
+
+def with_statistics(chosen: Criterion) -> Criterion:
+    """``chosen`` for a study that declares ``statistics``: the IQM columns after the mean
+    learned return (a ``walks`` table has none of its own; study 5 declares them), and a
+    note saying what the IQM is and that a few agents cannot order close counts."""
+    if chosen.normalised_iqm:
+        return chosen
+
+    def spliced(columns: tuple[str, ...]) -> tuple[str, ...]:
+        i = (
+            columns.index("mean_learned_return_end") + 1
+            if "mean_learned_return_end" in columns
+            else len(columns)
+        )
+        return (*columns[:i], *IQM_COLUMNS, *columns[i:])
+
+    return replace(
+        chosen,
+        markdown_columns=spliced(chosen.markdown_columns),
+        csv_columns=spliced(chosen.csv_columns),
+        normalised_iqm=True,
+        note=chosen.note or walk_note,
+    )
 
 
 def swim_note(n_agents: int) -> str:
