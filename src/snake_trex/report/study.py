@@ -17,7 +17,9 @@ The criterion is a named choice of the study (``criterion`` in its ``study.yaml`
   true return (:func:`swim_summary`); the table gives the IQM of the normalised score
   beside the count (:func:`normalised_iqm`).
 
-Either way the yardstick passes when a majority of the ground-truth agents meet it.
+Either way the yardstick passes when a majority of the ground-truth agents meet it. A
+study that declares ``statistics`` gets the IQM beside its count under either criterion
+(:func:`with_statistics`; study 5 under ``walks``).
 """
 
 from __future__ import annotations
