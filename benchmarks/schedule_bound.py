@@ -8,7 +8,12 @@ start and end offsets; a stage with worker threads or processes fills part of th
 beside it), and by how much the PPO stages (demonstrator, agents, controls) would
 have to speed up for the bound to meet ``--target-minutes``.
 
-Usage: ``python benchmarks/schedule_bound.py [--timing repro/timing.json] [--target-minutes 80]``
+A run resumed in parts (one ``repro run-pipeline`` per session, finished stages restored
+from the run-cache) is read as one: ``--timing part1.json part2.json ...``
+(:func:`snake_trex.pipeline.timing.merged_parts`); its wall time is the parts' sum and the
+seconds of stages a part's end interrupted are printed as lost.
+
+Usage: ``python benchmarks/schedule_bound.py [--timing repro/timing.json ...] [--target-minutes M]``
 """
 
 from __future__ import annotations
@@ -23,6 +28,7 @@ from snake_trex.pipeline.timing import (
     critical_path,
     empty_slots_by_company,
     lower_bound,
+    merged_parts,
     speedup_needed,
     stage_kind,
 )
@@ -32,25 +38,36 @@ PPO_KINDS = ("demonstrate", "policy", "control")
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--timing", type=Path, default=Path("repro/timing.json"))
+    parser.add_argument("--timing", type=Path, nargs="+", default=[Path("repro/timing.json")])
     parser.add_argument("--root", type=Path, default=Path("."))
     parser.add_argument("--target-minutes", type=float, default=80.0)
     args = parser.parse_args()
-    timing = json.loads(args.timing.read_text())
-    seconds = {s["stage"]: s["seconds"] for s in timing["stages"]}
+    parts = [json.loads(path.read_text()) for path in args.timing]
+    seconds, wall, lost = merged_parts(parts)
     upstream = stage_graph(args.root)
-    jobs, wall = timing["jobs"], timing["wall_time_s"]
+    jobs = parts[0]["jobs"]
     work = sum(seconds.values())
-    print(
-        f"{args.timing}: {timing.get('cpu_model')}, {timing.get('cpu_count', '?')} cores, "
-        f"--jobs {jobs}, load average at start {timing.get('load_average_at_start', '?')}"
-    )
+    for path, timing in zip(args.timing, parts, strict=True):
+        print(
+            f"{path}: {timing.get('cpu_model')}, {timing.get('cpu_count', '?')} cores, "
+            f"--jobs {timing['jobs']}, load average at start "
+            f"{timing.get('load_average_at_start', '?')}, wall {timing['wall_time_s']:.0f} s"
+        )
     print(f"wall time            {wall:8.0f} s  ({wall / 60:.1f} min)")
     print(f"work (sum of stages) {work:8.0f} s  -> work / jobs {work / jobs:.0f} s")
-    print(f"empty stage slots    {jobs * wall - work:8.0f} s, while these ran:")
-    for company, slot_s in sorted(
-        empty_slots_by_company(timing["stages"], jobs, wall).items(), key=lambda kv: -kv[1]
-    ):
+    if len(parts) > 1:
+        print(f"lost to interrupted  {lost:8.0f} s  (stages a part's end stopped, run again)")
+    slots: dict[str, float] = defaultdict(float)
+    for timing in parts:
+        for company, slot_s in empty_slots_by_company(
+            timing["stages"], timing["jobs"], timing["wall_time_s"]
+        ).items():
+            slots[company] += slot_s
+    empty = sum(t["jobs"] * t["wall_time_s"] for t in parts) - sum(
+        s["seconds"] for t in parts for s in t["stages"]
+    )
+    print(f"empty stage slots    {empty:8.0f} s, while these ran:")
+    for company, slot_s in sorted(slots.items(), key=lambda kv: -kv[1]):
         print(f"  {company:30s} {slot_s:6.0f} s")
     by_kind: dict[str, list[float]] = defaultdict(list)
     for stage, t in seconds.items():

@@ -138,3 +138,28 @@ def test_empty_slots_add_up_to_jobs_times_wall_minus_work(spans, jobs) -> None:
     empty = empty_slots_by_company(stages, jobs, wall)
     assert sum(empty.values()) == pytest.approx(jobs * wall - work, rel=1e-9, abs=1e-6)
     assert all(v > 0 for v in empty.values())
+
+
+def test_parts_of_a_resumed_run_merge_into_one() -> None:
+    from snake_trex.pipeline.timing import merged_parts
+
+    first = {
+        "wall_time_s": 100.0,
+        "stages": [
+            {"stage": "a", "seconds": 40.0, "returncode": 0},
+            {"stage": "b", "seconds": 60.0, "returncode": 143},  # the part's end stopped it
+        ],
+    }
+    second = {
+        "wall_time_s": 90.0,
+        "stages": [
+            {"stage": "a", "seconds": 1.2, "returncode": 0},  # restored from the run-cache
+            {"stage": "b", "seconds": 80.0, "returncode": 0},
+            {"stage": "c", "seconds": 5.0, "returncode": 2},  # failed: no record of it
+        ],
+    }
+    seconds, wall, lost = merged_parts([first, second])
+    assert seconds == {"a": 40.0, "b": 80.0} and wall == 190.0 and lost == 65.0
+    assert merged_parts([second, first])[0] == seconds  # the parts' order does not matter
+    with pytest.raises(ValueError, match="no timing parts"):
+        merged_parts([])

@@ -101,3 +101,30 @@ def empty_slots_by_company(
             company = " + ".join(sorted(stage_kind(s["stage"]) for s in running)) or "nothing"
             empty[company] += (jobs - len(running)) * (hi - lo)
     return dict(empty)
+
+
+def merged_parts(
+    parts: Sequence[Mapping[str, Any]],
+) -> tuple[dict[str, float], float, float]:
+    """One run made of several ``repro run-pipeline`` parts (a long pipeline resumed from
+    the run-cache, one part per session): per stage the seconds of the part that ran it,
+    the parts' wall times summed, and the seconds lost to stages that did not finish.
+
+    A stage's record is its longest one with return code 0 (a later part restores a
+    finished stage in about a second); a record with another return code (a stage the
+    end of a part interrupted, or one that failed) counts as lost. A stage no part
+    finished is left out. ValueError if there are no parts.
+    """
+    if not parts:
+        raise ValueError("no timing parts")
+    seconds: dict[str, float] = {}
+    lost = 0.0
+    for part in parts:
+        for record in part["stages"]:
+            t = float(record["seconds"])
+            if record.get("returncode", 0) != 0:
+                lost += t
+            elif t > seconds.get(record["stage"], -1.0):
+                seconds[record["stage"]] = t
+    wall = sum(float(part["wall_time_s"]) for part in parts)
+    return seconds, wall, lost
