@@ -7,6 +7,9 @@ STAMP := $(VENV)/.installed
 # Stage commands (`repro ...` in dvc.yaml) must find the project's console script.
 export PATH := $(CURDIR)/$(BIN):$(PATH)
 export OMP_NUM_THREADS := 1
+# No DVC usage report per dvc command (.dvc/config has core.analytics false too; a
+# scratch repository of the tests has no config): each one costs CPU, and the tests run hundreds.
+export DVC_NO_ANALYTICS := 1
 
 SMOKE_DIR ?= /tmp/snake-trex-smoke
 

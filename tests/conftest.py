@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 from pathlib import Path
 
@@ -12,6 +13,9 @@ from hypothesis import settings
 from snake_trex.envs import use_offscreen_gl
 
 use_offscreen_gl()  # before anything imports MuJoCo: offscreen rendering via EGL
+# no DVC usage report from the tests' dvc commands (the Makefile exports it too): a scratch
+# repository of a test has no .dvc/config, and each report costs a process's CPU
+os.environ.setdefault("DVC_NO_ANALYTICS", "1")
 
 ROOT = Path(__file__).resolve().parents[1]
 """The repository root (params.yaml, dvc.yaml, paper_tables/)."""

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import pytest
 
+from conftest import ROOT
 from snake_trex.pipeline.parallel import (
     Stop,
     critical_path_order,
@@ -212,3 +213,13 @@ def test_run_pipeline_interrupt_leaves_no_process_and_resumes(
         for group in groups:
             with contextlib.suppress(ProcessLookupError):
                 os.killpg(group, signal.SIGKILL)
+
+
+def test_dvc_sends_no_usage_report_from_this_repository(monkeypatch: pytest.MonkeyPatch) -> None:
+    """``core.analytics false`` in .dvc/config: no report process after each dvc command
+    (every stage of ``repro run-pipeline`` is one), here or in a clone."""
+    from dvc.analytics import is_enabled
+
+    monkeypatch.delenv("DVC_NO_ANALYTICS", raising=False)
+    monkeypatch.chdir(ROOT)
+    assert not is_enabled()
