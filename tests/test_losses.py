@@ -50,7 +50,9 @@ def test_losses_have_finite_values_and_gradients(name: str, k: int, data: st.Dat
     value = get_loss(name)(g, y)
     value.backward()
     assert torch.isfinite(value)
-    assert value >= 0
+    # a negative log-likelihood is >= 0; in float64 only up to rounding at ĝ's scale (found:
+    # -5.6e-17 for ĝ = (35, 0, 1), labels (1, 0, 0), whose two tied orders sum to 1 - ulp)
+    assert value >= -64 * torch.finfo(torch.float64).eps * (1.0 + float(g.detach().abs().max()))
     assert torch.all(torch.isfinite(g.grad))
 
 
