@@ -295,6 +295,10 @@ def test_a_missing_or_bad_study_table_exits_2_naming_it(tmp_path: Path) -> None:
     (tmp_path / "study5" / "study.csv").write_text("a,b\n1,2\n")
     result = _run(readme, controls, *pages)
     assert result.exit_code == 2 and "study5/study.csv: not a study table" in result.output
+    (tmp_path / "study5" / "study.csv").write_bytes(b"\xff\xfe\x00rank")
+    result = _run(readme, controls, *pages)
+    assert result.exit_code == 2 and "study5/study.csv: not a study table" in result.output
+    assert len(result.output.strip().splitlines()) == 1 and readme.read_text() == before
     pages = _swimmer_pages(tmp_path)
     (tmp_path / "swimmer_summary.json").write_text(json.dumps({"verdicts": {}}))
     result = _run(readme, controls, *pages)

@@ -258,9 +258,12 @@ def _study_table(results: Path) -> tuple[list[dict[str, str]], list[str | None]]
 
     table = results / "study.csv"
     try:
-        rows = list(csv.DictReader(table.read_text(encoding="utf-8").splitlines()))
+        with table.open(encoding="utf-8", newline="") as handle:
+            rows = list(csv.DictReader(handle))
     except OSError as err:
         raise fail(f"{table}: not readable ({err.strerror or err})") from None
+    except (UnicodeDecodeError, csv.Error) as err:
+        raise fail(f"{table}: not a study table ({err})") from None
     if not rows or not {"variant", "status", "rank"} <= set(rows[0]):
         raise fail(f"{table}: not a study table (needs rows with variant, status and rank)")
     records = read_json(results / "experiments.json")

@@ -244,16 +244,23 @@ IQM_COLUMNS = ("iqm", "iqm_low", "iqm_high")
 """The normalised score's IQM and its interval (:func:`normalised_iqm`) in a table."""
 
 
+def _iqm_note(n_agents: int, verb: str) -> str:
+    """What a table with the IQM beside its count says of both (:func:`walk_note`,
+    :func:`swim_note`), ``verb`` the criterion's."""
+    return (
+        f"{n_agents} agents per variant are too few to order variants whose counts differ by "
+        "one; iqm is the interquartile mean of (R - untrained) / (ground truth - untrained) "
+        "with its 95 % stratified-bootstrap interval [iqm_low, iqm_high]. The study decides "
+        f"only where the yardstick passes (a majority of the ground-truth agents {verb})."
+    )
+
+
 def walk_note(n_agents: int) -> str:
     """The sentence under a ``walks`` table that declares ``statistics`` (study 5, docs/rl.md)."""
     return (
         "An agent walks when its mean-action distance is at least min_distance and its "
         "mean-action true return is above true_return_threshold (the untrained control's "
-        f"mean plus {K_STD:g} standard deviations). {n_agents} agents per variant are too few "
-        "to order variants whose counts differ by one; iqm is the interquartile mean of "
-        "(R - untrained) / (ground truth - untrained) with its 95 % stratified-bootstrap "
-        "interval [iqm_low, iqm_high]. The study decides only where the yardstick passes "
-        "(a majority of the ground-truth agents walk)."
+        f"mean plus {K_STD:g} standard deviations). " + _iqm_note(n_agents, "walk")
     )
 
 
@@ -284,12 +291,8 @@ def with_statistics(chosen: Criterion) -> Criterion:
 def swim_note(n_agents: int) -> str:
     """The sentence under study 4's table (docs/calibration.md, its yardstick)."""
     return (
-        f"An agent swims when its mean-action true return is above the best training "
-        f"demonstration's (best_demo_true_return). {n_agents} agents per variant are too "
-        "few to order variants whose counts differ by one; iqm is the interquartile mean "
-        "of (R - untrained) / (ground truth - untrained) with its 95 % stratified-bootstrap "
-        "interval [iqm_low, iqm_high]. The study decides only where the yardstick passes "
-        "(a majority of the ground-truth agents swim)."
+        "An agent swims when its mean-action true return is above the best training "
+        "demonstration's (best_demo_true_return). " + _iqm_note(n_agents, "swim")
     )
 
 
