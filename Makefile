@@ -15,7 +15,8 @@ SMOKE_DIR ?= /tmp/snake-trex-smoke
 
 CALIBRATION_SMOKE_DIR ?= /tmp/snake-trex-calibration-smoke
 
-.PHONY: repro smoke calibrate calibrate-smoke cross-task study study-table test lint lock bench clean-venv
+.PHONY: repro smoke calibrate calibrate-smoke cross-task study study-table store-save store-restore \
+	test lint lock bench clean-venv
 
 $(STAMP): requirements.lock pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -35,7 +36,7 @@ repro: $(STAMP)
 ## Fails when a stage fails; the comparison's verdicts on tiny budgets are only reported.
 smoke: $(STAMP)
 	rm -rf $(SMOKE_DIR) && mkdir -p $(SMOKE_DIR)
-	git ls-files -co --exclude-standard | grep -v -e '^dvc.lock$$' -e '^repro/' -e '^calibration/' \
+	git ls-files -co --exclude-standard | grep -v -e '^dvc.lock$$' -e '^repro/' -e '^calibration/' -e '^dvc-store/' \
 		| tar -cf - -T - | tar -xf - -C $(SMOKE_DIR)
 	cd $(SMOKE_DIR) && git init -q && repro params --overlay params/smoke.yaml --out params.yaml \
 		&& repro run-pipeline --jobs 2 && dvc repro && repro compare-tables --format markdown --no-fail
@@ -53,7 +54,7 @@ calibrate: $(STAMP)
 ## The calibration pipeline with tiny budgets (calibration/params/smoke.yaml) in a scratch copy.
 calibrate-smoke: $(STAMP)
 	rm -rf $(CALIBRATION_SMOKE_DIR) && mkdir -p $(CALIBRATION_SMOKE_DIR)
-	git ls-files -co --exclude-standard | grep -v -e '^calibration/dvc.lock$$' \
+	git ls-files -co --exclude-standard | grep -v -e '^calibration/dvc.lock$$' -e '^dvc-store/' \
 		-e '^calibration/results/' | tar -cf - -T - | tar -xf - -C $(CALIBRATION_SMOKE_DIR)
 	cd $(CALIBRATION_SMOKE_DIR) && git init -q && for f in calibration/params/*_*.yaml; do \
 		repro params --base $$f --overlay calibration/params/smoke.yaml --out $$f || exit 2; done \
@@ -94,6 +95,27 @@ study-table: $(STAMP)
 		--out-dir $(STUDY_RESULTS) \
 		$(if $(wildcard $(STUDY_RESULTS)/experiments.json),--previous $(STUDY_RESULTS))
 	$(BIN)/repro readme-results
+
+## Finished stages kept in git, for a re-run longer than a machine lives (docs/pipeline.md,
+## "Finished stages kept in the repository"). After a run, `make store-save` copies the
+## objects and run-cache entries of the DVC cache outside the checkout (DVC_CACHE) into
+## dvc-store/, to commit; on a new machine, `make store-restore` fills DVC_CACHE from
+## dvc-store/ and points this clone at it, and `repro run-pipeline` then restores every
+## finished stage from the run-cache instead of running it.
+DVC_CACHE ?= $(abspath $(CURDIR)/../dvc-cache)
+STORE := dvc-store
+DVC ?= $(BIN)/dvc
+store-save:
+	test -d $(DVC_CACHE)/files && test -d $(DVC_CACHE)/runs
+	mkdir -p $(STORE)
+	cp -Rn $(DVC_CACHE)/files $(DVC_CACHE)/runs $(STORE)/
+	chmod -R u+w $(STORE)
+
+store-restore:
+	test -d $(STORE)/files && test -d $(STORE)/runs
+	mkdir -p $(DVC_CACHE)
+	cp -Rn $(STORE)/files $(STORE)/runs $(DVC_CACHE)/
+	$(DVC) cache dir --local $(DVC_CACHE)
 
 ## Run the whole test suite (lint included) on both cores: pytest-xdist, each integration
 ## pipeline's tests kept on one worker (--dist loadgroup), the 15 slowest tests printed.

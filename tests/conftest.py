@@ -21,8 +21,14 @@ ROOT = Path(__file__).resolve().parents[1]
 """The repository root (params.yaml, dvc.yaml, paper_tables/)."""
 
 
+STORE = "dvc-store"
+"""The finished stages' DVC objects and run-cache kept in git (Makefile, ``store-save``):
+no scratch copy of a test needs them."""
+
+
 def tracked_files() -> list[str]:
-    """The files a clone has (tracked, and untracked but not ignored), relative to ROOT."""
+    """The files a clone has (tracked, and untracked but not ignored), relative to ROOT,
+    without :data:`STORE`."""
     out = subprocess.run(
         ["git", "ls-files", "-co", "--exclude-standard"],
         cwd=ROOT,
@@ -30,7 +36,11 @@ def tracked_files() -> list[str]:
         text=True,
         check=True,
     )
-    return [line for line in out.stdout.splitlines() if (ROOT / line).is_file()]
+    return [
+        line
+        for line in out.stdout.splitlines()
+        if not line.startswith(f"{STORE}/") and (ROOT / line).is_file()
+    ]
 
 
 def agent_metrics(distance: float, true_return: float, power_reward: float = 500.0) -> dict:
