@@ -36,7 +36,7 @@ repro: $(STAMP)
 ## Fails when a stage fails; the comparison's verdicts on tiny budgets are only reported.
 smoke: $(STAMP)
 	rm -rf $(SMOKE_DIR) && mkdir -p $(SMOKE_DIR)
-	git ls-files -co --exclude-standard | grep -v -e '^dvc.lock$$' -e '^repro/' -e '^calibration/' -e '^dvc-store/' \
+	git ls-files -co --exclude-standard | grep -v -e '^dvc.lock$$' -e '^repro/' -e '^calibration/' -e '^$(STORE)/' \
 		| tar -cf - -T - | tar -xf - -C $(SMOKE_DIR)
 	cd $(SMOKE_DIR) && git init -q && repro params --overlay params/smoke.yaml --out params.yaml \
 		&& repro run-pipeline --jobs 2 && dvc repro && repro compare-tables --format markdown --no-fail
@@ -54,7 +54,7 @@ calibrate: $(STAMP)
 ## The calibration pipeline with tiny budgets (calibration/params/smoke.yaml) in a scratch copy.
 calibrate-smoke: $(STAMP)
 	rm -rf $(CALIBRATION_SMOKE_DIR) && mkdir -p $(CALIBRATION_SMOKE_DIR)
-	git ls-files -co --exclude-standard | grep -v -e '^calibration/dvc.lock$$' -e '^dvc-store/' \
+	git ls-files -co --exclude-standard | grep -v -e '^calibration/dvc.lock$$' -e '^$(STORE)/' \
 		-e '^calibration/results/' | tar -cf - -T - | tar -xf - -C $(CALIBRATION_SMOKE_DIR)
 	cd $(CALIBRATION_SMOKE_DIR) && git init -q && for f in calibration/params/*_*.yaml; do \
 		repro params --base $$f --overlay calibration/params/smoke.yaml --out $$f || exit 2; done \
