@@ -106,13 +106,16 @@ DVC_CACHE ?= $(abspath $(CURDIR)/../dvc-cache)
 STORE := dvc-store
 DVC ?= $(BIN)/dvc
 store-save:
-	test -d $(DVC_CACHE)/files && test -d $(DVC_CACHE)/runs
+	$(if $(and $(wildcard $(DVC_CACHE)/files/.),$(wildcard $(DVC_CACHE)/runs/.)),,\
+	  $(error store-save: DVC_CACHE=$(DVC_CACHE) is not a DVC cache with finished stages \
+	  (no files/ and runs/ in it); name the cache with DVC_CACHE=<dir>))
 	mkdir -p $(STORE)
 	cp -Rn $(DVC_CACHE)/files $(DVC_CACHE)/runs $(STORE)/
 	chmod -R u+w $(STORE)
 
 store-restore:
-	test -d $(STORE)/files && test -d $(STORE)/runs
+	$(if $(and $(wildcard $(STORE)/files/.),$(wildcard $(STORE)/runs/.)),,\
+	  $(error store-restore: $(STORE)/ holds no finished stages (no files/ and runs/ in it)))
 	mkdir -p $(DVC_CACHE)
 	cp -Rn $(STORE)/files $(STORE)/runs $(DVC_CACHE)/
 	$(DVC) cache dir --local $(DVC_CACHE)

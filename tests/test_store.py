@@ -86,7 +86,27 @@ def test_store_carries_finished_stages_to_a_new_machine(tmp_path: Path) -> None:
     assert (second / "metrics.json").read_text() == (first / "metrics.json").read_text()
 
 
+def _one_line_naming(out: subprocess.CompletedProcess[str], name: str) -> None:
+    """The bad-input rule: exit 2, one line on stderr that names the bad input."""
+    assert out.returncode == 2, (out.returncode, out.stderr)
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and name in lines[0], out.stderr
+    assert out.stdout == "", out.stdout
+
+
 def test_store_save_refuses_a_cache_that_is_not_one(tmp_path: Path) -> None:
-    """``store-save`` of a path that holds no DVC cache fails and writes no store."""
-    assert _make(tmp_path, "store-save", tmp_path / "x", check=False).returncode != 0
-    assert not (tmp_path / STORE).exists()
+    """``store-save`` of a path that holds no DVC cache (or only half of one) fails with
+    one line naming DVC_CACHE, and writes no store."""
+    half = tmp_path / "half"
+    (half / "files").mkdir(parents=True)
+    for cache in (tmp_path / "x", half):
+        _one_line_naming(_make(tmp_path, "store-save", cache, check=False), f"DVC_CACHE={cache}")
+        assert not (tmp_path / STORE).exists()
+
+
+def test_store_restore_refuses_a_clone_without_a_store(tmp_path: Path) -> None:
+    """``store-restore`` where no store was committed fails with one line naming the store,
+    and neither makes the cache directory nor points DVC anywhere."""
+    cache = tmp_path / "cache"
+    _one_line_naming(_make(tmp_path, "store-restore", cache, check=False), f"{STORE}/")
+    assert not cache.exists() and not (tmp_path / ".dvc").exists()
