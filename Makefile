@@ -105,8 +105,10 @@ study-table: $(STAMP)
 DVC_CACHE ?= $(abspath $(CURDIR)/../dvc-cache)
 STORE := dvc-store
 DVC ?= $(BIN)/dvc
+# non-empty when directory $(1) holds a DVC cache's files/ and runs/ (the store is one too)
+is_cache = $(and $(wildcard $(1)/files/.),$(wildcard $(1)/runs/.))
 store-save:
-	$(if $(and $(wildcard $(DVC_CACHE)/files/.),$(wildcard $(DVC_CACHE)/runs/.)),,\
+	$(if $(call is_cache,$(DVC_CACHE)),,\
 	  $(error store-save: DVC_CACHE=$(DVC_CACHE) is not a DVC cache with finished stages \
 	  (no files/ and runs/ in it); name the cache with DVC_CACHE=<dir>))
 	mkdir -p $(STORE)
@@ -114,7 +116,7 @@ store-save:
 	chmod -R u+w $(STORE)
 
 store-restore:
-	$(if $(and $(wildcard $(STORE)/files/.),$(wildcard $(STORE)/runs/.)),,\
+	$(if $(call is_cache,$(STORE)),,\
 	  $(error store-restore: $(STORE)/ holds no finished stages (no files/ and runs/ in it)))
 	mkdir -p $(DVC_CACHE)
 	cp -Rn $(STORE)/files $(STORE)/runs $(DVC_CACHE)/

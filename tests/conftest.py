@@ -26,6 +26,18 @@ STORE = "dvc-store"
 no scratch copy of a test needs them."""
 
 
+def one_line_exit_2(code: int, output: str, named: str) -> None:
+    """The bad-input rule: exit 2, one line that names the bad input, no traceback."""
+    assert code == 2, output
+    lines = output.strip().splitlines()
+    assert len(lines) == 1 and named in lines[0] and "Traceback" not in output, lines
+
+
+def cli_one_line_exit_2(result, named: str) -> None:  # type: ignore[no-untyped-def]
+    """``one_line_exit_2`` of a Typer/Click ``CliRunner`` result."""
+    one_line_exit_2(result.exit_code, result.output, named)
+
+
 def tracked_files() -> list[str]:
     """The files a clone has (tracked, and untracked but not ignored), relative to ROOT,
     without :data:`STORE`."""

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
-from conftest import ROOT
+from conftest import ROOT, cli_one_line_exit_2
 from snake_trex.cli import app
 from snake_trex.config import read_yaml
 from snake_trex.evaluation.intervals import iqm, normalised_scores
@@ -311,12 +311,6 @@ def test_the_command_names_settings_not_run(tmp_path: Path, params: Path) -> Non
     assert (out / "profiles.png").read_bytes().startswith(b"\x89PNG")
 
 
-def _one_line_exit_2(result, named: str) -> None:  # type: ignore[no-untyped-def]
-    assert result.exit_code == 2, result.output
-    lines = result.output.strip().splitlines()
-    assert len(lines) == 1 and named in lines[0] and "Traceback" not in result.output, lines
-
-
 @pytest.mark.parametrize(
     ("statistics", "named"),
     [
@@ -339,16 +333,16 @@ def test_statistics_out_of_range_exit_2_naming_the_key(
         {"data": {"n_train": N_TRAIN}, "statistics": {**STATISTICS, **statistics}},
     )
     out = tmp_path / "out"
-    _one_line_exit_2(_run(make_results(tmp_path), bad, out), named)
+    cli_one_line_exit_2(_run(make_results(tmp_path), bad, out), named)
     assert not out.exists()
-    _one_line_exit_2(runner.invoke(app, ["params", "--base", str(bad)]), named)
+    cli_one_line_exit_2(runner.invoke(app, ["params", "--base", str(bad)]), named)
 
 
 def test_bad_declarations_exit_2_naming_what_is_wrong(tmp_path: Path, params: Path) -> None:
     results = make_results(tmp_path)
     out = tmp_path / "out"
     without = _params_file(tmp_path / "plain.yaml", {"data": {"n_train": 4}})
-    _one_line_exit_2(_run(results, without, out), "statistics: required by calibration-report")
+    cli_one_line_exit_2(_run(results, without, out), "statistics: required by calibration-report")
     trex = declare(tmp_path, trex={"reward_net": {"approaches": ["pair"]}})
     thesis = declare(
         tmp_path, thesis={"reward_net": {"approaches": ["pair"]}, "policy": {"agents": [0, 1]}}
@@ -385,11 +379,11 @@ def test_bad_declarations_exit_2_naming_what_is_wrong(tmp_path: Path, params: Pa
         ),
     ]
     for settings, named in cases:
-        _one_line_exit_2(_run(results, params, out, settings), named)
+        cli_one_line_exit_2(_run(results, params, out, settings), named)
         assert not out.exists()
     (results / TASK / "ranking").mkdir()
     (results / TASK / "ranking" / "other.json").write_text("{}")
-    _one_line_exit_2(
+    cli_one_line_exit_2(
         _run(results, params, out, [*trex, *thesis]), "ranking of a setting not declared"
     )
 
@@ -412,7 +406,9 @@ def test_the_switch_study_reads_the_demonstrations_and_controls_of_another_direc
     result = _run(study.parent, params, out, [*settings, "--references", str(calibration)])
     assert result.exit_code == 0, result.output
     assert "true return best 40.00" in (out / "section.md").read_text()
-    _one_line_exit_2(_run(study.parent, params, tmp_path / "o2", settings), "demonstrations.json")
+    cli_one_line_exit_2(
+        _run(study.parent, params, tmp_path / "o2", settings), "demonstrations.json"
+    )
     assert np.isfinite(
         json.loads((out / "summary.json").read_text())["question"]["best_training_demonstration"]
     )

@@ -11,7 +11,7 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-from conftest import ROOT
+from conftest import ROOT, cli_one_line_exit_2
 from snake_trex.cli import app
 from snake_trex.config import merge_overrides, parse_params, read_yaml
 from snake_trex.report.calibration_question import plan_settings
@@ -25,12 +25,6 @@ RECIPE = {  # setting: (approaches, loss)
     "trex_timestep_triplet": (["triplet", "naive_triplet"], "plackett_luce"),
 }
 DVC = yaml.safe_load((ROOT / "calibration" / "dvc.yaml").read_text())["stages"]
-
-
-def _one_line_exit_2(result, named: str) -> None:  # type: ignore[no-untyped-def]
-    assert result.exit_code == 2, result.output
-    lines = result.output.strip().splitlines()
-    assert len(lines) == 1 and named in lines[0] and "Traceback" not in result.output, lines
 
 
 @pytest.mark.parametrize("task", TASKS)
@@ -90,11 +84,11 @@ def test_bad_settings_of_the_new_files_exit_2_naming_the_key(tmp_path: Path) -> 
     def refused(overlay: dict, named: str) -> None:
         path = tmp_path / "bad.yaml"
         path.write_text(yaml.safe_dump(merge_overrides(read_yaml(base), overlay)))
-        _one_line_exit_2(runner.invoke(app, ["params", "--base", str(path)]), named)
+        cli_one_line_exit_2(runner.invoke(app, ["params", "--base", str(path)]), named)
         out, metrics = tmp_path / "net.pt", tmp_path / "net.json"
         args = ["train-reward", "--params", str(path), "--approach", "triplet", "--seed", "0"]
         args += ["--out", str(out), "--metrics", str(metrics)]
-        _one_line_exit_2(runner.invoke(app, args), named)
+        cli_one_line_exit_2(runner.invoke(app, args), named)
         assert not out.exists() and not metrics.exists()
 
     # a loss that does not fit the tuple size: Bradley-Terry on triplets
@@ -124,7 +118,9 @@ def test_bad_settings_of_the_new_files_exit_2_naming_the_key(tmp_path: Path) -> 
             if command == "train-reward"
             else ["--agent", "0"]
         )
-        _one_line_exit_2(runner.invoke(app, args), "--approach: 'trex_pair' is not in reward_net")
+        cli_one_line_exit_2(
+            runner.invoke(app, args), "--approach: 'trex_pair' is not in reward_net"
+        )
 
 
 @pytest.mark.parametrize(
@@ -144,10 +140,10 @@ def test_the_statistics_of_a_calibration_file_are_validated(
     data["statistics"] = {**good, **statistics}
     path = tmp_path / "bad.yaml"
     path.write_text(yaml.safe_dump(data))
-    _one_line_exit_2(runner.invoke(app, ["params", "--base", str(path)]), named)
+    cli_one_line_exit_2(runner.invoke(app, ["params", "--base", str(path)]), named)
     del good["bootstrap_reps"]
     path.write_text(yaml.safe_dump({**data, "statistics": good}))
-    _one_line_exit_2(
+    cli_one_line_exit_2(
         runner.invoke(app, ["params", "--base", str(path)]), "statistics.bootstrap_reps: Field"
     )
 

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, STORE
+from conftest import ROOT, STORE, one_line_exit_2
 
 DVC = str(Path(sys.executable).with_name("dvc"))
 
@@ -87,10 +87,8 @@ def test_store_carries_finished_stages_to_a_new_machine(tmp_path: Path) -> None:
 
 
 def _one_line_naming(out: subprocess.CompletedProcess[str], name: str) -> None:
-    """The bad-input rule: exit 2, one line on stderr that names the bad input."""
-    assert out.returncode == 2, (out.returncode, out.stderr)
-    lines = out.stderr.strip().splitlines()
-    assert len(lines) == 1 and name in lines[0], out.stderr
+    """The bad-input rule (``conftest.one_line_exit_2``) on stderr, and nothing on stdout."""
+    one_line_exit_2(out.returncode, out.stderr, name)
     assert out.stdout == "", out.stdout
 
 
