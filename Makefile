@@ -100,15 +100,11 @@ study-table: $(STAMP)
 ## "Finished stages kept in the repository"). After a run, `make store-save` copies the
 ## objects and run-cache entries of the DVC cache outside the checkout (DVC_CACHE) into
 ## dvc-store/, to commit; on a new machine, `make store-restore` fills DVC_CACHE from
-## dvc-store/, points this clone at it and brings back every finished stage of the
-## pipelines STORE_PIPELINES (those of them that exist) from the run-cache in one process
-## (scripts/restore_stages.py: DVC's repro, restoring only, running no command); `repro
-## run-pipeline` then finds them up to date and runs the rest.
+## dvc-store/ and points this clone at it, and `repro run-pipeline` then restores every
+## finished stage from the run-cache instead of running it.
 DVC_CACHE ?= $(abspath $(CURDIR)/../dvc-cache)
 STORE := dvc-store
 DVC ?= $(BIN)/dvc
-STORE_PIPELINES ?= calibration/dvc.yaml
-HERE := $(dir $(abspath $(firstword $(MAKEFILE_LIST))))
 # non-empty when directory $(1) holds a DVC cache's files/ and runs/ (the store is one too)
 is_cache = $(and $(wildcard $(1)/files/.),$(wildcard $(1)/runs/.))
 store-save:
@@ -125,8 +121,6 @@ store-restore:
 	mkdir -p $(DVC_CACHE)
 	cp -Rn $(STORE)/files $(STORE)/runs $(DVC_CACHE)/
 	$(DVC) cache dir --local $(DVC_CACHE)
-	$(if $(wildcard $(STORE_PIPELINES)),$(dir $(DVC))python $(HERE)scripts/restore_stages.py \
-	  $(wildcard $(STORE_PIPELINES)))
 
 ## Run the whole test suite (lint included) on both cores: pytest-xdist, each integration
 ## pipeline's tests kept on one worker (--dist loadgroup), the 15 slowest tests printed.

@@ -86,68 +86,6 @@ def test_store_carries_finished_stages_to_a_new_machine(tmp_path: Path) -> None:
     assert (second / "metrics.json").read_text() == (first / "metrics.json").read_text()
 
 
-AFTER = """\
-  after:
-    cmd: python -c "import pathlib; pathlib.Path('after.txt').write_text('ran')"
-    deps:
-    - out
-    outs:
-    - after.txt
-"""
-
-
-@pytest.mark.skipif(not Path(DVC).exists(), reason="dvc is not installed beside this python")
-def test_store_restore_brings_finished_stages_back_and_runs_none(tmp_path: Path) -> None:
-    """``store-restore`` with ``STORE_PIPELINES`` restores, in one process, each stage the
-    store has a run-cache entry for (outputs, git-side metrics, ``dvc.lock``) and leaves a
-    stage it has none for, its command not started; ``dvc repro`` then finds the restored
-    stage up to date and runs only the other."""
-    first = tmp_path / "first"
-    first.mkdir()
-    _run(first, "git", "init", "-q")
-    _run(first, DVC, "init", "-q")
-    (first / "dvc.yaml").write_text(STAGE + AFTER)
-    (first / "make.py").write_text(MAKE)
-    (first / ".gitignore").write_text("runs.txt\n")
-    _run(first, "git", "add", "-A")
-    _run(first, "git", "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "code")
-    cache = tmp_path / "machine1-cache"
-    _run(first, DVC, "cache", "dir", "--local", str(cache))
-    _run(first, DVC, "repro", "make")  # `after` has not run when the session ends
-    _make(first, "store-save", cache)
-    _run(first, "git", "add", STORE)
-    _run(first, "git", "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "store")
-
-    second = tmp_path / "second"
-    _run(tmp_path, "git", "clone", "-q", str(first), str(second))
-    makefile = str(ROOT / "Makefile")
-    restored = _run(second, "make", "-s", "-f", makefile, "store-restore",
-                    f"DVC_CACHE={tmp_path / 'machine2-cache'}", f"DVC={DVC}",
-                    "STORE_PIPELINES=dvc.yaml")  # fmt: skip
-    assert "dvc.yaml: 1 stage(s) restored from the run-cache, 0 up to date, 1 left to run" in (
-        restored.stdout
-    ), restored.stdout + restored.stderr
-    assert not (second / "runs.txt").exists() and not (second / "after.txt").exists()
-    assert (second / "out" / "data.bin").read_bytes() == (first / "out" / "data.bin").read_bytes()
-    assert (second / "metrics.json").read_text() == (first / "metrics.json").read_text()
-    assert "make:" in (second / "dvc.lock").read_text()
-    assert "after:" not in (second / "dvc.lock").read_text()
-    out = _run(second, DVC, "repro")
-    assert "Stage 'make' didn't change, skipping" in out.stdout, out.stdout
-    assert "Running stage 'after'" in out.stdout and not (second / "runs.txt").exists()
-
-
-def test_restore_stages_names_a_missing_pipeline(tmp_path: Path) -> None:
-    out = _run(
-        tmp_path,
-        sys.executable,
-        str(ROOT / "scripts" / "restore_stages.py"),
-        "calibration/dvc.yaml",
-        check=False,
-    )
-    _one_line_naming(out, "calibration/dvc.yaml")
-
-
 def _one_line_naming(out: subprocess.CompletedProcess[str], name: str) -> None:
     """The bad-input rule (``conftest.one_line_exit_2``) on stderr, and nothing on stdout."""
     one_line_exit_2(out.returncode, out.stderr, name)
