@@ -8,7 +8,7 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-from conftest import ROOT
+from conftest import ROOT, cli_one_line_exit_2
 from snake_trex.cli import app
 from snake_trex.config import ConfigError, load_params, merge_overrides, read_yaml
 
@@ -129,10 +129,7 @@ def test_a_loss_that_does_not_fit_the_approaches_is_refused_by_name(
             ["evaluate-ranking", "--params", str(path), "--out", str(tmp_path / "r.json")],
         ]
         for args in stages:
-            result = runner.invoke(app, args)
-            assert result.exit_code == 2, (args, result.output)
-            lines = result.output.strip().splitlines()
-            assert len(lines) == 1 and expected in lines[0] and "Traceback" not in result.output
+            cli_one_line_exit_2(runner.invoke(app, args), expected)
         assert not any(tmp_path.glob("[nmr].*"))  # nothing written
 
     # Bradley-Terry on the thesis' triplets

@@ -15,7 +15,7 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-from conftest import ROOT
+from conftest import ROOT, cli_one_line_exit_2
 from snake_trex.cli import app
 from snake_trex.config import ConfigError, load_params, merge_overrides, parse_params, read_yaml
 from snake_trex.io import FileProblem
@@ -127,11 +127,7 @@ def test_the_listwise_nets_fit_the_thesis_nets_tuples() -> None:
 
 
 def _one_line(args: list[str], expected: str) -> None:
-    result = runner.invoke(app, args)
-    assert result.exit_code == 2, (args, result.output)
-    lines = result.output.strip().splitlines()
-    assert len(lines) == 1 and expected in lines[0], result.output
-    assert "Traceback" not in result.output
+    cli_one_line_exit_2(runner.invoke(app, args), expected)
 
 
 def _listwise_stages(path: Path, tmp_path: Path, approach: str = "triplet") -> list[list[str]]:
