@@ -26,16 +26,22 @@ STORE = "dvc-store"
 no scratch copy of a test needs them."""
 
 
-def one_line_exit_2(code: int, output: str, named: str) -> None:
-    """The bad-input rule: exit 2, one line that names the bad input, no traceback."""
+def one_line_exit_2(code: int, output: str, *named: str, prefix: str = "") -> None:
+    """The bad-input rule: exit 2, one line that names the bad input, no traceback.
+
+    Every string of ``named`` must be on the line, and the line must start with ``prefix``."""
     assert code == 2, output
     lines = output.strip().splitlines()
-    assert len(lines) == 1 and named in lines[0] and "Traceback" not in output, lines
+    assert len(lines) == 1 and "Traceback" not in output, lines
+    assert lines[0].startswith(prefix) and all(name in lines[0] for name in named), lines
 
 
-def cli_one_line_exit_2(result, named: str) -> None:  # type: ignore[no-untyped-def]
-    """``one_line_exit_2`` of a Typer/Click ``CliRunner`` result."""
-    one_line_exit_2(result.exit_code, result.output, named)
+def cli_one_line_exit_2(  # type: ignore[no-untyped-def]
+    result, *named: str, prefix: str = "", stream: str = "output"
+) -> None:
+    """``one_line_exit_2`` of a Typer/Click ``CliRunner`` result, on its ``stream``
+    (``output``, or ``stderr`` where a command keeps stdout for its answer)."""
+    one_line_exit_2(result.exit_code, getattr(result, stream), *named, prefix=prefix)
 
 
 def tracked_files() -> list[str]:

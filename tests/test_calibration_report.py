@@ -10,7 +10,7 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-from conftest import ROOT
+from conftest import ROOT, cli_one_line_exit_2
 from snake_trex.cli import app
 from snake_trex.commands.calibration import OUTPUTS
 from snake_trex.config import merge_overrides, read_yaml
@@ -345,19 +345,14 @@ def test_bad_input_exits_2_with_one_line_and_writes_nothing(
     results = make_results(tmp_path)
     named = _break(results / TASK, case)
     out = tmp_path / "out"
-    result = _run(results, params, out)
-    assert result.exit_code == 2, (case, result.output)
-    lines = result.output.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith(f"error: {named}: "), (case, lines)
-    assert "Traceback" not in result.output
+    cli_one_line_exit_2(_run(results, params, out), prefix=f"error: {named}: ")
     assert not out.exists()
 
 
 def test_bad_params_exit_2_and_write_nothing(tmp_path: Path) -> None:
     out = tmp_path / "out"
     result = _run(make_results(tmp_path), tmp_path / "missing.yaml", out)
-    assert result.exit_code == 2
-    assert result.output.startswith("error: ") and len(result.output.strip().splitlines()) == 1
+    cli_one_line_exit_2(result, "missing.yaml", prefix="error: ")
     assert not out.exists()
 
 
@@ -382,8 +377,7 @@ def test_the_report_renders_the_ranking_files(tmp_path: Path, params: Path) -> N
     assert _run(results, params, out).exit_code == 0
     assert "| trex | pair | 1 | 1.00 | 0.50 | 0.00 |" in (out / "section.md").read_text()
     _write(results / TASK / "ranking" / "trex.json", {"nets": {"pair": {"0": {"x": 1}}}})
-    result = _run(results, params, tmp_path / "out2")
-    assert result.exit_code == 2 and "trex.json" in result.output
+    cli_one_line_exit_2(_run(results, params, tmp_path / "out2"), "trex.json", prefix="error: ")
     assert not (tmp_path / "out2").exists()
 
 
@@ -426,5 +420,5 @@ def test_the_page_holds_every_section_and_bad_sections_exit_2(tmp_path: Path) ->
     assert out.read_text().startswith("# Calibration results")
     args = ["calibration-page", "--section", str(a), "--section", str(b), "--out", str(out)]
     result = runner.invoke(app, [*args[:-1], str(tmp_path / "new.md")])
-    assert result.exit_code == 2 and "b.md" in result.output
+    cli_one_line_exit_2(result, "b.md", prefix="error: ")
     assert not (tmp_path / "new.md").exists()

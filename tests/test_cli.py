@@ -72,8 +72,7 @@ def test_bad_parameters_name_the_key(tmp_path: Path) -> None:
     for key, overrides in cases.items():
         path = _params_with(tmp_path, overrides)
         result = runner.invoke(app, ["params", "--base", str(path)])
-        assert result.exit_code == 2, key
-        assert key in result.output and "Traceback" not in result.output
+        cli_one_line_exit_2(result, key)
         # every stage validates before doing any work (names of approaches and losses: the
         # stages that use the registries)
         stage = ["rollout", "--checkpoints", "x"]
@@ -90,7 +89,7 @@ def test_bad_parameters_name_the_key(tmp_path: Path) -> None:
                 "y",
             ]
         result = runner.invoke(app, [stage[0], "--params", str(path), *stage[1:]])
-        assert result.exit_code == 2 and key in result.output
+        cli_one_line_exit_2(result, key)
 
 
 def test_an_initial_std_ppo_cannot_start_from_is_refused_by_name(tmp_path: Path) -> None:
@@ -104,10 +103,7 @@ def test_an_initial_std_ppo_cannot_start_from_is_refused_by_name(tmp_path: Path)
         for section in ("demonstrator", "policy"):
             path = _params_with(tmp_path, {section: {"log_std_init": value}})
             result = runner.invoke(app, ["params", "--base", str(path)])
-            assert result.exit_code == 2, (value, result.output)
-            (line,) = result.output.strip().splitlines()
-            assert f"{section}.log_std_init" in line and problem in line, line
-            assert "Traceback" not in result.output
+            cli_one_line_exit_2(result, f"{section}.log_std_init", problem)
     for value in (-43.6, 0.0, 44.3):  # variances 1.2e-38, 1 and 3.3e38 are normal float32s
         path = _params_with(tmp_path, {"policy": {"log_std_init": value}})
         result = runner.invoke(app, ["params", "--base", str(path)])
@@ -169,13 +165,13 @@ def test_missing_and_malformed_inputs(tmp_path: Path) -> None:
             str(tmp_path / "m.json"),
         ],
     )
-    assert result.exit_code == 2 and "none.npz" in result.output
+    cli_one_line_exit_2(result, "none.npz")
     truncated = tmp_path / "demos.npz"
     truncated.write_bytes(b"PK\x03\x04 not really a zip")
     result = runner.invoke(
         app, ["evaluate-ranking", "--params", params, "--demonstrations", str(truncated)]
     )
-    assert result.exit_code == 2 and "demos.npz" in result.output
+    cli_one_line_exit_2(result, "demos.npz")
     result = runner.invoke(
         app,
         [
@@ -192,11 +188,11 @@ def test_missing_and_malformed_inputs(tmp_path: Path) -> None:
             "y",
         ],
     )
-    assert result.exit_code == 2 and "--approach" in result.output
+    cli_one_line_exit_2(result, "--approach")
     result = runner.invoke(
         app, ["make-tables", "--params", params, "--ranking", str(tmp_path / "no.json")]
     )
-    assert result.exit_code == 2 and "no.json" in result.output
+    cli_one_line_exit_2(result, "no.json")
 
 
 def test_masked_inputs_are_the_snakes_only(tmp_path: Path) -> None:
@@ -233,18 +229,18 @@ def test_rl_commands_reject_missing_and_corrupt_nets_and_agents(tmp_path: Path) 
     (nets / "pair_0.pt").write_bytes(b"")
     base = ["train-policy", "--params", params, "--approach", "pair", "--reward-dir", str(nets)]
     result = runner.invoke(app, [*base, "--agent", "0"])
-    assert result.exit_code == 2 and "pair_0.pt" in result.output
+    cli_one_line_exit_2(result, "pair_0.pt")
     assert not result.output.rstrip().endswith(":")  # the reason is never blank
     result = runner.invoke(app, [*base, "--agent", "1"])
     assert (
         result.exit_code == 2 and "pair_1.pt" in result.output and "does not exist" in result.output
     )
     result = runner.invoke(app, [*base, "--agent", "7"])
-    assert result.exit_code == 2 and "--agent" in result.output and "policy.agents" in result.output
+    cli_one_line_exit_2(result, "--agent", "policy.agents")
     result = runner.invoke(app, [*base, "--agent", "-1"])
-    assert result.exit_code == 2 and "--agent" in result.output
+    assert result.exit_code == 2 and "--agent" in result.output  # Click's usage error
     result = runner.invoke(app, ["train-control", "--params", params, "--kind", "oracle"])
-    assert result.exit_code == 2 and "--kind" in result.output
+    cli_one_line_exit_2(result, "--kind")
     # a corrupt agent: the model .zip and the statistics are named
     agent = tmp_path / "agent"
     agent.mkdir()
@@ -255,13 +251,14 @@ def test_rl_commands_reject_missing_and_corrupt_nets_and_agents(tmp_path: Path) 
     result = runner.invoke(
         app, ["evaluate-policy", "--params", params, "--policy", str(agent), "--out", str(out)]
     )
-    assert result.exit_code == 2 and "ckpt_00000000.zip" in result.output  # read first
+    cli_one_line_exit_2(result, "ckpt_00000000.zip")  # read first
     assert "Traceback" not in result.output and not out.exists()
     demos = tmp_path / "demos.npz"
     result = runner.invoke(
         app, ["rollout", "--params", params, "--checkpoints", str(agent), "--out", str(demos)]
     )
-    assert result.exit_code == 2 and "ckpt_00000000" in result.output and not demos.exists()
+    cli_one_line_exit_2(result, "ckpt_00000000")
+    assert not demos.exists()
     result = runner.invoke(
         app,
         [
@@ -274,7 +271,7 @@ def test_rl_commands_reject_missing_and_corrupt_nets_and_agents(tmp_path: Path) 
             str(tmp_path / "p.csv"),
         ],
     )
-    assert result.exit_code == 2 and "none.npz" in result.output
+    cli_one_line_exit_2(result, "none.npz")
 
 
 def test_gait_command_prints_the_episode() -> None:
@@ -282,7 +279,7 @@ def test_gait_command_prints_the_episode() -> None:
     assert result.exit_code == 0, result.output
     assert "distance" in result.output and "return" in result.output
     bad = runner.invoke(app, ["gait", "--target-velocity", "-1"])
-    assert bad.exit_code == 2 and "target_velocity" in bad.output
+    assert bad.exit_code == 2 and "target_velocity" in bad.output  # Click's usage error
 
 
 def test_load_params_errors(tmp_path: Path) -> None:
@@ -347,7 +344,25 @@ def test_bad_cli_options_exit_2_without_traceback(tmp_path: Path) -> None:
         assert "Traceback" not in result.output and option in result.output, result.output
     assert not (tmp_path / "ck.partial").exists()
     result = runner.invoke(app, ["run-pipeline", "--root", str(tmp_path)])
-    assert result.exit_code == 2 and "no dvc.yaml" in result.output
+    cli_one_line_exit_2(result, "no dvc.yaml")
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known defect: Click's usage errors (an option's type or range) print four lines "
+    "(Usage, Try --help, a blank line, Error); the fix is in snake_trex.cli, a dep of every "
+    "stage, so it would make every finished stage of the calibration re-run stale",
+)
+@pytest.mark.parametrize(
+    ("option", "args"),
+    [
+        ("--seed", ["gait", "--seed", "-1"]),
+        ("--agent", ["train-policy", "--approach", "pair", "--agent", "-1"]),
+        ("--jobs", ["run-pipeline", "--jobs", "0"]),
+    ],
+)
+def test_a_bad_cli_option_is_one_line(option: str, args: list[str]) -> None:
+    cli_one_line_exit_2(runner.invoke(app, args), option)
 
 
 def test_version_and_help_that_explains() -> None:
@@ -478,7 +493,7 @@ def test_unreadable_yaml_files_exit_2_naming_the_file(
         assert "Traceback" not in result.output and len(result.output.splitlines()) == 1
     (tmp_path / "dvc.lock").write_bytes(latin1.read_bytes())
     result = runner.invoke(app, ["verify-results", "--root", str(tmp_path)])
-    assert result.exit_code == 2 and "dvc.lock: not UTF-8" in result.output
+    cli_one_line_exit_2(result, "dvc.lock: not UTF-8")
 
     # a file the user may not read (chmod 000 does not stop root: simulate it)
     def refuse(self: Path, *args: object, **kwargs: object) -> str:
@@ -513,7 +528,8 @@ def test_probe_can_skip_the_agents(tmp_path: Path) -> None:
     args = ["probe", "--params", str(params), "--demonstrations", str(demos)]
     args += ["--reward-dir", str(nets), "--policy-dir", str(tmp_path / "no_agents")]
     result = runner.invoke(app, [*args, "--out", str(out)])
-    assert result.exit_code == 2 and "no_agents" in result.output and not out.exists()
+    cli_one_line_exit_2(result, "no_agents")
+    assert not out.exists()
     result = runner.invoke(app, [*args, "--skip-agents", "--out", str(out)])
     assert result.exit_code == 0, result.output
     behaviours = {line.split(",")[1] for line in out.read_text().splitlines()[1:]}
@@ -696,17 +712,17 @@ def test_rollout_noise_refuses_missing_and_corrupt_checkpoints(tmp_path: Path) -
     out = tmp_path / "noise.npz"
     base = ["rollout-noise", "--params", str(ROOT / "params.yaml"), "--out", str(out)]
     result = runner.invoke(app, [*base, "--checkpoints", str(tmp_path / "none")])
-    assert result.exit_code == 2 and "none: checkpoint directory does not exist" in result.output
+    cli_one_line_exit_2(result, "none: checkpoint directory does not exist")
     empty = tmp_path / "empty"
     empty.mkdir()
     result = runner.invoke(app, [*base, "--checkpoints", str(empty)])
-    assert result.exit_code == 2 and "no checkpoints found" in result.output
+    cli_one_line_exit_2(result, "no checkpoints found")
     corrupt = tmp_path / "corrupt"
     corrupt.mkdir()
     (corrupt / "ckpt_00001000.zip").write_bytes(b"junk")
     (corrupt / "ckpt_00001000.vecnormalize.pkl").write_bytes(b"junk")
     result = runner.invoke(app, [*base, "--checkpoints", str(corrupt)])
-    assert result.exit_code == 2 and "ckpt_00001000.zip" in result.output
+    cli_one_line_exit_2(result, "ckpt_00001000.zip")
     assert "Traceback" not in result.output and not out.exists()
 
 

@@ -11,6 +11,7 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
+from conftest import cli_one_line_exit_2
 from snake_trex.audit.claims import Claim, RandomReference, evaluate_claim, load_claims
 from snake_trex.audit.paper import default_paper_dir
 from snake_trex.audit.random_reference import RandomNdcg
@@ -432,10 +433,7 @@ def test_cli_json_output_file(regen: Path, tmp_path: Path) -> None:
 def test_cli_missing_or_malformed_input_exits_2(regen: Path, damage, names: str) -> None:
     damage(regen)
     result = _invoke(regen, "--no-fail")  # --no-fail does not hide broken inputs
-    assert result.exit_code == 2, result.output
-    assert names in result.stderr
-    assert "Traceback" not in result.output
-    assert len(result.stderr.strip().splitlines()) == 1
+    cli_one_line_exit_2(result, names, stream="stderr")
 
 
 def test_cli_malformed_tolerances_exits_2(regen: Path, tmp_path: Path) -> None:
@@ -455,8 +453,7 @@ def test_cli_malformed_tolerances_exits_2(regen: Path, tmp_path: Path) -> None:
             str(PAPER / "claims.yaml"),
         ],
     )
-    assert result.exit_code == 2
-    assert "tolerances.yaml: not valid YAML" in result.stderr
+    cli_one_line_exit_2(result, "tolerances.yaml: not valid YAML", stream="stderr")
 
 
 def test_cli_audit_thesis(tmp_path: Path) -> None:
@@ -471,7 +468,7 @@ def test_cli_audit_thesis(tmp_path: Path) -> None:
     assert "INCONSISTENT table_5_1 / Mean / Pair" in result.output
     (planted / "table_A_4.csv").unlink()
     result = runner.invoke(app, ["audit-thesis", "--paper-dir", str(planted)])
-    assert result.exit_code == 2 and "table_A_4.csv" in result.stderr
+    cli_one_line_exit_2(result, "table_A_4.csv", stream="stderr")
 
 
 def test_provenance_record(tmp_path: Path) -> None:

@@ -12,7 +12,7 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-from conftest import ROOT
+from conftest import ROOT, cli_one_line_exit_2
 from snake_trex.cli import app
 from snake_trex.config import merge_overrides, read_yaml
 from snake_trex.report.ranking_vs_rl import (
@@ -230,9 +230,7 @@ def _invoke(*args: str):  # type: ignore[no-untyped-def]
 
 
 def _assert_one_line_error(result, named: str, *unwritten: Path) -> None:  # type: ignore[no-untyped-def]
-    assert result.exit_code == 2, result.output
-    lines = result.output.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith(f"error: {named}: "), lines
+    cli_one_line_exit_2(result, prefix=f"error: {named}: ")
     for path in unwritten:
         assert not path.exists()
 
@@ -281,7 +279,6 @@ def test_a_bad_task_exits_2_naming_the_file_and_writes_nothing(tmp_path: Path, c
     out, figure = tmp_path / "o.md", tmp_path / "o.png"
     result = _invoke("--task", f"hopper={base}", "--out", str(out), "--figure", str(figure))
     _assert_one_line_error(result, str(named), out, figure)
-    assert "Traceback" not in result.output
 
 
 # ---- the snake: the main pipeline's files, study 2's walking criterion -----------------
@@ -363,7 +360,7 @@ def test_the_snake_counts_walking_agents(tmp_path: Path) -> None:
     result = _invoke(
         "--task", f"hopper={base}", *snake[:2], "--out", str(out), "--figure", str(figure)
     )
-    assert result.exit_code == 2 and "all three or none" in result.output
+    cli_one_line_exit_2(result, "all three or none", prefix="error: ")
     # an agent not evaluated: the stage names its file
     missing = metrics / "policy" / "pair_2.json"
     missing.unlink()

@@ -8,7 +8,7 @@ from pathlib import Path
 
 from typer.testing import CliRunner
 
-from conftest import ROOT
+from conftest import ROOT, cli_one_line_exit_2
 from snake_trex.cli import app
 from snake_trex.report.readme import (
     begin_marker,
@@ -229,15 +229,14 @@ def test_bad_inputs_exit_2_naming_the_file(tmp_path: Path) -> None:
     controls.write_text(PAGE.replace("Section 5's rule", "Another rule"))
     readme = _readme(tmp_path, "")
     result = _run(readme, controls)
-    assert result.exit_code == 2 and "controls.md: its summary has no line" in result.output
+    cli_one_line_exit_2(result, "controls.md: its summary has no line")
     controls.write_text(PAGE)
     readme.write_text("# no markers\n")
     result = _run(readme, controls)
-    assert result.exit_code == 2 and "README.md: needs one line" in result.output
+    cli_one_line_exit_2(result, "README.md: needs one line")
     assert readme.read_text() == "# no markers\n"
     result = _run(readme, tmp_path / "none.md")
-    assert result.exit_code == 2 and "none.md" in result.output
-    assert len(result.output.strip().splitlines()) == 1 and "Traceback" not in result.output
+    cli_one_line_exit_2(result, "none.md")
     readme = _readme(tmp_path, "old\n", "old\n")
     before = readme.read_text()
     unfiltered, filtered = _comparisons(tmp_path)
@@ -245,10 +244,8 @@ def test_bad_inputs_exit_2_naming_the_file(tmp_path: Path) -> None:
     result = _run(
         readme, controls, "--comparison", str(filtered), "--comparison-unfiltered", str(unfiltered)
     )
-    assert result.exit_code == 2 and "comparison_unfiltered.md: its summary has no line" in (
-        result.output
-    )
-    assert len(result.output.strip().splitlines()) == 1 and readme.read_text() == before
+    cli_one_line_exit_2(result, "comparison_unfiltered.md: its summary has no line")
+    assert readme.read_text() == before
 
 
 def test_the_swimmer_sentence_says_which_variant_carries_both() -> None:
@@ -290,17 +287,18 @@ def test_a_missing_or_bad_study_table_exits_2_naming_it(tmp_path: Path) -> None:
     pages = _swimmer_pages(tmp_path)
     (tmp_path / "study5" / "study.csv").unlink()
     result = _run(readme, controls, *pages)
-    assert result.exit_code == 2 and "study5/study.csv: not readable" in result.output
-    assert len(result.output.strip().splitlines()) == 1 and readme.read_text() == before
+    cli_one_line_exit_2(result, "study5/study.csv: not readable")
+    assert readme.read_text() == before
     (tmp_path / "study5" / "study.csv").write_text("a,b\n1,2\n")
     result = _run(readme, controls, *pages)
-    assert result.exit_code == 2 and "study5/study.csv: not a study table" in result.output
+    cli_one_line_exit_2(result, "study5/study.csv: not a study table")
+    assert readme.read_text() == before
     (tmp_path / "study5" / "study.csv").write_bytes(b"\xff\xfe\x00rank")
     result = _run(readme, controls, *pages)
-    assert result.exit_code == 2 and "study5/study.csv: not a study table" in result.output
-    assert len(result.output.strip().splitlines()) == 1 and readme.read_text() == before
+    cli_one_line_exit_2(result, "study5/study.csv: not a study table")
+    assert readme.read_text() == before
     pages = _swimmer_pages(tmp_path)
     (tmp_path / "swimmer_summary.json").write_text(json.dumps({"verdicts": {}}))
     result = _run(readme, controls, *pages)
-    assert result.exit_code == 2 and "swimmer_summary.json" in result.output
-    assert len(result.output.strip().splitlines()) == 1 and readme.read_text() == before
+    cli_one_line_exit_2(result, "swimmer_summary.json")
+    assert readme.read_text() == before

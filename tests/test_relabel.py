@@ -12,6 +12,7 @@ import torch
 from hypothesis import given
 from hypothesis import strategies as st
 
+from conftest import cli_one_line_exit_2
 from snake_trex.config import ConfigError, parse_params
 from snake_trex.preference.approaches import build_dataset
 from snake_trex.preference.prefnet import PrefNet
@@ -230,6 +231,5 @@ def test_train_policy_refuses_relabelling_an_approach_of_triplets(tmp_path: Path
     args = ["train-policy", "--params", str(params), "--approach", "triplet", "--agent", "0"]
     out = tmp_path / "policy"
     result = CliRunner().invoke(app, [*args, "--reward-dir", str(nets), "--out", str(out)])
-    assert result.exit_code == 2 and "Traceback" not in result.output
-    assert "relabel.rounds" in result.output and "3-tuples" in result.output
+    cli_one_line_exit_2(result, "relabel.rounds", "3-tuples")
     assert not out.exists()

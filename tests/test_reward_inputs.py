@@ -15,7 +15,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
 
-from conftest import ROOT
+from conftest import ROOT, cli_one_line_exit_2
 from snake_trex.cli import app
 from snake_trex.config import merge_overrides, read_yaml
 from snake_trex.envs.input_groups import SNAKE_GROUPS, input_mask
@@ -522,12 +522,6 @@ def _params(tmp_path: Path, inputs: str) -> Path:
     return path
 
 
-def _one_error_line(output: str, *names: str) -> None:
-    lines = output.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("error: "), output
-    assert all(name in lines[0] for name in names), output
-
-
 def test_the_commands_refuse_nets_and_files_of_other_inputs(tmp_path: Path) -> None:
     nets = tmp_path / "nets"
     save_prefnet(nets / "pair_0.pt", PrefNet())  # the thesis' net, of observations
@@ -539,8 +533,8 @@ def test_the_commands_refuse_nets_and_files_of_other_inputs(tmp_path: Path) -> N
             *("--reward-dir", str(nets), "--out", str(tmp_path / "agents"), "--no-progress"),
         ],
     )
-    assert result.exit_code == 2 and not (tmp_path / "agents").exists()
-    _one_error_line(result.output, "pair_0.pt", "'observation'", "'transition'")
+    cli_one_line_exit_2(result, "pair_0.pt", "'observation'", "'transition'", prefix="error: ")
+    assert not (tmp_path / "agents").exists()
     demos = tmp_path / "demos.npz"  # rolled out before the steps were stored: format 2
     save_trajectories(demos, make_trajectories(SyntheticConfig(15, 25), np.random.default_rng(0)))
     out = tmp_path / "net.pt"
@@ -552,21 +546,20 @@ def test_the_commands_refuse_nets_and_files_of_other_inputs(tmp_path: Path) -> N
             *("--out", str(out), "--metrics", str(tmp_path / "m.json"), "--no-progress"),
         ],
     )
-    assert result.exit_code == 2 and not out.exists()
-    _one_error_line(result.output, "demos.npz", "'actions'", "reward_net.inputs")
+    cli_one_line_exit_2(result, "demos.npz", "'actions'", "reward_net.inputs", prefix="error: ")
+    assert not out.exists()
     ranking = [
         *("evaluate-ranking", "--params", str(_params(tmp_path, "observation"))),
         *("--demonstrations", str(demos), "--reward-dir", str(nets)),
         *("--out", str(tmp_path / "ranking.json")),
     ]
     result = runner.invoke(app, ranking)
-    assert result.exit_code == 2 and not (tmp_path / "ranking.json").exists()
-    _one_error_line(result.output, ".pt")  # the smoke params' other nets are missing
+    cli_one_line_exit_2(result, ".pt", prefix="error: ")  # the smoke params' other nets are missing
+    assert not (tmp_path / "ranking.json").exists()
     for approach in ("pair", "triplet", "naive_triplet"):
         save_prefnet(nets / f"{approach}_0.pt", PrefNet(inputs="transition"))
     result = runner.invoke(app, ranking)
-    assert result.exit_code == 2
-    _one_error_line(result.output, "pair_0.pt", "'transition'", "'observation'")
+    cli_one_line_exit_2(result, "pair_0.pt", "'transition'", "'observation'", prefix="error: ")
 
 
 @pytest.mark.parametrize("inputs", REWARD_INPUTS)

@@ -14,7 +14,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 from typer.testing import CliRunner
 
-from conftest import ROOT
+from conftest import ROOT, cli_one_line_exit_2
 from snake_trex.cli import app
 from snake_trex.config import merge_overrides, read_yaml
 from snake_trex.evaluation.intervals import Interval
@@ -289,17 +289,13 @@ def test_a_confidence_outside_0_1_is_refused_by_name(tmp_path: Path) -> None:
         path = _params(tmp_path, {"selection": {"confidence": bad}})
         for command in (["params", "--base"], ["audit-controls", "--params"]):
             result = runner.invoke(app, [*command, str(path)])
-            assert result.exit_code == 2, (bad, result.output)
-            (line,) = result.output.strip().splitlines()
-            assert "selection.confidence" in line and "Traceback" not in result.output
+            cli_one_line_exit_2(result, "selection.confidence")
     missing = read_yaml(ROOT / "params.yaml")
     del missing["selection"]
     path = tmp_path / "params.yaml"
     path.write_text(yaml.safe_dump(missing))
     result = runner.invoke(app, ["params", "--base", str(path)])
-    assert result.exit_code == 2
-    (line,) = result.output.strip().splitlines()
-    assert "selection: required for task 'snake'" in line
+    cli_one_line_exit_2(result, "selection: required for task 'snake'")
 
 
 def test_a_standard_task_takes_no_selection_section(tmp_path: Path) -> None:
@@ -307,6 +303,4 @@ def test_a_standard_task_takes_no_selection_section(tmp_path: Path) -> None:
     path = tmp_path / "hopper.yaml"
     path.write_text(yaml.safe_dump({**hopper, "selection": {"confidence": 0.95}}))
     result = runner.invoke(app, ["params", "--base", str(path)])
-    assert result.exit_code == 2
-    (line,) = result.output.strip().splitlines()
-    assert "selection: the snake's key; task 'Hopper-v5' has none" in line
+    cli_one_line_exit_2(result, "selection: the snake's key; task 'Hopper-v5' has none")

@@ -18,7 +18,14 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-from conftest import ROOT, agent_metrics, repro_params, tracked_files
+from conftest import (
+    ROOT,
+    agent_metrics,
+    cli_one_line_exit_2,
+    one_line_exit_2,
+    repro_params,
+    tracked_files,
+)
 from snake_trex.cli import app
 from snake_trex.config import merge_overrides, parse_params
 from snake_trex.evaluation.controls import Stat
@@ -189,11 +196,10 @@ def test_a_variant_is_one_queued_dvc_experiment_with_its_keys_set() -> None:
 def test_an_unknown_variant_or_option_exits_2_with_one_line(
     capsys: pytest.CaptureFixture[str],
 ) -> None:
-    assert study_queue.main(STUDY, ["--dry-run", "nonsense"]) == 2
-    err = capsys.readouterr().err
-    assert len(err.strip().splitlines()) == 1 and "nonsense" in err
-    assert study_queue.main(STUDY, ["--jobs"]) == 2
-    assert "--jobs" in capsys.readouterr().err
+    code = study_queue.main(STUDY, ["--dry-run", "nonsense"])
+    one_line_exit_2(code, capsys.readouterr().err, "nonsense")
+    code = study_queue.main(STUDY, ["--jobs"])
+    one_line_exit_2(code, capsys.readouterr().err, "--jobs")
 
 
 def test_study_commands_name_a_bad_input_and_write_nothing(tmp_path: Path) -> None:
@@ -205,8 +211,7 @@ def test_study_commands_name_a_bad_input_and_write_nothing(tmp_path: Path) -> No
          "--metrics", str(tmp_path / "none"), "--curves", str(tmp_path), "--out",
          str(out / "s.json")],
     )  # fmt: skip
-    assert result.exit_code == 2, result.output
-    assert "pair_0.json: file is missing" in result.output
+    cli_one_line_exit_2(result, "pair_0.json: file is missing")
     bad = tmp_path / "exp.json"
     bad.write_text('{"not": "a list"}')
     result = runner.invoke(
@@ -214,26 +219,25 @@ def test_study_commands_name_a_bad_input_and_write_nothing(tmp_path: Path) -> No
         ["study-table", "--study", str(STUDY / "study.yaml"), "--exp-json", str(bad),
          "--out-dir", str(out)],
     )  # fmt: skip
-    assert result.exit_code == 2 and "exp.json: not the output" in result.output
+    cli_one_line_exit_2(result, "exp.json: not the output")
     bad.write_text("[]")
     result = runner.invoke(
         app,
         ["study-table", "--study", str(STUDY / "study.yaml"), "--exp-json", str(bad),
          "--out-dir", str(out), "--previous", str(tmp_path)],
     )  # fmt: skip
-    assert result.exit_code == 2 and "experiments.json: file is missing" in result.output
+    cli_one_line_exit_2(result, "experiments.json: file is missing")
     assert not out.exists()
     # study-prewarm: an unknown variant, a study without its pipeline; params.yaml untouched
     before = (STUDY / "params.yaml").read_bytes()
     result = runner.invoke(app, ["study-prewarm", "--study", str(STUDY / "study.yaml"), "nope"])
-    assert result.exit_code == 2 and "unknown variant(s) nope" in result.output
-    assert len(result.output.strip().splitlines()) == 1
+    cli_one_line_exit_2(result, "unknown variant(s) nope")
     lone = tmp_path / "lone"
     lone.mkdir()
     shutil.copy(STUDY / "study.yaml", lone / "study.yaml")
     shutil.copy(STUDY / "params.yaml", lone / "params.yaml")
     result = runner.invoke(app, ["study-prewarm", "--study", str(lone / "study.yaml")])
-    assert result.exit_code == 2 and "holds no dvc.yaml" in result.output
+    cli_one_line_exit_2(result, "holds no dvc.yaml")
     assert (STUDY / "params.yaml").read_bytes() == before
     assert (lone / "params.yaml").read_bytes() == before and not (lone / "prewarm").exists()
 
@@ -463,8 +467,7 @@ def test_a_study_runs_as_dvc_experiments_and_reuses_unchanged_stages(tmp_path: P
     run_b("dvc", "remote", "add", "--local", "-d", "storage", str(storage))
     bad = _run_in(clone, env, "repro", "study-pull", "--study", "studies/remedies/study.yaml",
                   "--git-remote", "origin", "drex", check=False)  # fmt: skip
-    assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1, bad.stderr
-    assert "no experiment drex" in bad.stderr
+    one_line_exit_2(bad.returncode, bad.stderr, "no experiment drex")
     run_b("repro", "study-pull", "--study", "studies/remedies/study.yaml",
           "--git-remote", "origin", "baseline", "relabel")  # fmt: skip
     (clone / "exp.json").write_text(run_b("dvc", "exp", "show", "--json"))
@@ -612,7 +615,7 @@ def test_sharing_names_a_bad_variant_or_remote_in_one_line(tmp_path: Path) -> No
     runner = CliRunner()
     args = ["--study", str(REMEDIES / "study.yaml"), "--git-remote"]
     result = runner.invoke(app, ["study-pull", *args, "origin", "nonsense"])
-    assert result.exit_code == 2 and "unknown variant(s) nonsense" in result.output
+    cli_one_line_exit_2(result, "unknown variant(s) nonsense")
     subprocess.run(["git", "init", "-q"], cwd=tmp_path, check=True)
     subprocess.run(["dvc", "init", "-q"], cwd=tmp_path, check=True, env=_path_env())
     missing = tmp_path / "no-such-remote.git"
@@ -620,9 +623,7 @@ def test_sharing_names_a_bad_variant_or_remote_in_one_line(tmp_path: Path) -> No
         [sys.executable, "-m", "snake_trex.cli", "study-pull", *args, str(missing)],
         cwd=tmp_path, capture_output=True, text=True, env=_path_env(),
     )  # fmt: skip
-    assert out.returncode == 2, out.stderr
-    assert len(out.stderr.strip().splitlines()) == 1 and "Traceback" not in out.stderr
-    assert f"git remote '{missing}': cannot list experiments" in out.stderr
+    one_line_exit_2(out.returncode, out.stderr, f"git remote '{missing}': cannot list experiments")
 
 
 def test_a_finished_experiment_whose_files_are_missing_is_named(tmp_path: Path) -> None:
@@ -637,9 +638,8 @@ def test_a_finished_experiment_whose_files_are_missing_is_named(tmp_path: Path) 
         ["study-table", "--study", str(STUDY / "study.yaml"), "--exp-json",
          str(tmp_path / "exp.json"), "--out-dir", str(out)],
     )  # fmt: skip
-    assert result.exit_code == 2, result.output
-    assert "variant baseline (experiment 0000000): metrics/demonstrations.json is missing" in (
-        result.output
+    cli_one_line_exit_2(
+        result, "variant baseline (experiment 0000000): metrics/demonstrations.json is missing"
     )
     assert not out.exists()
 

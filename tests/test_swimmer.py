@@ -13,7 +13,7 @@ import torch
 import yaml
 from typer.testing import CliRunner
 
-from conftest import ROOT
+from conftest import ROOT, cli_one_line_exit_2
 from snake_trex.cli import app
 from snake_trex.config import load_params, merge_overrides, parse_params, read_yaml
 from snake_trex.envs.tasks import (
@@ -77,10 +77,8 @@ def _write(tmp_path: Path, data: dict) -> Path:
 def _one_error_line(tmp_path: Path, data: dict, command: list[str] | None = None) -> str:
     path = _write(tmp_path, data)
     result = runner.invoke(app, [*(command or ["params", "--base"]), str(path)])
-    assert result.exit_code == 2, result.output
-    assert "Traceback" not in result.output
-    (line,) = result.output.strip().splitlines()
-    return line
+    cli_one_line_exit_2(result)
+    return result.output.strip()
 
 
 SNAKE_CURRICULUM = read_yaml(ROOT / "params.yaml")["demonstrator"]["curriculum"]

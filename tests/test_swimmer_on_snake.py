@@ -9,7 +9,7 @@ from pathlib import Path
 
 import yaml
 
-from conftest import ROOT, agent_metrics
+from conftest import ROOT, agent_metrics, cli_one_line_exit_2
 from snake_trex.config import parse_params, read_yaml
 from snake_trex.pipeline import study_queue
 
@@ -105,7 +105,7 @@ def test_queueing_without_variant_names_exits_2_with_one_line() -> None:
 
     before = (STUDY / "params.yaml").read_bytes()
     result = CliRunner().invoke(app, ["study-prewarm", "--study", str(STUDY / "study.yaml")])
-    assert result.exit_code == 2 and "study 4 carried" in result.output
+    cli_one_line_exit_2(result, "study 4 carried")
     assert len(result.output.strip().splitlines()) == 1
     assert (STUDY / "params.yaml").read_bytes() == before and not (STUDY / "prewarm").exists()
 

@@ -10,7 +10,7 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-from conftest import ROOT, agent_metrics
+from conftest import ROOT, agent_metrics, cli_one_line_exit_2
 from snake_trex.cli import app
 from snake_trex.config import parse_params, read_yaml
 from snake_trex.evaluation.controls import Stat
@@ -156,11 +156,11 @@ def test_the_study_table_refuses_a_declaration_without_a_known_criterion(tmp_pat
     result = runner.invoke(
         app, [*args, str(tmp_path / "exp.json"), "--out-dir", str(tmp_path / "o")]
     )
-    assert result.exit_code == 2 and "criterion: expected one of" in result.output
+    cli_one_line_exit_2(result, "criterion: expected one of")
     no_stats = {k: v for k, v in DECLARATION.items() if k != "statistics"}
     (tmp_path / "study.yaml").write_text(yaml.safe_dump(no_stats))
     result = runner.invoke(
         app, [*args, str(tmp_path / "exp.json"), "--out-dir", str(tmp_path / "o")]
     )
-    assert result.exit_code == 2 and "'statistics'" in result.output
+    cli_one_line_exit_2(result, "'statistics'")
     assert not (tmp_path / "o").exists()
