@@ -14,13 +14,18 @@ import time
 from pathlib import Path
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+from typer.testing import CliRunner
 
 from conftest import ROOT
+from snake_trex.cli import app
 from snake_trex.pipeline.parallel import (
     Stop,
     critical_path_order,
     schedule,
     select_upstream,
+    still_to_run,
     topological_order,
 )
 
@@ -65,6 +70,46 @@ def test_selected_stages_bring_everything_upstream_and_nothing_else() -> None:
     }
     with pytest.raises(ValueError, match="'nothing_\\*' matches no stage"):
         select_upstream(graph, ["*_swimmer", "nothing_*"])
+
+
+def test_what_is_still_to_run_is_every_changed_stage_and_everything_downstream() -> None:
+    # a -> b, a -> c, b and c -> d: b changed; a and c are done, d reads what b writes
+    assert still_to_run(GRAPH, {"b"}) == {"b": set(), "d": {"b"}}
+    assert still_to_run(GRAPH, {"a"}) == GRAPH
+    assert still_to_run(GRAPH, set()) == {}
+    assert still_to_run(GRAPH, {"d", "not-in-the-graph"}) == {"d": set()}
+
+
+@st.composite
+def _dags(draw: st.DrawFn) -> dict[str, set[str]]:
+    """A stage graph: stage i may depend on any stage before it."""
+    n = draw(st.integers(1, 12))
+    return {
+        f"s{i}": {f"s{j}" for j in draw(st.sets(st.integers(0, i - 1))) if i} if i else set()
+        for i in range(n)
+    }
+
+
+@given(data=st.data())
+def test_a_stage_left_out_has_no_changed_stage_at_or_above_it(data: st.DataObject) -> None:
+    graph = data.draw(_dags())
+    changed = data.draw(st.sets(st.sampled_from(sorted(graph))))
+    run = still_to_run(graph, changed)
+
+    def above(stage: str) -> set[str]:
+        seen, todo = {stage}, [stage]
+        while todo:
+            for up in graph[todo.pop()]:
+                if up not in seen:
+                    seen.add(up)
+                    todo.append(up)
+        return seen
+
+    for stage in graph:
+        assert (stage in run) == bool(above(stage) & changed), stage
+    for stage, ups in run.items():
+        assert ups == graph[stage] & set(run)  # the edges among the stages to run, kept
+    assert sorted(topological_order(run)) == sorted(run)  # a graph schedule() can walk
 
 
 def test_ready_stages_start_by_the_longest_chain_behind_them() -> None:
@@ -213,6 +258,64 @@ def test_run_pipeline_interrupt_leaves_no_process_and_resumes(
         for group in groups:
             with contextlib.suppress(ProcessLookupError):
                 os.killpg(group, signal.SIGKILL)
+
+
+def test_run_pipeline_starts_only_what_dvc_status_finds_changed_and_its_downstream(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path, dvc_dir: Path
+) -> None:
+    """One ``dvc status`` first: an up-to-date stage is not started; a changed one is, with
+    every stage downstream of it, though status found those up to date (their dep, the
+    changed stage's output, changes only when it runs)."""
+    shutil.copytree(dvc_dir, tmp_path / ".dvc")
+    (tmp_path / "in.txt").write_text("1\n")
+    (tmp_path / "dvc.yaml").write_text(
+        "stages:\n"
+        "  a: {cmd: cp in.txt a.txt, deps: [in.txt], outs: [a.txt]}\n"
+        "  b:\n"
+        "    foreach: [1, 2]\n"
+        "    do: {cmd: 'cp a.txt b${item}.txt', deps: [a.txt], outs: ['b${item}.txt']}\n"
+        "  c: {cmd: echo c > c.txt, outs: [c.txt]}\n"
+    )
+    monkeypatch.setenv("PATH", f"{Path(sys.executable).parent}:{os.environ['PATH']}")
+    args = ["run-pipeline", "--root", str(tmp_path), "--timing", "t.json", "--logs", "logs"]
+
+    def run() -> tuple[set[str], int]:
+        result = CliRunner().invoke(app, args)
+        assert result.exit_code == 0, result.output
+        timing = json.loads((tmp_path / "t.json").read_text())
+        assert all(s["returncode"] == 0 for s in timing["stages"])
+        return {s["stage"] for s in timing["stages"]}, timing["up_to_date"]
+
+    assert run() == ({"a", "b@1", "b@2", "c"}, 0)
+    assert run() == (set(), 4)  # nothing started, not even a dvc process
+    (tmp_path / "in.txt").write_text("2\n")  # status: a changed, b@1 and b@2 not (yet)
+    assert run() == ({"a", "b@1", "b@2"}, 1)
+    assert (tmp_path / "b1.txt").read_text() == (tmp_path / "b2.txt").read_text() == "2\n"
+    (tmp_path / "b2.txt").unlink()  # an output gone: its stage runs (DVC restores it)
+    assert run() == ({"b@2"}, 3)
+    assert (tmp_path / "b2.txt").read_text() == "2\n"
+
+
+def test_a_status_dvc_cannot_lock_counts_every_stage_changed(
+    monkeypatch: pytest.MonkeyPatch,
+    caplog: pytest.LogCaptureFixture,
+    tmp_path: Path,
+    dvc_dir: Path,
+) -> None:
+    """Another DVC process holding an output: no stage is taken for up to date."""
+    from dvc.lock import LockError
+    from dvc.repo import Repo
+
+    from snake_trex.pipeline.parallel import changed_stages
+
+    _tiny_repo(tmp_path, dvc_dir)
+
+    def busy(*_args, **_kwargs):  # type: ignore[no-untyped-def]
+        raise LockError("'quick.txt' is busy, it is being blocked by:\n(PID 1): dvc repro")
+
+    monkeypatch.setattr(Repo, "status", busy)
+    assert changed_stages(tmp_path) == {"quick", "slow"}
+    assert "dvc status: 'quick.txt' is busy" in caplog.text  # the one line of DVC's message
 
 
 def test_dvc_sends_no_usage_report_from_this_repository(monkeypatch: pytest.MonkeyPatch) -> None:

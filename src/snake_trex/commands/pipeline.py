@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import logging
 import os
 import shutil
 import signal
@@ -13,6 +14,8 @@ from pathlib import Path
 import typer
 
 from snake_trex.commands._common import fail, setup_logging
+
+log = logging.getLogger(__name__)
 
 INTERRUPTS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
 """The signals that stop a run (Ctrl-C, ``kill`` / ``timeout``, a closed terminal)."""
@@ -38,7 +41,8 @@ def run_pipeline(
     Each stage runs as its own `dvc repro --single-item` process, started as soon as the
     stages it depends on are done, so dvc.lock, the cache and the run-cache are DVC's own;
     progress goes to the terminal, each stage's output to --logs, wall times to --timing.
-    A stage already up to date takes a second. On Ctrl-C / SIGTERM / SIGHUP (a closed
+    One `dvc status` first: the stages it finds up to date, with everything upstream of
+    them, are not started at all. On Ctrl-C / SIGTERM / SIGHUP (a closed
     terminal) the signal is passed to the running stages, they are awaited, and a rerun
     resumes where it stopped. With --stage, only the chosen stages and the stages upstream
     of them run (one task of the calibration, say).
@@ -54,10 +58,12 @@ def run_stages(root: Path, jobs: int, timing: Path, logs: Path, stages: list[str
     raises typer.Exit with its exit code where it does not end in 0."""
     from snake_trex.pipeline.parallel import (
         Stop,
+        changed_stages,
         dvc_launcher,
         schedule,
         select_upstream,
         stage_graph,
+        still_to_run,
         write_timing,
     )
 
@@ -69,9 +75,13 @@ def run_stages(root: Path, jobs: int, timing: Path, logs: Path, stages: list[str
             graph = select_upstream(graph, stages)
         except ValueError as err:
             raise fail(f"--stage: {err} in {root / 'dvc.yaml'}") from None
-    dvc = shutil.which("dvc") or str(Path(sys.executable).with_name("dvc"))
     start = time.time()
     load = os.getloadavg()
+    selected = len(graph)
+    graph = still_to_run(graph, changed_stages(root))
+    up_to_date = selected - len(graph)
+    log.info("%d of %d stages up to date (dvc status): not started", up_to_date, selected)
+    dvc = shutil.which("dvc") or str(Path(sys.executable).with_name("dvc"))
     stop = Stop()
     previous = {s: signal.signal(s, lambda n, _f: stop.set(n)) for s in INTERRUPTS}
     try:
@@ -87,6 +97,7 @@ def run_stages(root: Path, jobs: int, timing: Path, logs: Path, stages: list[str
         interrupted=stop.is_set(),
         began=start,
         load_average=load,
+        up_to_date=up_to_date,
     )
     if stop.is_set():
         stopped = [r.stage for r in runs if r.returncode != 0]
@@ -103,7 +114,10 @@ def run_stages(root: Path, jobs: int, timing: Path, logs: Path, stages: list[str
     bad = [r.stage for r in runs if r.returncode != 0]
     if bad:
         raise fail(f"stage(s) failed: {', '.join(bad)}; see {root / logs}")
-    typer.echo(f"{len(runs)} stages in {time.time() - start:.0f} s with {jobs} jobs")
+    typer.echo(
+        f"{len(runs)} stages in {time.time() - start:.0f} s with {jobs} jobs "
+        f"({up_to_date} up to date, not started)"
+    )
 
 
 def register(app: typer.Typer) -> None:

@@ -62,6 +62,36 @@ def stage_graph(root: Path) -> dict[str, set[str]]:
         }
 
 
+def changed_stages(root: Path) -> set[str]:
+    """The stages of ``root/dvc.yaml`` that ``dvc status`` reports (a dep, a param or an
+    output differing from ``dvc.lock``, an output missing from the cache, an
+    ``always_changed`` stage): one status for the whole pipeline, where a ``dvc repro`` of
+    each stage would parse the pipeline and ask again. Where another DVC process holds a
+    stage's outputs (a second run in the same clone), every stage counts as changed, and
+    each stage's own ``dvc --wait-for-lock repro`` decides, as without this status."""
+    from dvc.lock import LockError
+    from dvc.repo import Repo
+
+    with contextlib.chdir(root), Repo(".") as repo:
+        try:
+            return set(repo.status(targets=["dvc.yaml"]))
+        except LockError as err:
+            log.warning("dvc status: %s; every stage goes to dvc repro", str(err).splitlines()[0])
+            return {stage.addressing for stage in repo.index.stages}
+
+
+def still_to_run(upstream: Mapping[str, set[str]], changed: set[str]) -> dict[str, set[str]]:
+    """The part of the stage graph a run passes to ``dvc repro``: every changed stage and
+    every stage downstream of one (a dep it reads may change when the changed one runs).
+    The others are up to date, and so is everything upstream of them: no ``dvc repro``
+    would run them, so they are not started. Edges to them are dropped (they are done)."""
+    stale: set[str] = set()
+    for stage in topological_order(upstream):
+        if stage in changed or upstream[stage] & stale:
+            stale.add(stage)
+    return {s: upstream[s] & stale for s in upstream if s in stale}
+
+
 def select_upstream(
     upstream: Mapping[str, set[str]], patterns: Sequence[str]
 ) -> dict[str, set[str]]:
@@ -225,13 +255,15 @@ def write_timing(
     interrupted: bool = False,
     began: float | None = None,
     load_average: tuple[float, float, float] | None = None,
+    up_to_date: int | None = None,
 ) -> None:
     """Per-stage wall times of a run, as JSON (docs/pipeline.md reads it).
 
     With ``began`` (the run's ``time.time()`` at its start) each stage also gets its
     start and end in seconds since then, so the schedule can be drawn and its idle core
     time counted (``benchmarks/schedule_bound.py``). ``load_average`` is the machine's
-    1/5/15-minute load when the run started: how quiet it was.
+    1/5/15-minute load when the run started: how quiet it was. ``up_to_date`` counts the
+    stages found up to date and not started (:func:`still_to_run`; they have no entry).
     """
     from snake_trex.io import atomic_write_text
     from snake_trex.pipeline.provenance import cpu_model
@@ -253,4 +285,6 @@ def write_timing(
     }
     if load_average is not None:
         payload["load_average_at_start"] = [round(x, 2) for x in load_average]
+    if up_to_date is not None:
+        payload["up_to_date"] = up_to_date
     atomic_write_text(path, json.dumps(payload, indent=2) + "\n")
