@@ -205,9 +205,7 @@ def test_masked_inputs_are_the_snakes_only(tmp_path: Path) -> None:
     path.write_text(yaml.safe_dump(merge_overrides(hopper, masked)))
     for command in (["params", "--base"], ["rollout", "--checkpoints", "x", "--params"]):
         result = runner.invoke(app, [*command, str(path)])
-        assert result.exit_code == 2 and "Traceback" not in result.output
-        (line,) = result.output.strip().splitlines()
-        assert "reward_net.masked_inputs" in line and "'Hopper-v5'" in line
+        cli_one_line_exit_2(result, "reward_net.masked_inputs", "'Hopper-v5'")
     snake = _params_with(tmp_path, {"reward_net": {"masked_inputs": ["heading", "servo_forces"]}})
     assert runner.invoke(app, ["params", "--base", str(snake)]).exit_code == 0
 
@@ -232,9 +230,7 @@ def test_rl_commands_reject_missing_and_corrupt_nets_and_agents(tmp_path: Path) 
     cli_one_line_exit_2(result, "pair_0.pt")
     assert not result.output.rstrip().endswith(":")  # the reason is never blank
     result = runner.invoke(app, [*base, "--agent", "1"])
-    assert (
-        result.exit_code == 2 and "pair_1.pt" in result.output and "does not exist" in result.output
-    )
+    cli_one_line_exit_2(result, "pair_1.pt", "does not exist")
     result = runner.invoke(app, [*base, "--agent", "7"])
     cli_one_line_exit_2(result, "--agent", "policy.agents")
     result = runner.invoke(app, [*base, "--agent", "-1"])
@@ -252,7 +248,7 @@ def test_rl_commands_reject_missing_and_corrupt_nets_and_agents(tmp_path: Path) 
         app, ["evaluate-policy", "--params", params, "--policy", str(agent), "--out", str(out)]
     )
     cli_one_line_exit_2(result, "ckpt_00000000.zip")  # read first
-    assert "Traceback" not in result.output and not out.exists()
+    assert not out.exists()
     demos = tmp_path / "demos.npz"
     result = runner.invoke(
         app, ["rollout", "--params", params, "--checkpoints", str(agent), "--out", str(demos)]
@@ -487,10 +483,7 @@ def test_unreadable_yaml_files_exit_2_naming_the_file(
         ("is a directory", ["rollout", "--params", str(tmp_path)]),
     ]
     for expected, args in cases:
-        result = runner.invoke(app, args)
-        assert result.exit_code == 2, (args, result.output)
-        assert result.output.startswith("error: ") and expected in result.output, result.output
-        assert "Traceback" not in result.output and len(result.output.splitlines()) == 1
+        cli_one_line_exit_2(runner.invoke(app, args), expected, prefix="error: ")
     (tmp_path / "dvc.lock").write_bytes(latin1.read_bytes())
     result = runner.invoke(app, ["verify-results", "--root", str(tmp_path)])
     cli_one_line_exit_2(result, "dvc.lock: not UTF-8")
@@ -701,10 +694,7 @@ def test_train_reward_refuses_missing_and_bad_noise_demonstrations(tmp_path: Pat
             "--metrics",
             str(metrics),
         ]
-        result = runner.invoke(app, args)
-        assert result.exit_code == 2, (expected, result.output)
-        assert result.output.startswith("error: ") and expected in result.output, result.output
-        assert len(result.output.splitlines()) == 1 and "Traceback" not in result.output
+        cli_one_line_exit_2(runner.invoke(app, args), expected, prefix="error: ")
         assert out.read_text() == "old net" and metrics.read_text() == "old metrics"
 
 
@@ -723,7 +713,7 @@ def test_rollout_noise_refuses_missing_and_corrupt_checkpoints(tmp_path: Path) -
     (corrupt / "ckpt_00001000.vecnormalize.pkl").write_bytes(b"junk")
     result = runner.invoke(app, [*base, "--checkpoints", str(corrupt)])
     cli_one_line_exit_2(result, "ckpt_00001000.zip")
-    assert "Traceback" not in result.output and not out.exists()
+    assert not out.exists()
 
 
 def test_drex_end_to_end_noise_rollouts_then_reward_nets(tmp_path: Path) -> None:

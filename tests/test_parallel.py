@@ -85,7 +85,7 @@ def _dags(draw: st.DrawFn) -> dict[str, set[str]]:
     """A stage graph: stage i may depend on any stage before it."""
     n = draw(st.integers(1, 12))
     return {
-        f"s{i}": {f"s{j}" for j in draw(st.sets(st.integers(0, i - 1))) if i} if i else set()
+        f"s{i}": {f"s{j}" for j in draw(st.sets(st.integers(0, i - 1)))} if i else set()
         for i in range(n)
     }
 
